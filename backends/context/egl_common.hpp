@@ -1,0 +1,71 @@
+// What the EGL context providers share: error names, extension checks, entry-point loading, the
+// per-process display reference counts, and the surfaceless GL context both providers hand out.
+#pragma once
+// No X11 types through eglplatform.h: Xlib's `#define Status int` would break synvis::Status.
+#define EGL_NO_X11
+#define MESA_EGL_NO_X11_HEADERS
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <memory>
+#include <string>
+
+#include "core/context.hpp"
+
+namespace synvis::egl {
+
+// "EGL_BAD_MATCH" for EGL_BAD_MATCH; "EGL error 0x1234" for codes EGL does not name.
+const char* errorName(EGLint error);
+// errorName(eglGetError()): call straight after the failing EGL call.
+std::string lastError();
+
+// Whole-word match in a space-separated extension list (nullptr is an empty list).
+bool hasExtension(const char* extensions, const char* name);
+// Client extensions (eglQueryString(EGL_NO_DISPLAY, ...)): platforms, device enumeration.
+bool hasClientExtension(const char* name);
+
+// An EGL extension entry point, or nullptr. Fn is the eglext.h PFN...PROC type.
+template <class Fn>
+Fn loadFunction(const char* name) {
+    return reinterpret_cast<Fn>(eglGetProcAddress(name));
+}
+
+// eglGetPlatformDisplayEXT into *function, or a message saying why there is none ("egl: ..." with
+// `provider`). (Not a Result: GCC's -Wshadow flags Result<T>(T value) for function-pointer T.)
+Status loadGetPlatformDisplay(const char* provider, PFNEGLGETPLATFORMDISPLAYEXTPROC* function);
+
+// EGL displays are shared per native display and eglInitialize is not counted, so one
+// eglTerminate would pull the display from under every other context on it. Every user of a
+// display (these providers, and any other EGL code in synvis) acquires and releases it here;
+// the last release terminates it.
+struct InitializedDisplay {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLint major = 0;
+    EGLint minor = 0;
+};
+Result<InitializedDisplay> acquireDisplay(EGLDisplay display, const char* provider);
+void releaseDisplay(EGLDisplay display);
+
+// Creates an OpenGL context on an acquired display, makes it current without a surface
+// (EGL_KHR_surfaceless_context) and takes over the display reference, also on failure.
+// `where` completes the description: "surfaceless platform", "device 0 of 2 (/dev/dri/card1)".
+Result<std::unique_ptr<Context>> createSurfacelessContext(const char* provider,
+                                                          const InitializedDisplay& display,
+                                                          const ContextOptions& options,
+                                                          const std::string& where);
+
+// Releases whatever OpenGL context EGL has current on this thread (no-op when none).
+void releaseCurrentContext();
+
+}  // namespace synvis::egl
+
+namespace synvis::context_detail {
+
+// "egl": the EGL_MESA_platform_surfaceless display (egl_surfaceless_context.cpp).
+Result<std::unique_ptr<Context>> createEglSurfacelessContext(const ContextOptions& options);
+// "egl-device": an EGL_EXT_platform_device display (egl_device_context.cpp). With
+// require_hardware, Mesa's software device (EGL_MESA_device_software) is refused: `auto` wants
+// that to fall through to "egl", which gives the same renderer.
+Result<std::unique_ptr<Context>> createEglDeviceContext(const ContextOptions& options, bool require_hardware);
+
+}  // namespace synvis::context_detail

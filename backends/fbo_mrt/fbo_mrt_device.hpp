@@ -1,0 +1,90 @@
+// fbo-mrt: GL 3.3 framebuffer objects with multiple render targets. One scene pass writes
+// shaded colour, object ID and depth together; reductions ping-pong between FBOs.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "backends/gl/gl_functions.hpp"
+#include "core/context.hpp"
+#include "core/lighting.hpp"
+#include "core/rhi.hpp"
+
+namespace synvis {
+
+struct Scene;
+
+// Empty when fbo-mrt can run with these caps; else what it lacks.
+std::string fboMrtMissing(const Caps& caps);
+Result<std::unique_ptr<rhi::Device>> createFboMrtDevice(Context& context, const Caps& caps);
+
+class FboMrtDevice final : public rhi::Device {
+public:
+    FboMrtDevice(Context& context, const Caps& caps);
+    ~FboMrtDevice() override;
+    Status init();
+
+    const char* name() const override { return "fbo-mrt"; }
+    const Caps& caps() const override { return caps_; }
+    std::string choices() const override;
+
+    Status uploadScene(const Scene& scene) override;
+    Result<rhi::RenderTargetId> createRenderTarget(const rhi::RenderTargetDesc& desc) override;
+    void destroyRenderTarget(rhi::RenderTargetId target) override;
+    rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
+    Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
+    Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
+    Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
+    Status readTexture(rhi::TextureId texture, rhi::Rect rect, void* dst, std::size_t dst_bytes) override;
+    void finish() override;
+    Status checkErrors(const char* where) override;
+    const rhi::Counters& counters() const override { return counters_; }
+    void resetCounters() override { counters_ = {}; }
+
+private:
+    struct TextureRecord {
+        GLuint name = 0;
+        rhi::TextureFormat format = rhi::TextureFormat::RGBA8;
+        int width = 0, height = 0;
+    };
+    struct TargetRecord {
+        GLuint framebuffer = 0;
+        GLuint depth = 0;
+        int width = 0, height = 0;
+        std::vector<rhi::AttachmentDesc> colors;
+        std::vector<rhi::TextureId> textures;
+        bool live = false;
+    };
+    struct MeshRecord {
+        GLuint vertex_array = 0;
+        GLuint buffers[4] = {0, 0, 0, 0};  // positions, normals, uvs, indices
+        GLsizei index_count = 0;
+    };
+
+    Result<rhi::TextureId> createTexture(int width, int height, rhi::TextureFormat format);
+    void releaseScene();
+    const TargetRecord* target(rhi::RenderTargetId id) const;
+
+    struct SceneUniforms {
+        GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light,
+            light_color, eye, fog_color, fog_density, id_color;
+    };
+
+    Context& context_;
+    Caps caps_;
+    gl::Functions gl_;
+    GLuint scene_program_ = 0;
+    SceneUniforms scene_uniforms_{};
+    GLuint empty_vertex_array_ = 0;  // core profiles need one bound even for attribute-less draws
+    GLuint read_framebuffer_ = 0;
+    std::vector<TextureRecord> textures_{1};  // index 0 is "none"
+    std::vector<TargetRecord> targets_{1};
+    std::vector<GLuint> programs_{0};
+    std::vector<MeshRecord> meshes_;
+    std::vector<GLuint> scene_textures_;
+    const Scene* scene_ = nullptr;
+    Lighting lighting_;
+    rhi::Counters counters_;
+};
+
+}  // namespace synvis

@@ -1,0 +1,141 @@
+// fbo-mrt's scene: meshes in vertex arrays, and the MRT scene pass.
+#include <glm/gtc/type_ptr.hpp>
+
+#include "backends/fbo_mrt/fbo_mrt_device.hpp"
+#include "core/scene.hpp"
+
+namespace synvis {
+namespace {
+
+template <class T>
+GLuint uploadBuffer(const gl::Functions& gl, GLenum target, const std::vector<T>& data) {
+    GLuint buffer = 0;
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(target, buffer);
+    gl.BufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+    return buffer;
+}
+
+}  // namespace
+
+void FboMrtDevice::releaseScene() {
+    for (MeshRecord& m : meshes_) {
+        gl_.DeleteBuffers(4, m.buffers);
+        gl_.DeleteVertexArrays(1, &m.vertex_array);
+    }
+    meshes_.clear();
+    if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
+    scene_textures_.clear();
+    scene_ = nullptr;
+}
+
+Status FboMrtDevice::uploadScene(const Scene& scene) {
+    SYNVIS_TRY(context_.makeCurrent());
+    releaseScene();
+    for (const MeshData& mesh : scene.meshes) {
+        MeshRecord m;
+        gl_.GenVertexArrays(1, &m.vertex_array);
+        gl_.BindVertexArray(m.vertex_array);
+        // A mesh without texture coordinates gets zeros, so one vertex layout serves all.
+        const std::vector<glm::vec2> uvs =
+            mesh.uvs.size() == mesh.positions.size() ? mesh.uvs : std::vector<glm::vec2>(mesh.positions.size());
+        m.buffers[0] = uploadBuffer(gl_, GL_ARRAY_BUFFER, mesh.positions);
+        gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        m.buffers[1] = uploadBuffer(gl_, GL_ARRAY_BUFFER, mesh.normals);
+        gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+        m.buffers[2] = uploadBuffer(gl_, GL_ARRAY_BUFFER, uvs);
+        gl_.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+        for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
+        m.buffers[3] = uploadBuffer(gl_, GL_ELEMENT_ARRAY_BUFFER, mesh.indices);
+        m.index_count = GLsizei(mesh.indices.size());
+        meshes_.push_back(m);
+    }
+    gl_.BindVertexArray(0);
+    for (const Image& image : scene.images) {
+        GLuint t = 0;
+        gl_.GenTextures(1, &t);
+        gl_.BindTexture(GL_TEXTURE_2D, t);
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        const std::vector<std::uint8_t> rows = image.bottomUpRows();
+        gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                       rows.data());
+        scene_textures_.push_back(t);
+    }
+    scene_ = &scene;
+    lighting_ = lightingOf(scene);
+    return checkErrors("fbo-mrt: uploading the scene");
+}
+
+Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
+    const TargetRecord* rt = target(id);
+    if (!rt || !scene_) return internalError("fbo-mrt: scene pass '" + pass.label + "' without a target or scene");
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, rt->framebuffer);
+    // Output 0 (colour) and output 1 (ID) go wherever this target keeps those roles.
+    GLenum buffers[2] = {GL_NONE, GL_NONE};
+    for (std::size_t i = 0; i < rt->colors.size(); ++i) {
+        if (rt->colors[i].role == rhi::AttachmentRole::ShadedColor) buffers[0] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+        if (rt->colors[i].role == rhi::AttachmentRole::ObjectId) buffers[1] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+    }
+    gl_.DrawBuffers(2, buffers);
+    gl_.Viewport(0, 0, rt->width, rt->height);
+    if (pass.scissor) {
+        gl_.Enable(GL_SCISSOR_TEST);
+        gl_.Scissor(pass.scissor->x, pass.scissor->y, pass.scissor->width, pass.scissor->height);
+    } else {
+        gl_.Disable(GL_SCISSOR_TEST);
+    }
+    gl_.Disable(GL_BLEND);  // an averaged ID is a wrong ID
+    gl_.DepthMask(GL_TRUE);
+    const GLfloat zero[4] = {0, 0, 0, 0};
+    const GLfloat one = 1.0f;
+    if (buffers[0] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 0, glm::value_ptr(pass.clear_color));
+    if (buffers[1] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 1, zero);
+    if (rt->depth) {
+        gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+        gl_.Enable(GL_DEPTH_TEST);
+        gl_.DepthFunc(GL_LESS);
+    } else {
+        gl_.Disable(GL_DEPTH_TEST);
+    }
+
+    const SceneUniforms& u = scene_uniforms_;
+    gl_.UseProgram(scene_program_);
+    gl_.Uniform3fv(u.ambient, 1, glm::value_ptr(lighting_.ambient));
+    gl_.Uniform1i(u.light_count, lighting_.directional_count);
+    gl_.Uniform3fv(u.to_light, kMaxDirectionalLights, glm::value_ptr(lighting_.to_light[0]));
+    gl_.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting_.color[0]));
+    gl_.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
+    gl_.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting_.fog_color));
+    gl_.Uniform1f(u.fog_density, lighting_.fog_density);
+    gl_.Uniform1i(u.texture, 0);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    for (const rhi::ObjectDraw& draw : pass.draws) {
+        if (draw.object < 0 || draw.object >= int(scene_->objects.size()))
+            return internalError("fbo-mrt: scene pass '" + pass.label + "' draws a missing object");
+        const Object& object = scene_->objects[std::size_t(draw.object)];
+        const Material& material = scene_->materials[std::size_t(object.material)];
+        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
+        gl_.UniformMatrix4fv(u.mvp, 1, GL_FALSE, glm::value_ptr(draw.mvp));
+        gl_.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(object.model));
+        gl_.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+        gl_.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
+        gl_.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
+        if (material.texture >= 0) gl_.BindTexture(GL_TEXTURE_2D, scene_textures_[std::size_t(material.texture)]);
+        const glm::vec4 id_color = idColor(draw.id);
+        gl_.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
+        const MeshRecord& mesh = meshes_[std::size_t(object.mesh)];
+        gl_.BindVertexArray(mesh.vertex_array);
+        gl_.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        ++counters_.draw_calls;
+    }
+    gl_.BindVertexArray(0);
+    gl_.Disable(GL_SCISSOR_TEST);
+    ++counters_.passes;
+    return checkErrors(pass.label.c_str());
+}
+
+}  // namespace synvis

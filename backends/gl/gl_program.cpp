@@ -1,0 +1,89 @@
+#include "backends/gl/gl_program.hpp"
+
+namespace synvis::gl {
+namespace {
+
+std::string shaderLog(const Functions& gl, GLuint shader) {
+    GLint length = 0;
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(length > 1 ? length : 1), '\0');
+    gl.GetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    return log.c_str();
+}
+
+std::string programLog(const Functions& gl, GLuint program) {
+    GLint length = 0;
+    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(std::size_t(length > 1 ? length : 1), '\0');
+    gl.GetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+    return log.c_str();
+}
+
+Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& s, const std::string& body) {
+    const GLuint shader = gl.CreateShader(stage);
+    if (!shader) return glFailure("shader '" + s.name + "': glCreateShader failed (" + drainErrors(gl) + ")");
+    const char* parts[] = {s.preamble.c_str(), "#line 1\n", body.c_str()};
+    gl.ShaderSource(shader, 3, parts, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = GL_FALSE;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        const std::string log = shaderLog(gl, shader);
+        gl.DeleteShader(shader);
+        return glFailure("shader '" + s.name + "' (" + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                         ") failed to compile with preamble '" + s.preamble.substr(0, s.preamble.find('\n')) +
+                         "':\n" + log);
+    }
+    return shader;
+}
+
+}  // namespace
+
+Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& s) {
+    auto vs = compile(gl, GL_VERTEX_SHADER, s, s.vertex);
+    if (!vs) return vs.error();
+    auto fs = compile(gl, GL_FRAGMENT_SHADER, s, s.fragment);
+    if (!fs) {
+        gl.DeleteShader(*vs);
+        return fs.error();
+    }
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, *vs);
+    gl.AttachShader(program, *fs);
+    for (const auto& [name, location] : s.attribute_locations) gl.BindAttribLocation(program, location, name.c_str());
+    if (gl.BindFragDataLocation)
+        for (const auto& [name, location] : s.output_locations) gl.BindFragDataLocation(program, location, name.c_str());
+    gl.LinkProgram(program);
+    gl.DeleteShader(*vs);  // flagged; freed with the program
+    gl.DeleteShader(*fs);
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        const std::string log = programLog(gl, program);
+        gl.DeleteProgram(program);
+        return glFailure("shader program '" + s.name + "' failed to link:\n" + log);
+    }
+    return program;
+}
+
+void setUniform(const Functions& gl, GLuint program, const rhi::Uniform& u) {
+    const GLint loc = gl.GetUniformLocation(program, u.name.c_str());
+    if (loc < 0) return;
+    if (u.integer) {
+        switch (u.components) {
+            case 1: gl.Uniform1i(loc, u.i[0]); break;
+            case 2: gl.Uniform2i(loc, u.i[0], u.i[1]); break;
+            case 3: gl.Uniform3i(loc, u.i[0], u.i[1], u.i[2]); break;
+            default: gl.Uniform4i(loc, u.i[0], u.i[1], u.i[2], u.i[3]); break;
+        }
+    } else {
+        switch (u.components) {
+            case 1: gl.Uniform1f(loc, u.f[0]); break;
+            case 2: gl.Uniform2f(loc, u.f[0], u.f[1]); break;
+            case 3: gl.Uniform3f(loc, u.f[0], u.f[1], u.f[2]); break;
+            default: gl.Uniform4f(loc, u.f[0], u.f[1], u.f[2], u.f[3]); break;
+        }
+    }
+}
+
+}  // namespace synvis::gl

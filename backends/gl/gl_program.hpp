@@ -1,0 +1,28 @@
+// Compiling and linking GLSL with messages that say which shader, which stage and what the
+// driver said.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "backends/gl/gl_functions.hpp"
+#include "core/rhi.hpp"
+#include "core/status.hpp"
+
+namespace synvis::gl {
+
+struct ProgramSources {
+    std::string name;      // for messages
+    std::string preamble;  // "#version 330 core\n" and dialect defines
+    std::string vertex;
+    std::string fragment;
+    std::vector<std::pair<std::string, GLuint>> attribute_locations;  // bound before linking
+    std::vector<std::pair<std::string, GLuint>> output_locations;      // fragment outputs
+};
+
+Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& sources);
+
+// Looks up and sets one uniform on the program in use; a uniform the compiler optimised away
+// is not an error (location -1 is ignored by GL too).
+void setUniform(const Functions& gl, GLuint program, const rhi::Uniform& uniform);
+
+}  // namespace synvis::gl

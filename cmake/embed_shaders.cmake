@@ -1,0 +1,12 @@
+# Writes OUTPUT: one string constant per shaders/*.glsl file, looked up by file stem.
+file(GLOB files ${SHADER_DIR}/*.glsl)
+list(SORT files)
+set(body "// Generated from shaders/*.glsl by cmake/embed_shaders.cmake. Do not edit.\n#include \"core/shader_sources.hpp\"\n#include <cstring>\n\nnamespace synvis {\nnamespace {\nstruct Entry { const char* name; const char* source; };\nconst Entry kShaders[] = {\n")
+foreach(f ${files})
+  get_filename_component(stem ${f} NAME_WE)
+  file(READ ${f} text)
+  set(body "${body}  {\"${stem}\", R\"synvis_glsl(${text})synvis_glsl\"},\n")
+endforeach()
+set(body "${body}};\n}  // namespace\n\nconst char* shaderSource(const char* name) {\n  for (const Entry& e : kShaders)\n    if (std::strcmp(e.name, name) == 0) return e.source;\n  return nullptr;\n}\n\n}  // namespace synvis\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)

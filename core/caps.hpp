@@ -1,0 +1,51 @@
+// One plain capabilities struct, filled once per context; algorithms and the planner read
+// these, never a back end's name.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace synvis {
+
+struct Caps {
+    std::string vendor, renderer, version;  // glGetString, verbatim
+    int gl_major = 0, gl_minor = 0;
+    int glsl_major = 0, glsl_minor = 0;  // 0.0 when there are no shaders
+    bool core_profile = false;
+
+    bool shaders = false;             // GLSL >= 1.10 usable
+    bool framebuffer_object = false;  // GL 3.0 / ARB_framebuffer_object
+    bool texture_float = false;       // GL 3.0 / ARB_texture_float
+    bool texture_integer = false;     // GL 3.0 / EXT_texture_integer (exact uint counts)
+    bool depth_texture = false;       // GL 1.4 / ARB_depth_texture
+    bool occlusion_query = false;     // GL 1.5 / ARB_occlusion_query
+    bool timer_query = false;         // GL 3.3 / ARB_timer_query
+    bool compute_shader = false;      // GL 4.3 / ARB_compute_shader
+    bool pixel_buffer_object = false; // GL 2.1 / ARB_pixel_buffer_object
+    bool vertex_array_object = false; // GL 3.0 / ARB_vertex_array_object
+    bool glsl_330 = false;            // GLSL 3.30 (the fbo-mrt dialect)
+    bool fixed_function = false;      // a compatibility context with the GL 1.x pipeline
+    bool default_framebuffer = false; // the context has a drawable (pbuffer, OSMesa buffer, window)
+
+    int max_texture_size = 0;
+    int max_renderbuffer_size = 0;
+    int max_viewport_width = 0, max_viewport_height = 0;
+    int max_color_attachments = 0;
+    int max_draw_buffers = 0;
+    int depth_bits = 0;  // of the depth attachments the back end creates
+
+    std::vector<std::string> disabled;  // removed by the capability mask (SYNVIS_DISABLE)
+
+    // Largest W and H a render target may have here.
+    int maxTargetWidth() const;
+    int maxTargetHeight() const;
+    std::string versionLine() const;  // "GL 4.5 (compat), GLSL 4.50, llvmpipe"
+};
+
+// Names the capability mask understands, e.g. "framebuffer_object", "texture_float".
+const std::vector<std::string>& maskableCapabilityNames();
+
+// Removes the capabilities named in `mask` ("a,b,c"); unknown names are an error message.
+// Returns an empty string on success.
+std::string applyCapabilityMask(Caps& caps, const std::string& mask);
+
+}  // namespace synvis

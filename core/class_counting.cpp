@@ -1,0 +1,127 @@
+#include "core/class_counting.hpp"
+
+#include <chrono>
+
+namespace synvis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+ClassCounts sumTexels(const std::vector<std::uint32_t>& texels) {
+    ClassCounts c;
+    for (std::size_t i = 0; i + 3 < texels.size(); i += 4) {
+        c.covered += texels[i];
+        c.visible += texels[i + 1];
+        c.hazy += texels[i + 2];
+    }
+    return c;
+}
+
+rhi::RenderTargetDesc countTarget(const char* label, int w, int h) {
+    return {label, w, h, {{rhi::TextureFormat::RGBA32UI, rhi::AttachmentRole::ShaderOutput}}, false};
+}
+
+}  // namespace
+
+Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
+                               const Reduction& reduction, CountTimes& times, ClassImage* classes) {
+    const AlgorithmNeeds needs = needsOf(in.algorithm);
+    auto program = resources.program(needs.compare_shader);
+    if (!program) return program.error();
+    auto class_target = resources.target(countTarget("classes", in.width, in.height));
+    if (!class_target) return class_target.error();
+
+    // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
+    const auto t_compare = Clock::now();
+    rhi::FullscreenPassDesc pass;
+    pass.label = std::string(algorithmName(in.algorithm)) + " compare";
+    pass.program = *program;
+    pass.viewport = {0, 0, in.rect.width, in.rect.height};
+    if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
+    if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
+    if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
+    pass.textures.push_back({"u_target_id", in.target_id_texture});
+    const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
+                                   float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
+    pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
+                     rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
+                     rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels))};
+    SYNVIS_TRY(device.drawFullscreen(*class_target, pass));
+    device.finish();
+    times.compare_ms += msSince(t_compare);
+
+    const auto t_reduce = Clock::now();
+    rhi::TextureId source = device.attachment(*class_target, 0);
+    int w = in.rect.width, h = in.rect.height;
+    if (classes) {
+        std::vector<std::uint32_t> texels(std::size_t(w) * std::size_t(h) * 4);
+        SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size() * 4));
+        classes->resize(std::size_t(w) * std::size_t(h));
+        for (std::size_t i = 0; i < classes->size(); ++i) (*classes)[i] = {texels[i * 4] != 0, texels[i * 4 + 1] != 0};
+    }
+    if (reduction.kind == Reduction::Kind::PingPong) {
+        auto reduce = resources.program("reduce_sum");
+        if (!reduce) return reduce.error();
+        // Two half-size targets, alternated: each step reads one and writes the other.
+        const int half_w = (in.width + 1) / 2, half_h = (in.height + 1) / 2;
+        rhi::RenderTargetId ping[2];
+        for (int i = 0; i < 2; ++i) {
+            auto t = resources.target(countTarget(i == 0 ? "reduce-a" : "reduce-b", half_w, half_h));
+            if (!t) return t.error();
+            ping[i] = *t;
+        }
+        const int k = std::max(1, reduction.stop_size);
+        for (int step = 0; w > k || h > k; ++step) {
+            const int nw = (w + 1) / 2, nh = (h + 1) / 2;
+            rhi::FullscreenPassDesc r;
+            r.label = "reduce step " + std::to_string(step);
+            r.program = *reduce;
+            r.viewport = {0, 0, nw, nh};
+            r.textures = {{"u_source", source}};
+            r.uniforms = {rhi::Uniform::ivec2("u_source_size", w, h)};
+            SYNVIS_TRY(device.drawFullscreen(ping[step % 2], r));
+            source = device.attachment(ping[step % 2], 0);
+            w = nw;
+            h = nh;
+        }
+    }
+    // What is left (k x k, or the whole rectangle for Cpu) is added up here, in 64 bits.
+    std::vector<std::uint32_t> texels(std::size_t(w) * std::size_t(h) * 4);
+    SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size() * 4));
+    const ClassCounts counts = sumTexels(texels);
+    times.reduce_ms += msSince(t_reduce);
+    return counts;
+}
+
+Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes) {
+    const auto t0 = Clock::now();
+    const std::size_t n = std::size_t(in.rect.area());
+    std::vector<std::uint8_t> scene_color, scene_id, target_color, target_id(n * 4);
+    const auto read = [&](rhi::TextureId t, std::vector<std::uint8_t>& dst) -> Status {
+        if (!t) return {};
+        dst.resize(n * 4);
+        return device.readTexture(t, in.rect, dst.data(), dst.size());
+    };
+    SYNVIS_TRY(read(in.scene_color, scene_color));
+    SYNVIS_TRY(read(in.scene_id, scene_id));
+    SYNVIS_TRY(read(in.target_color, target_color));
+    SYNVIS_TRY(read(in.target_id_texture, target_id));
+    if (classes) classes->resize(n);
+    static const std::uint8_t kNone[4] = {0, 0, 0, 0};
+    ClassCounts counts;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t* sc = scene_color.empty() ? kNone : &scene_color[i * 4];
+        const std::uint32_t sid = scene_id.empty() ? 0 : decodeId(&scene_id[i * 4]);
+        const std::uint8_t* tc = target_color.empty() ? kNone : &target_color[i * 4];
+        const PixelClass c = classifyPixel(in.algorithm, in.target_id, sc, sid, tc, decodeId(&target_id[i * 4]));
+        counts.covered += c.covered;
+        counts.visible += c.visible;
+        if (classes) (*classes)[i] = c;
+    }
+    // Reading back is this path's reduction; classifying is its compare.
+    times.compare_ms += msSince(t0);
+    return counts;
+}
+
+}  // namespace synvis

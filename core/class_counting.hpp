@@ -1,0 +1,42 @@
+// Turning one target's comparison into counts: on the GPU (compare shader + reduction) or on
+// the CPU (read the renders back and classify each pixel).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/algorithm.hpp"
+#include "core/frame_resources.hpp"
+#include "core/reduction.hpp"
+#include "core/rhi.hpp"
+
+namespace synvis {
+
+struct ClassCounts {
+    std::uint64_t covered = 0, visible = 0, hazy = 0;
+};
+
+// What the compare reads for one target. Textures are 0 where the algorithm needs none.
+struct CompareInputs {
+    Algorithm algorithm = Algorithm::FalseColor;
+    std::uint32_t target_id = 0;
+    rhi::Rect rect;  // the target's screen rectangle; everything outside is not the target's
+    int width = 0, height = 0;
+    rhi::TextureId scene_color = 0, scene_id = 0, target_color = 0, target_id_texture = 0;
+};
+
+struct CountTimes {
+    double compare_ms = 0, reduce_ms = 0;
+};
+
+// Per-pixel classes over the rectangle (row-major, bottom-up), kept only when asked for
+// (for --dump-images).
+using ClassImage = std::vector<PixelClass>;
+
+// The GPU way: compare shader into an RGBA32UI class buffer, then PingPong or Cpu reduction.
+Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
+                               const Reduction& reduction, CountTimes& times, ClassImage* classes);
+
+// The CPU way, for devices without shaders: read the renders back and classify each pixel.
+Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes);
+
+}  // namespace synvis

@@ -1,0 +1,29 @@
+// The observer's eye and the camera/pixel contract of DESIGN.md.
+#pragma once
+#include <string>
+
+#include <glm/glm.hpp>
+
+namespace synvis {
+
+struct Observer {
+    std::string name = "eye";
+    glm::vec3 eye{0.0f, 0.0f, -100.0f};
+    glm::vec3 look_at{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 60.0f;
+    int width = 512;
+    int height = 512;
+    float near_plane = 0.1f;
+    float far_plane = 5000.0f;
+
+    // glm::lookAt(eye, look_at, up) and glm::perspective(radians(fov_y_deg), width/height, near, far).
+    glm::mat4 view() const;
+    glm::mat4 projection() const;
+};
+
+// proj * view * model, computed in double and rounded once, so every back end transforms
+// vertices by the very same float matrix (identical coverage across back ends).
+glm::mat4 modelViewProjection(const Observer& observer, const glm::mat4& model);
+
+}  // namespace synvis

@@ -1,0 +1,32 @@
+// --dump-images: a PNG of every pass (whole scene, false colour, target alone, visible surface).
+#pragma once
+#include <string>
+
+#include "core/class_counting.hpp"
+#include "core/rhi.hpp"
+
+namespace synvis {
+
+class PassImages {
+public:
+    enum class Kind { Color, Ids };
+
+    // Disabled (every call a no-op) when dir is empty.
+    PassImages(std::string dir, const std::string& observer, const std::string& algorithm);
+    bool enabled() const { return !dir_.empty(); }
+
+    // The texture as a PNG named <dir>/<observer>-<algorithm>-<what>.png; IDs get a palette so
+    // they can be told apart. Only `region` is meaningful when given (the rest is black).
+    Status writeAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
+                           const std::string& what, Kind kind, rhi::Rect region = {});
+
+    // Visible pixels green, covered-but-hidden red, the rest black.
+    Status writeVisibleSurface(int width, int height, rhi::Rect rect, const ClassImage& classes,
+                               const std::string& what);
+
+private:
+    std::string path(const std::string& what) const;
+    std::string dir_, prefix_;
+};
+
+}  // namespace synvis

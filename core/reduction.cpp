@@ -1,0 +1,35 @@
+#include "core/reduction.hpp"
+
+#include <cstdlib>
+
+namespace synvis {
+
+std::string Reduction::name() const {
+    switch (kind) {
+        case Kind::Auto: return "auto";
+        case Kind::Cpu: return "cpu";
+        case Kind::PingPong: return "pingpong:" + std::to_string(stop_size);
+    }
+    return "?";
+}
+
+std::optional<Reduction> parseReduction(const std::string& text) {
+    Reduction r;
+    if (text == "auto") return r;
+    if (text == "cpu") {
+        r.kind = Reduction::Kind::Cpu;
+        return r;
+    }
+    const std::string prefix = "pingpong";
+    if (text.rfind(prefix, 0) != 0) return std::nullopt;
+    r.kind = Reduction::Kind::PingPong;
+    if (text.size() == prefix.size()) return r;
+    if (text[prefix.size()] != ':' || text.size() == prefix.size() + 1) return std::nullopt;
+    const std::string digits = text.substr(prefix.size() + 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 6) return std::nullopt;
+    r.stop_size = std::atoi(digits.c_str());
+    if (r.stop_size < 1) return std::nullopt;
+    return r;
+}
+
+}  // namespace synvis

@@ -1,0 +1,38 @@
+// What a visibility query returns, and its two renderings (table, JSON of DESIGN.md).
+#pragma once
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/rhi.hpp"
+
+namespace synvis {
+
+struct TargetResult {
+    std::string name;
+    std::uint64_t total = 0, visible = 0, hazy = 0, hidden = 0;
+    double visible_fraction = 0.0, hazy_fraction = 0.0, mean_color_difference = 0.0;
+    std::string status = "ok";  // "ok" | "not_in_view"
+    rhi::Rect screen_rect;      // where its passes ran (empty when not in view)
+};
+
+struct TimingMs {
+    double render = 0, compare = 0, reduce = 0, total = 0;
+};
+
+struct QueryResult {
+    std::string observer, algorithm, backend, context, reduction;
+    int width = 0, height = 0;
+    std::vector<TargetResult> targets;
+    TimingMs timing_ms;
+};
+
+// Fills hidden and the fractions from total/visible/hazy, and the status.
+void finaliseCounts(TargetResult& target);
+
+std::string toJson(const QueryResult& result);       // one object, DESIGN.md's schema
+std::string toJsonArray(const std::vector<QueryResult>& results);
+void printTable(std::ostream& out, const QueryResult& result);
+
+}  // namespace synvis

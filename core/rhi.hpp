@@ -1,0 +1,149 @@
+// The thin rendering interface every back end implements and every algorithm is written on.
+// Resources are small integer handles owned by the device; 0 is "none".
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/caps.hpp"
+#include "core/status.hpp"
+
+namespace synvis {
+struct Scene;
+}
+
+namespace synvis::rhi {
+
+using TextureId = std::uint32_t;
+using RenderTargetId = std::uint32_t;
+using ProgramId = std::uint32_t;
+
+struct Rect {
+    int x = 0, y = 0, width = 0, height = 0;  // window coordinates, y = 0 the bottom row
+    bool empty() const { return width <= 0 || height <= 0; }
+    long long area() const { return empty() ? 0 : (long long)width * height; }
+    bool operator==(const Rect& o) const { return x == o.x && y == o.y && width == o.width && height == o.height; }
+};
+
+enum class TextureFormat {
+    RGBA8,    // unsigned normalised, 4 bytes per pixel
+    RGBA32UI  // unsigned integer, 16 bytes per pixel: exact counts up to 2^32 - 1
+};
+std::size_t bytesPerPixel(TextureFormat format);
+
+// What a scene draw writes into a colour attachment.
+enum class AttachmentRole {
+    ShadedColor,  // lit, textured colour; alpha = material alpha
+    ObjectId,     // ObjectDraw::id as RGB8 (r = low byte), alpha 1; cleared to 0
+    ShaderOutput  // written only by full-screen passes (output location = attachment index)
+};
+
+struct AttachmentDesc {
+    TextureFormat format = TextureFormat::RGBA8;
+    AttachmentRole role = AttachmentRole::ShadedColor;
+};
+
+struct RenderTargetDesc {
+    std::string label;
+    int width = 0, height = 0;
+    std::vector<AttachmentDesc> colors;
+    bool depth = false;  // a depth buffer for scene passes (depth test LESS)
+};
+
+// One object of the uploaded scene, drawn with the given matrix and ID.
+struct ObjectDraw {
+    int object = -1;          // index into Scene::objects
+    std::uint32_t id = 0;     // written to ObjectId attachments (24 bits used)
+    glm::mat4 mvp{1.0f};      // see modelViewProjection(): identical for every back end
+};
+
+struct ScenePassDesc {
+    std::string label;
+    std::optional<Rect> scissor;  // clear and draw only here
+    glm::vec4 clear_color{0.0f};  // for ShadedColor attachments (ObjectId clears to 0)
+    glm::vec3 eye{0.0f};          // world-space eye, for two-sided lighting and fog
+    std::vector<ObjectDraw> draws;
+};
+
+struct Uniform {
+    std::string name;
+    int components = 1;  // 1..4
+    bool integer = false;
+    std::array<float, 4> f{};
+    std::array<int, 4> i{};
+
+    static Uniform ints(std::string name, int a, int b = 0, int c = 0, int d = 0, int n = 1);
+    static Uniform ivec2(std::string name, int a, int b) { return ints(std::move(name), a, b, 0, 0, 2); }
+    static Uniform floats(std::string name, float a, float b = 0, float c = 0, float d = 0, int n = 1);
+};
+
+struct TextureBinding {
+    std::string sampler;  // uniform name in the fragment shader
+    TextureId texture = 0;
+};
+
+struct ProgramDesc {
+    std::string name;             // "compare_color", for messages
+    std::string fragment_source;  // from shaders/, without #version: the device adds its dialect
+};
+
+// Draws a full-screen triangle into `viewport` of the target; fragment outputs go to the
+// target's attachments in order.
+struct FullscreenPassDesc {
+    std::string label;
+    ProgramId program = 0;
+    Rect viewport;
+    std::vector<TextureBinding> textures;
+    std::vector<Uniform> uniforms;
+};
+
+// What the device did since the last reset: lets tests assert what was left out.
+struct Counters {
+    long long passes = 0;
+    long long draw_calls = 0;
+    long long pixels_read_back = 0;
+};
+
+class Device {
+public:
+    virtual ~Device() = default;
+
+    virtual const char* name() const = 0;  // "fbo-mrt", "cpu-readback", ...
+    virtual const Caps& caps() const = 0;
+    // Implementation choices made at creation ("MRT: native; read-back: glReadPixels").
+    virtual std::string choices() const = 0;
+
+    // Meshes, textures and materials of the scene go to the device; later draws name objects by index.
+    virtual Status uploadScene(const Scene& scene) = 0;
+
+    virtual Result<RenderTargetId> createRenderTarget(const RenderTargetDesc& desc) = 0;
+    virtual void destroyRenderTarget(RenderTargetId target) = 0;
+    virtual TextureId attachment(RenderTargetId target, int index) const = 0;
+
+    // Scene draws write every colour attachment according to its role: in one pass where the
+    // device has MRT, emulated by one pass per attachment where not.
+    virtual Status drawScene(RenderTargetId target, const ScenePassDesc& pass) = 0;
+
+    // Full-screen passes need caps().shaders.
+    virtual Result<ProgramId> createProgram(const ProgramDesc& desc) = 0;
+    virtual Status drawFullscreen(RenderTargetId target, const FullscreenPassDesc& pass) = 0;
+
+    // Reads `rect` of a texture into dst: rows bottom-up (y = 0 first), tightly packed,
+    // bytesPerPixel(format) per pixel. Synchronous: the data is in dst when this returns.
+    virtual Status readTexture(TextureId texture, Rect rect, void* dst, std::size_t dst_bytes) = 0;
+
+    virtual void finish() = 0;
+    // GL errors are checked at pass boundaries; this reports and clears any pending one.
+    virtual Status checkErrors(const char* where) = 0;
+
+    virtual const Counters& counters() const = 0;
+    virtual void resetCounters() = 0;
+};
+
+}  // namespace synvis::rhi

@@ -1,0 +1,80 @@
+#include "core/session.hpp"
+
+#include "core/backend.hpp"
+#include "core/context.hpp"
+#include "core/frame_resources.hpp"
+#include "core/visibility_query.hpp"
+
+namespace synvis {
+
+struct Session::State {
+    std::unique_ptr<Context> context;
+    Caps caps;
+    std::unique_ptr<rhi::Device> device;
+    std::string reason;
+    std::unique_ptr<FrameResources> resources;
+    const Scene* scene = nullptr;
+
+    ~State() {
+        // GL objects go before the context that owns them.
+        resources.reset();
+        device.reset();
+        context.reset();
+    }
+};
+
+Session::~Session() = default;
+
+Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) {
+    ContextOptions context_options;
+    context_options.width = options.width;
+    context_options.height = options.height;
+    context_options.verbose = options.verbose;
+    auto context = createContext(options.context, context_options);
+    if (!context) return context.error();
+    auto caps = queryCaps(**context, options.disable);
+    if (!caps) return caps.error();
+    auto created = createDevice(options.backend, **context, *caps);
+    if (!created) return created.error();
+
+    std::unique_ptr<Session> session(new Session());
+    session->state_ = std::make_unique<State>();
+    State& s = *session->state_;
+    s.context = std::move(*context);
+    s.caps = *caps;
+    s.device = std::move(created->device);
+    s.reason = std::move(created->reason);
+    s.resources = std::make_unique<FrameResources>(*s.device);
+    return session;
+}
+
+Status Session::setScene(const Scene& scene) {
+    State& s = *state_;
+    SYNVIS_TRY(s.context->makeCurrent());
+    for (const Object& o : scene.objects)
+        if (o.mesh < 0 || o.mesh >= int(scene.meshes.size()) || o.material < 0 ||
+            o.material >= int(scene.materials.size()))
+            return badInput(scene.source + ": object '" + o.name + "' names a mesh or material that does not exist");
+    SYNVIS_TRY(s.device->uploadScene(scene));
+    s.scene = &scene;
+    return {};
+}
+
+Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
+    State& s = *state_;
+    if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
+    SYNVIS_TRY(s.context->makeCurrent());
+    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
+    if (!result) return result.error();
+    result->context = s.context->provider();
+    return result;
+}
+
+const Caps& Session::caps() const { return state_->caps; }
+std::string Session::backendName() const { return state_->device->name(); }
+std::string Session::contextName() const { return state_->context->provider(); }
+std::string Session::contextDescription() const { return state_->context->description(); }
+const std::string& Session::selectionReason() const { return state_->reason; }
+rhi::Device& Session::device() { return *state_->device; }
+
+}  // namespace synvis

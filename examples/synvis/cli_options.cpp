@@ -1,0 +1,141 @@
+#include "examples/synvis/cli_options.hpp"
+
+#include <cstdlib>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/algorithm.hpp"
+#include "core/backend.hpp"
+#include "core/caps.hpp"
+#include "core/context.hpp"
+#include "core/reduction.hpp"
+
+namespace synvis::cli {
+
+namespace {
+
+std::vector<std::string> algorithmChoices() {
+    std::vector<std::string> names;
+    for (Algorithm algorithm : allAlgorithms()) names.push_back(algorithmName(algorithm));
+    names.push_back("all");
+    return names;
+}
+
+std::vector<std::string> backendChoices() {
+    std::vector<std::string> names = {"auto"};
+    for (const BackendInfo& backend : backends()) names.push_back(backend.name);
+    return names;
+}
+
+std::vector<std::string> contextChoices() {
+    std::vector<std::string> names = {"auto"};
+    for (const ContextProviderInfo& provider : contextProviders()) names.push_back(provider.name);
+    return names;
+}
+
+// A non-negative decimal integer that fits an int; false for anything else ("", "+3", "1e3").
+bool parseDimension(const std::string& text, int& value) {
+    if (text.empty() || text.size() > 9) return false;
+    for (char c : text)
+        if (c < '0' || c > '9') return false;
+    value = std::atoi(text.c_str());
+    return true;
+}
+
+CLI::Validator sizeValidator() {
+    return CLI::Validator(
+        [](std::string& text) {
+            ImageSize size;
+            return parseSize(text, size);
+        },
+        "WxH");
+}
+
+CLI::Validator reductionValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (parseReduction(text)) return {};
+            return "'" + text + "' is not a reduction; expected auto, cpu, pingpong or pingpong:K";
+        },
+        "auto|cpu|pingpong|pingpong:K");
+}
+
+// Checked with the library's own mask parser on empty caps, so the CLI accepts exactly what
+// the session will.
+CLI::Validator capabilityMaskValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            Caps scratch;
+            return applyCapabilityMask(scratch, text);
+        },
+        "CAP[,CAP...]");
+}
+
+void addDisableOption(CLI::App& app, std::string& disable) {
+    app.add_option("--disable", disable,
+                   "Capabilities to remove before choosing a back end, comma-separated (added to "
+                   "SYNVIS_DISABLE), e.g. framebuffer_object,texture_float")
+        ->check(capabilityMaskValidator());
+}
+
+}  // namespace
+
+std::string parseSize(const std::string& text, ImageSize& size) {
+    const std::string expected = "expected WxH with positive integers, e.g. 512x512";
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) return "'" + text + "' is not a size; " + expected;
+    const std::string width_text = text.substr(0, x), height_text = text.substr(x + 1);
+    if ((!width_text.empty() && width_text[0] == '-') || (!height_text.empty() && height_text[0] == '-'))
+        return "'" + text + "' has a negative dimension; " + expected;
+    int width = 0, height = 0;
+    if (!parseDimension(width_text, width) || !parseDimension(height_text, height))
+        return "'" + text + "' is not a size; " + expected;
+    if (width == 0 || height == 0) return "'" + text + "' has a zero dimension; " + expected;
+    size = {width, height};
+    return {};
+}
+
+void addRunOptions(CLI::App& run, RunOptions& options) {
+    run.add_option("scene", options.scene_path,
+                   "Scene file (JSON, \"synvis_scene\": 1); without one, the built-in default scene")
+        ->type_name("SCENE.json");
+    run.add_option_function<float>(
+           "--eye-x",
+           [&options](const float& value) {
+               options.eye_x = value;
+               options.eye_x_given = true;
+           },
+           "Moves the default scene's eye sideways (only without a scene file)")
+        ->type_name("X");
+    run.add_option("--algorithm", options.algorithm, "Visibility algorithm (all: every one in turn)")
+        ->check(CLI::IsMember(algorithmChoices()))
+        ->capture_default_str();
+    run.add_option("--backend", options.backend, "Back end (auto: the first that can run here)")
+        ->check(CLI::IsMember(backendChoices()))
+        ->capture_default_str();
+    run.add_option("--context", options.context, "Context provider (auto: the first that works here)")
+        ->check(CLI::IsMember(contextChoices()))
+        ->capture_default_str();
+    run.add_option("--reduction", options.reduction,
+                   "How class buffers become counts: auto, cpu, pingpong (to 1x1) or pingpong:K (to KxK, "
+                   "then the CPU)")
+        ->check(reductionValidator())
+        ->capture_default_str();
+    run.add_option("--size", options.size, "Image size for every observer, overriding the scene's")
+        ->check(sizeValidator());
+    run.add_option("--observer", options.observer, "Evaluate only this observer of the scene")->type_name("NAME");
+    run.add_flag("--json", options.json, "Print one JSON array of results on stdout (DESIGN.md's schema)");
+    run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
+        ->type_name("DIR");
+    addDisableOption(run, options.disable);
+    run.add_flag("-v,--verbose", options.verbose, "Say what the library chose and why");
+}
+
+void addInfoOptions(CLI::App& info, InfoOptions& options) {
+    info.add_flag("--json", options.json, "Print the report as one JSON object on stdout");
+    addDisableOption(info, options.disable);
+    info.add_flag("-v,--verbose", options.verbose, "Let the context providers say more");
+}
+
+}  // namespace synvis::cli

@@ -1,0 +1,43 @@
+// The options of `synvis run` and `synvis info`, and how they are declared to CLI11.
+#pragma once
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace synvis::cli {
+
+struct ImageSize {
+    int width = 0, height = 0;
+};
+
+struct RunOptions {
+    std::string scene_path;  // empty: the built-in default scene
+    float eye_x = 0.0f;
+    bool eye_x_given = false;
+    std::string algorithm = "all";
+    std::string backend = "auto";
+    std::string context = "auto";
+    std::string reduction = "auto";
+    std::string size;  // "WxH", already validated; empty: each observer's own size
+    std::string observer;
+    bool json = false;
+    std::string dump_images_dir;
+    std::string disable;
+    bool verbose = false;
+};
+
+struct InfoOptions {
+    bool json = false;
+    std::string disable;
+    bool verbose = false;
+};
+
+void addRunOptions(CLI::App& run, RunOptions& options);
+void addInfoOptions(CLI::App& info, InfoOptions& options);
+
+// Parses "WxH" with both positive; an empty string on success, else what is wrong with it.
+std::string parseSize(const std::string& text, ImageSize& size);
+
+}  // namespace synvis::cli

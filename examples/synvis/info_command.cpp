@@ -1,0 +1,205 @@
+#include "examples/synvis/info_command.hpp"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/backend.hpp"
+#include "core/caps.hpp"
+#include "core/context.hpp"
+#include "examples/synvis/cli_version.hpp"
+
+namespace synvis::cli {
+
+namespace {
+
+struct BackendVerdict {
+    std::string name;
+    std::string why_not;  // empty: can run
+};
+
+// What one provider gave: a context and its caps, or what it said.
+struct ProviderReport {
+    std::string name, summary;
+    bool works = false;
+    std::string description;  // of the context, when one was made
+    std::string error;        // when it did not work
+    std::optional<Caps> caps;
+    std::vector<BackendVerdict> backends;
+};
+
+std::vector<std::pair<const char*, bool>> capabilityFlags(const Caps& caps) {
+    return {{"shaders", caps.shaders},
+            {"glsl_330", caps.glsl_330},
+            {"framebuffer_object", caps.framebuffer_object},
+            {"texture_float", caps.texture_float},
+            {"texture_integer", caps.texture_integer},
+            {"depth_texture", caps.depth_texture},
+            {"occlusion_query", caps.occlusion_query},
+            {"timer_query", caps.timer_query},
+            {"compute_shader", caps.compute_shader},
+            {"pixel_buffer_object", caps.pixel_buffer_object},
+            {"vertex_array_object", caps.vertex_array_object},
+            {"fixed_function", caps.fixed_function},
+            {"default_framebuffer", caps.default_framebuffer}};
+}
+
+ProviderReport probeProvider(const ContextProviderInfo& provider, const InfoOptions& options) {
+    ProviderReport report;
+    report.name = provider.name;
+    report.summary = provider.summary;
+    ContextOptions context_options;
+    context_options.verbose = options.verbose;
+    Result<std::unique_ptr<Context>> context = createContext(provider.name, context_options);
+    if (!context) {
+        report.error = context.error().message;
+        return report;
+    }
+    report.description = (*context)->description();
+    Result<Caps> caps = queryCaps(**context, options.disable);
+    if (!caps) {
+        report.error = caps.error().message;
+        return report;
+    }
+    report.works = true;
+    for (const BackendInfo& backend : backends())
+        report.backends.push_back({backend.name, whyBackendCannotRun(backend.name, *caps)});
+    report.caps = std::move(*caps);
+    return report;
+}
+
+std::string joinWith(const std::vector<std::string>& names, const char* separator) {
+    std::string joined;
+    for (const std::string& name : names) joined += (joined.empty() ? "" : separator) + name;
+    return joined;
+}
+
+// "a, b, c" broken into lines of at most kLineWidth columns, continuation lines under the first item.
+constexpr std::size_t kLineWidth = 110;
+constexpr std::size_t kValueColumn = 16;  // where the values after "  has:          " start
+
+std::string wrappedList(const std::vector<std::string>& items) {
+    if (items.empty()) return "-";
+    std::string text, line;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string item = items[i] + (i + 1 < items.size() ? "," : "");
+        if (!line.empty() && kValueColumn + line.size() + 1 + item.size() > kLineWidth) {
+            text += line + "\n" + std::string(kValueColumn, ' ');
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + item;
+    }
+    return text + line;
+}
+
+void printCaps(std::ostream& out, const Caps& caps) {
+    out << "  " << caps.versionLine() << "\n";
+    out << "  vendor:       " << caps.vendor << "\n";
+    out << "  renderer:     " << caps.renderer << "\n";
+    out << "  version:      " << caps.version << "\n";
+    out << "  limits:       max texture size " << caps.max_texture_size << ", max renderbuffer size "
+        << caps.max_renderbuffer_size << ", max viewport " << caps.max_viewport_width << "x"
+        << caps.max_viewport_height << ",\n"
+        << "                max colour attachments " << caps.max_color_attachments << ", max draw buffers "
+        << caps.max_draw_buffers << ", depth bits " << caps.depth_bits << "\n";
+    std::vector<std::string> present, missing;
+    for (const auto& [name, has] : capabilityFlags(caps)) (has ? present : missing).push_back(name);
+    out << "  has:          " << wrappedList(present) << "\n";
+    out << "  lacks:        " << wrappedList(missing) << "\n";
+    if (!caps.disabled.empty()) out << "  disabled:     " << joinWith(caps.disabled, ", ") << " (capability mask)\n";
+}
+
+void printReports(std::ostream& out, const std::vector<ProviderReport>& reports) {
+    out << "synvis " << versionString() << "\n";
+    for (const ProviderReport& report : reports) {
+        out << "\ncontext " << report.name << " \u2014 " << report.summary << "\n";
+        if (!report.works) {
+            out << "  unavailable:  " << report.error << "\n";
+            continue;
+        }
+        out << "  works:        " << report.description << "\n";
+        printCaps(out, *report.caps);
+        for (const BackendVerdict& backend : report.backends)
+            out << "  back end " << backend.name << ": "
+                << (backend.why_not.empty() ? std::string("can run") : "cannot run: " + backend.why_not) << "\n";
+    }
+    out << "\nback ends:\n";
+    for (const BackendInfo& backend : backends())
+        out << "  " << backend.name << " \u2014 " << backend.summary << " (needs " << backend.needs << ")\n";
+}
+
+nlohmann::ordered_json capsObject(const Caps& caps) {
+    nlohmann::ordered_json j;
+    j["version_line"] = caps.versionLine();
+    j["vendor"] = caps.vendor;
+    j["renderer"] = caps.renderer;
+    j["version"] = caps.version;
+    j["gl_version"] = {caps.gl_major, caps.gl_minor};
+    j["glsl_version"] = {caps.glsl_major, caps.glsl_minor};
+    j["core_profile"] = caps.core_profile;
+    j["limits"] = {{"max_texture_size", caps.max_texture_size},
+                   {"max_renderbuffer_size", caps.max_renderbuffer_size},
+                   {"max_viewport", {caps.max_viewport_width, caps.max_viewport_height}},
+                   {"max_color_attachments", caps.max_color_attachments},
+                   {"max_draw_buffers", caps.max_draw_buffers},
+                   {"depth_bits", caps.depth_bits},
+                   {"max_target_size", {caps.maxTargetWidth(), caps.maxTargetHeight()}}};
+    nlohmann::ordered_json flags = nlohmann::ordered_json::object();
+    for (const auto& [name, has] : capabilityFlags(caps)) flags[name] = has;
+    j["capabilities"] = flags;
+    j["disabled"] = caps.disabled;
+    return j;
+}
+
+nlohmann::ordered_json reportsObject(const std::vector<ProviderReport>& reports) {
+    nlohmann::ordered_json j;
+    j["synvis_version"] = versionString();
+    j["contexts"] = nlohmann::ordered_json::array();
+    for (const ProviderReport& report : reports) {
+        nlohmann::ordered_json c;
+        c["name"] = report.name;
+        c["summary"] = report.summary;
+        c["works"] = report.works;
+        if (!report.works) {
+            c["error"] = report.error;
+        } else {
+            c["description"] = report.description;
+            c["caps"] = capsObject(*report.caps);
+            c["backends"] = nlohmann::ordered_json::array();
+            for (const BackendVerdict& backend : report.backends)
+                c["backends"].push_back({{"name", backend.name},
+                                         {"can_run", backend.why_not.empty()},
+                                         {"why_not", backend.why_not}});
+        }
+        j["contexts"].push_back(c);
+    }
+    j["backends"] = nlohmann::ordered_json::array();
+    for (const BackendInfo& backend : backends())
+        j["backends"].push_back({{"name", backend.name}, {"summary", backend.summary}, {"needs", backend.needs}});
+    return j;
+}
+
+}  // namespace
+
+int infoCommand(const InfoOptions& options) {
+    std::vector<ProviderReport> reports;
+    bool any_works = false;
+    // One context at a time: each is destroyed before the next provider is tried.
+    for (const ContextProviderInfo& provider : contextProviders()) {
+        reports.push_back(probeProvider(provider, options));
+        any_works = any_works || reports.back().works;
+    }
+    if (options.json)
+        std::cout << reportsObject(reports).dump(2) << "\n";
+    else
+        printReports(std::cout, reports);
+    if (!any_works) std::cerr << "synvis: no context provider works here\n";
+    return any_works ? 0 : 3;
+}
+
+}  // namespace synvis::cli

@@ -1,0 +1,159 @@
+#include "examples/synvis/run_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "core/algorithm.hpp"
+#include "core/default_scene.hpp"
+#include "core/reduction.hpp"
+#include "core/results.hpp"
+#include "core/scene.hpp"
+#include "core/scene_json.hpp"
+#include "core/session.hpp"
+#include "examples/synvis/cli_report.hpp"
+
+namespace synvis::cli {
+
+namespace {
+
+Result<Scene> loadScene(const RunOptions& options) {
+    if (options.scene_path.empty()) return defaultScene(options.eye_x);
+    if (options.eye_x_given)
+        return badInput("--eye-x moves the built-in default scene's eye; with a scene file (" +
+                        options.scene_path + ") move the observer in the file instead");
+    return loadSceneFile(options.scene_path);
+}
+
+std::string observerNames(const Scene& scene) {
+    std::string names;
+    for (const Observer& observer : scene.observers) names += (names.empty() ? "" : ", ") + observer.name;
+    return names;
+}
+
+// The observers to evaluate, with --size applied.
+Result<std::vector<Observer>> selectObservers(const Scene& scene, const RunOptions& options) {
+    if (scene.observers.empty()) return badInput(scene.source + ": the scene has no observers");
+    std::vector<Observer> selected;
+    if (options.observer.empty()) {
+        selected = scene.observers;
+    } else {
+        const Observer* observer = scene.findObserver(options.observer);
+        if (!observer)
+            return badInput("--observer " + options.observer + ": " + scene.source +
+                            " has no observer of that name; it has: " + observerNames(scene));
+        selected.push_back(*observer);
+    }
+    if (!options.size.empty()) {
+        ImageSize size;
+        const std::string problem = parseSize(options.size, size);
+        if (!problem.empty()) return badInput("--size: " + problem);
+        for (Observer& observer : selected) {
+            observer.width = size.width;
+            observer.height = size.height;
+        }
+    }
+    return selected;
+}
+
+std::vector<Algorithm> selectAlgorithms(const std::string& name) {
+    if (name == "all") return allAlgorithms();
+    return {*parseAlgorithm(name)};  // the option's validator admits only known names
+}
+
+// Sizes are checked against the context's limits here, where the option or file entry that set
+// them can still be named.
+Status checkSizesFit(const std::vector<Observer>& observers, const Scene& scene, const RunOptions& options,
+                     const Caps& caps) {
+    const int max_width = caps.maxTargetWidth(), max_height = caps.maxTargetHeight();
+    if (max_width <= 0 || max_height <= 0) return {};  // limits unknown: the back end will check
+    const std::string limit = "at most " + std::to_string(max_width) + "x" + std::to_string(max_height) +
+                              " on " + (caps.renderer.empty() ? std::string("this context") : caps.renderer);
+    for (const Observer& observer : observers) {
+        if (observer.width <= max_width && observer.height <= max_height) continue;
+        const std::string size = std::to_string(observer.width) + "x" + std::to_string(observer.height);
+        if (!options.size.empty()) return badInput("--size " + options.size + ": larger than supported (" + limit + ")");
+        std::size_t index = 0;
+        while (index < scene.observers.size() && scene.observers[index].name != observer.name) ++index;
+        return badInput(scene.source + ": observers[" + std::to_string(index) + "] (" + observer.name + "): size " +
+                        size + " is larger than supported (" + limit + ")");
+    }
+    return {};
+}
+
+Status prepareDumpDirectory(const std::string& directory) {
+    if (directory.empty()) return {};
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error) return badInput("--dump-images " + directory + ": cannot create the directory: " + error.message());
+    if (!std::filesystem::is_directory(directory))
+        return badInput("--dump-images " + directory + ": exists and is not a directory");
+    return {};
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& options) {
+    // Everything the user typed is checked before a context is made: a bad scene is exit 2
+    // even on a machine without GL.
+    Result<Scene> loaded = loadScene(options);
+    if (!loaded) return reportError(loaded.error());
+    const Scene scene = std::move(*loaded);  // outlives the session, as setScene requires
+
+    Result<std::vector<Observer>> observers = selectObservers(scene, options);
+    if (!observers) return reportError(observers.error());
+    const std::vector<Algorithm> algorithms = selectAlgorithms(options.algorithm);
+
+    QueryOptions query;
+    query.reduction = *parseReduction(options.reduction);  // validated by the option
+    query.dump_images_dir = options.dump_images_dir;
+    if (Status prepared = prepareDumpDirectory(options.dump_images_dir); !prepared) return reportError(prepared.error());
+
+    SessionOptions session_options;
+    session_options.context = options.context;
+    session_options.backend = options.backend;
+    session_options.disable = options.disable;
+    session_options.verbose = options.verbose;
+    Result<std::unique_ptr<Session>> created = Session::create(session_options);
+    if (!created) return reportError(created.error());
+    Session& session = **created;
+
+    printMessage("context " + session.contextDescription() + "; back end " + session.backendName() + " (" +
+                 session.selectionReason() + ")");
+    if (options.verbose) {
+        printMessage(session.caps().versionLine());
+        printMessage("back end choices: " + session.device().choices());
+    }
+
+    if (Status fits = checkSizesFit(*observers, scene, options, session.caps()); !fits) return reportError(fits.error());
+    if (Status uploaded = session.setScene(scene); !uploaded) return reportError(uploaded.error());
+
+    std::vector<QueryResult> results;
+    bool first_table = true;
+    for (const Observer& observer : *observers) {
+        for (Algorithm algorithm : algorithms) {
+            Result<QueryResult> result = session.evaluate(observer, algorithm, query);
+            if (!result) {
+                Error error = result.error();
+                error.message = "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
+                return reportError(error);
+            }
+            if (options.json) {
+                results.push_back(std::move(*result));
+                continue;
+            }
+            // Tables are printed as they come, so a long run shows progress.
+            if (!first_table) std::cout << "\n";
+            first_table = false;
+            printTable(std::cout, *result);
+            std::cout.flush();
+        }
+    }
+    if (options.json) std::cout << toJsonArray(results) << "\n";
+    return 0;
+}
+
+}  // namespace synvis::cli

@@ -1,0 +1,188 @@
+// Runs scenes through every (context, back end, algorithm, reduction) the end-to-end tests cover,
+// and the checks every such test makes: counts against a ground truth, and the same counts from
+// every combination. Header-only: the build compiles tests/*.cpp and tests/truth/*.cpp only.
+#pragma once
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/algorithm.hpp"
+#include "core/reduction.hpp"
+#include "core/results.hpp"
+#include "core/scene.hpp"
+#include "core/session.hpp"
+#include "tests/truth/truth_counts.hpp"
+
+namespace synvis::testing {
+
+struct Combination {
+    std::string context, backend;
+    Algorithm algorithm = Algorithm::Color;
+    std::string reduction;
+
+    std::string label() const {
+        return context + "/" + backend + "/" + algorithmName(algorithm) + "/" + reduction;
+    }
+};
+
+struct Evaluation {
+    Combination combination;
+    QueryResult result;
+};
+
+// egl and osmesa always (Mesa gives both on any machine, so they must work); glfw where there is
+// an X display to open a window on.
+inline std::vector<std::string> contextsUnderTest() {
+    std::vector<std::string> contexts = {"egl"};
+#if SYNVIS_WITH_OSMESA
+    contexts.push_back("osmesa");
+#else
+    MESSAGE("osmesa not tested: the library was built without SYNVIS_WITH_OSMESA");
+#endif
+#if SYNVIS_WITH_GLFW
+    if (std::getenv("DISPLAY"))
+        contexts.push_back("glfw");
+    else
+        MESSAGE("glfw not tested: DISPLAY is not set (run under xvfb-run to cover it)");
+#else
+    MESSAGE("glfw not tested: the library was built without SYNVIS_WITH_GLFW");
+#endif
+    return contexts;
+}
+
+inline bool contextMustWork(const std::string& context) { return context == "egl" || context == "osmesa"; }
+
+inline const std::vector<std::string>& backendsUnderTest() {
+    static const std::vector<std::string> names = {"fbo-mrt", "cpu-readback"};
+    return names;
+}
+
+// Ping-pong reductions are GPU passes: only fbo-mrt has them.
+inline std::vector<std::string> reductionsFor(const std::string& backend) {
+    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8"};
+    return {"cpu"};
+}
+
+// One session per (context, back end), one at a time (contexts of different providers are never
+// current in turn within one session's life); each scene through its first observer, in every
+// algorithm and reduction. Results: one list per scene, in the order of `scenes`.
+inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(const std::vector<const Scene*>& scenes) {
+    std::vector<std::vector<Evaluation>> out(scenes.size());
+    int width = 1, height = 1;
+    for (const Scene* scene : scenes) {
+        REQUIRE_FALSE(scene->observers.empty());
+        width = std::max(width, scene->observers.front().width);
+        height = std::max(height, scene->observers.front().height);
+    }
+    for (const std::string& context : contextsUnderTest()) {
+        for (const std::string& backend : backendsUnderTest()) {
+            SessionOptions options;
+            options.context = context;
+            options.backend = backend;
+            options.width = width;
+            options.height = height;
+            Result<std::unique_ptr<Session>> session = Session::create(options);
+            if (!session) {
+                const Error& e = session.error();
+                const std::string what = context + "/" + backend + ": " + e.message;
+                if (contextMustWork(context))
+                    FAIL_CHECK("must work on any machine with Mesa, but Session::create failed: ", what);
+                else if (e.kind == ErrorKind::Unavailable)
+                    MESSAGE("not tested, unavailable here: ", what);
+                else
+                    FAIL_CHECK("Session::create failed with an error other than Unavailable: ", what);
+                continue;
+            }
+            for (std::size_t s = 0; s < scenes.size(); ++s) {
+                const Status uploaded = (*session)->setScene(*scenes[s]);
+                if (!uploaded) {
+                    FAIL_CHECK(context, "/", backend, ": setScene(", scenes[s]->source, ") failed: ",
+                               uploaded.error().message);
+                    continue;
+                }
+                for (Algorithm algorithm : {Algorithm::Color, Algorithm::FalseColor}) {
+                    for (const std::string& reduction : reductionsFor(backend)) {
+                        const Combination combination{context, backend, algorithm, reduction};
+                        QueryOptions query;
+                        query.reduction = *parseReduction(reduction);
+                        Result<QueryResult> result =
+                            (*session)->evaluate(scenes[s]->observers.front(), algorithm, query);
+                        if (!result) {
+                            FAIL_CHECK(combination.label(), ": evaluate on ", scenes[s]->source, " failed: ",
+                                       result.error().message);
+                            continue;
+                        }
+                        out[s].push_back({combination, std::move(*result)});
+                    }
+                }
+            }
+        }
+    }
+    return out;
+}
+
+inline const TargetResult* findTarget(const QueryResult& result, const std::string& name) {
+    for (const TargetResult& t : result.targets)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+// Counts that hold for any result: the classes add up, the status says whether the target is in
+// view, and neither algorithm has a hazy class.
+inline void checkConsistent(const TargetResult& t) {
+    CHECK(t.visible + t.hazy + t.hidden == t.total);
+    CHECK((t.status == "not_in_view") == (t.total == 0));
+    if (t.total > 0) CHECK(t.status == "ok");
+    CHECK(t.hazy == 0);
+}
+
+// Every combination against the truth: equal except for the truth's ambiguous pixels.
+inline void checkAgainstTruth(const std::vector<Evaluation>& evaluations, const truth::TruthCounts& truth) {
+    REQUIRE_FALSE(evaluations.empty());
+    for (const Evaluation& e : evaluations) {
+        INFO(e.combination.label());
+        CHECK(e.result.width == truth.width);
+        CHECK(e.result.height == truth.height);
+        CHECK(e.result.targets.size() == truth.targets.size());
+        for (const truth::TargetTruth& expected : truth.targets) {
+            const TargetResult* got = findTarget(e.result, expected.name);
+            INFO("target ", expected.name, ": truth total ", expected.total, " (+-", expected.total_ambiguous,
+                 "), visible ", expected.visible, " (+-", expected.visible_ambiguous, ")");
+            REQUIRE(got != nullptr);
+            INFO("library total ", got->total, ", visible ", got->visible, ", hazy ", got->hazy, ", hidden ",
+                 got->hidden, ", status ", got->status);
+            CHECK(truth::withinAmbiguity(got->total, expected.total, expected.total_ambiguous));
+            CHECK(truth::withinAmbiguity(got->visible, expected.visible, expected.visible_ambiguous));
+            checkConsistent(*got);
+        }
+    }
+}
+
+// Every combination gives the very same counts as the first: they rasterise the same triangles with
+// the same matrices, so even the pixels the truth cannot decide must come out the same.
+inline void checkIdenticalAcrossCombinations(const std::vector<Evaluation>& evaluations) {
+    if (evaluations.size() < 2) return;
+    const Evaluation& reference = evaluations.front();
+    for (std::size_t i = 1; i < evaluations.size(); ++i) {
+        const Evaluation& e = evaluations[i];
+        INFO(e.combination.label(), " vs ", reference.combination.label());
+        REQUIRE(e.result.targets.size() == reference.result.targets.size());
+        for (std::size_t k = 0; k < e.result.targets.size(); ++k) {
+            const TargetResult& a = e.result.targets[k];
+            const TargetResult& b = reference.result.targets[k];
+            INFO("target ", a.name, ": ", a.total, "/", a.visible, "/", a.hazy, "/", a.hidden, " vs ", b.total, "/",
+                 b.visible, "/", b.hazy, "/", b.hidden, " (total/visible/hazy/hidden)");
+            CHECK(a.name == b.name);
+            CHECK(a.total == b.total);
+            CHECK(a.visible == b.visible);
+            CHECK(a.hazy == b.hazy);
+            CHECK(a.hidden == b.hidden);
+        }
+    }
+}
+
+}  // namespace synvis::testing

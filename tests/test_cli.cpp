@@ -1,0 +1,545 @@
+// The `synvis` command line, run as a user would (exit codes, messages, --json), and the result
+// renderings it prints (toJson, printTable, finaliseCounts) on hand-made results.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/results.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string shellQuoted(const std::string& text) {
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+// A folder of this process's scratch files, removed at exit.
+const fs::path& scratchDir() {
+    struct Dir {
+        fs::path path;
+        Dir() {
+            path = fs::temp_directory_path() / ("synvis-cli-test-" + std::to_string(::getpid()));
+            fs::create_directories(path);
+        }
+        ~Dir() {
+            std::error_code ignored;
+            fs::remove_all(path, ignored);
+        }
+    };
+    static const Dir dir;
+    return dir.path;
+}
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+    const fs::path path = scratchDir() / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+// Runs the built CLI with `args` (already shell-quoted where needed).
+CliRun runCli(const std::string& args) {
+    static int call = 0;
+    const fs::path err_path = scratchDir() / ("stderr-" + std::to_string(++call) + ".txt");
+    const std::string command = shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
+    CliRun run;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    REQUIRE_MESSAGE(pipe != nullptr, "cannot run " << command);
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    run.err = readFile(err_path);
+    return run;
+}
+
+// Whether `synvis info` finds a working context; GL-dependent cases say so when it does not.
+bool haveGl() {
+    static const bool have = runCli("info").exit_code == 0;
+    return have;
+}
+
+#define SKIP_WITHOUT_GL()                                                                          \
+    do {                                                                                           \
+        if (!haveGl()) {                                                                           \
+            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)");           \
+            return;                                                                                \
+        }                                                                                          \
+    } while (0)
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Every line on stderr is a "synvis: " message.
+void checkMessageLines(const CliRun& run) {
+    std::istringstream lines(run.err);
+    std::string line;
+    while (std::getline(lines, line)) CHECK_MESSAGE(line.rfind("synvis: ", 0) == 0, "stderr line: " << line);
+}
+
+// Bad input: exit 2, nothing on stdout, and a message naming each of `parts` (file, JSON path, ...).
+void checkBadInput(const CliRun& run, const std::vector<std::string>& parts) {
+    INFO("stderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK_FALSE(run.err.empty());
+    checkMessageLines(run);
+    for (const std::string& part : parts) CHECK_MESSAGE(contains(run.err, part), "message should name " << part);
+}
+
+// A small valid scene; the bad-input cases each break one thing in it.
+std::string validScene(const std::string& meshes_extra = "", const std::string& ball_translate = "[0, 0, 0]",
+                       const std::string& near_far = "\"near\": 0.1, \"far\": 100") {
+    return R"({
+  "synvis_scene": 1,
+  "meshes": {"wall": {"box": [4, 2, 0.2]}, "ball": {"sphere": {"radius": 1, "segments": 16}})" +
+           meshes_extra + R"(},
+  "materials": {"grey": {"color": [0.5, 0.5, 0.5]}, "red": {"color": [0.8, 0.1, 0.1]}},
+  "objects": [
+    {"name": "wall", "mesh": "wall", "material": "grey",
+     "transform": {"translate": [2, 0, -2], "rotate_deg": [0, 0, 0], "scale": 1}},
+    {"name": "ball", "mesh": "ball", "material": "red", "target": true,
+     "transform": {"translate": )" +
+           ball_translate + R"(, "rotate_deg": [0, 0, 0], "scale": 1}}
+  ],
+  "lights": [{"type": "ambient", "color": [0.4, 0.4, 0.4]},
+             {"type": "directional", "direction": [-1, -2, 1], "color": [0.6, 0.6, 0.6], "shadows": false}],
+  "fog": {"color": [0.6, 0.7, 0.8], "density": 0.0},
+  "background": [0.4, 0.6, 0.8],
+  "observers": [{"name": "eye", "eye": [0, 0, -10], "look_at": [0, 0, 0], "up": [0, 1, 0],
+                 "fov_y_deg": 60, "width": 64, "height": 64, )" +
+           near_far + R"(}]
+})";
+}
+
+// The result object of DESIGN.md's --json schema, checked key by key.
+void checkResultSchema(const nlohmann::json& result) {
+    REQUIRE(result.is_object());
+    const std::vector<std::string> keys = {"observer", "algorithm", "backend", "context", "reduction",
+                                           "width",    "height",    "targets", "timing_ms"};
+    CHECK(result.size() == keys.size());
+    for (const std::string& key : keys) REQUIRE_MESSAGE(result.contains(key), "missing key " << key);
+    for (const char* key : {"observer", "algorithm", "backend", "context", "reduction"})
+        CHECK_MESSAGE(result[key].is_string(), key);
+    CHECK(result["width"].is_number_integer());
+    CHECK(result["height"].is_number_integer());
+    REQUIRE(result["targets"].is_array());
+    for (const nlohmann::json& target : result["targets"]) {
+        INFO("target: " << target.dump());
+        REQUIRE(target.is_object());
+        CHECK(target.size() == 9);
+        CHECK(target["name"].is_string());
+        for (const char* key : {"total", "visible", "hazy", "hidden"})
+            CHECK_MESSAGE(target[key].is_number_unsigned(), key);
+        for (const char* key : {"visible_fraction", "hazy_fraction", "mean_color_difference"})
+            CHECK_MESSAGE(target[key].is_number(), key);
+        REQUIRE(target["status"].is_string());
+        const auto total = target["total"].get<std::uint64_t>();
+        const auto visible = target["visible"].get<std::uint64_t>();
+        const auto hazy = target["hazy"].get<std::uint64_t>();
+        CHECK(visible + hazy + target["hidden"].get<std::uint64_t>() == total);
+        if (total == 0) {
+            CHECK(target["status"] == "not_in_view");
+            CHECK(target["visible_fraction"].get<double>() == 0.0);
+        } else {
+            CHECK(target["status"] == "ok");
+            CHECK(target["visible_fraction"].get<double>() == doctest::Approx(double(visible) / double(total)));
+            CHECK(target["hazy_fraction"].get<double>() == doctest::Approx(double(hazy) / double(total)));
+        }
+    }
+    REQUIRE(result["timing_ms"].is_object());
+    CHECK(result["timing_ms"].size() == 4);
+    for (const char* key : {"render", "compare", "reduce", "total"})
+        CHECK_MESSAGE(result["timing_ms"][key].is_number(), key);
+}
+
+const nlohmann::json* findTarget(const nlohmann::json& result, const std::string& name) {
+    for (const nlohmann::json& target : result["targets"])
+        if (target["name"] == name) return &target;
+    return nullptr;
+}
+
+synvis::QueryResult handMadeResult() {
+    synvis::QueryResult result;
+    result.observer = "eye";
+    result.algorithm = "false-color";
+    result.backend = "fbo-mrt";
+    result.context = "egl";
+    result.reduction = "pingpong:1";
+    result.width = 512;
+    result.height = 512;
+    synvis::TargetResult tank;
+    tank.name = "tank";
+    tank.total = 1234;
+    tank.visible = 900;
+    tank.hazy = 100;
+    tank.mean_color_difference = 0.12;
+    synvis::finaliseCounts(tank);
+    synvis::TargetResult far_away;
+    far_away.name = "far-away-truck";
+    synvis::finaliseCounts(far_away);
+    result.targets = {tank, far_away};
+    result.timing_ms = {1.25, 0.5, 0.75, 2.5};
+    return result;
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(line);
+    return lines;
+}
+
+}  // namespace
+
+TEST_SUITE("cli") {
+
+// ---- the renderings, on hand-made results (no GL) ----
+
+TEST_CASE("finaliseCounts fills hidden, the fractions and the status") {
+    synvis::TargetResult target;
+    target.total = 1000;
+    target.visible = 600;
+    target.hazy = 150;
+    synvis::finaliseCounts(target);
+    CHECK(target.hidden == 250);
+    CHECK(target.visible_fraction == doctest::Approx(0.6));
+    CHECK(target.hazy_fraction == doctest::Approx(0.15));
+    CHECK(target.status == "ok");
+
+    synvis::TargetResult all_visible;
+    all_visible.total = all_visible.visible = 77;
+    synvis::finaliseCounts(all_visible);
+    CHECK(all_visible.hidden == 0);
+    CHECK(all_visible.visible_fraction == 1.0);
+
+    synvis::TargetResult out_of_view;
+    out_of_view.visible_fraction = 0.5;  // stale values must not survive
+    synvis::finaliseCounts(out_of_view);
+    CHECK(out_of_view.hidden == 0);
+    CHECK(out_of_view.visible_fraction == 0.0);
+    CHECK(out_of_view.hazy_fraction == 0.0);
+    CHECK(out_of_view.status == "not_in_view");
+
+    // 8192 x 8192 and beyond: counts stay exact integers.
+    synvis::TargetResult huge;
+    huge.total = (std::uint64_t(1) << 40) + 3;
+    huge.visible = (std::uint64_t(1) << 39) + 1;
+    synvis::finaliseCounts(huge);
+    CHECK(huge.hidden == (std::uint64_t(1) << 39) + 2);
+}
+
+TEST_CASE("toJson writes DESIGN.md's schema") {
+    const synvis::QueryResult result = handMadeResult();
+    const nlohmann::json j = nlohmann::json::parse(synvis::toJson(result));
+    checkResultSchema(j);
+    CHECK(j["observer"] == "eye");
+    CHECK(j["algorithm"] == "false-color");
+    CHECK(j["backend"] == "fbo-mrt");
+    CHECK(j["context"] == "egl");
+    CHECK(j["reduction"] == "pingpong:1");
+    CHECK(j["width"] == 512);
+    CHECK(j["height"] == 512);
+    REQUIRE(j["targets"].size() == 2);
+    const nlohmann::json& tank = j["targets"][0];
+    CHECK(tank["name"] == "tank");
+    CHECK(tank["total"] == 1234);
+    CHECK(tank["visible"] == 900);
+    CHECK(tank["hazy"] == 100);
+    CHECK(tank["hidden"] == 234);
+    CHECK(tank["visible_fraction"].get<double>() == doctest::Approx(900.0 / 1234.0));
+    CHECK(tank["hazy_fraction"].get<double>() == doctest::Approx(100.0 / 1234.0));
+    CHECK(tank["mean_color_difference"].get<double>() == doctest::Approx(0.12));
+    CHECK(tank["status"] == "ok");
+    CHECK(j["targets"][1]["status"] == "not_in_view");
+    CHECK(j["timing_ms"]["render"].get<double>() == 1.25);
+    CHECK(j["timing_ms"]["compare"].get<double>() == 0.5);
+    CHECK(j["timing_ms"]["reduce"].get<double>() == 0.75);
+    CHECK(j["timing_ms"]["total"].get<double>() == 2.5);
+}
+
+TEST_CASE("toJson keeps counts past 2^53 exact") {
+    synvis::QueryResult result = handMadeResult();
+    result.targets[0].total = (std::uint64_t(1) << 60) + 1;
+    result.targets[0].visible = (std::uint64_t(1) << 60);
+    result.targets[0].hazy = 0;
+    synvis::finaliseCounts(result.targets[0]);
+    const std::string text = synvis::toJson(result);
+    CHECK(contains(text, "1152921504606846977"));
+    const nlohmann::json j = nlohmann::json::parse(text);
+    CHECK(j["targets"][0]["total"].get<std::uint64_t>() == (std::uint64_t(1) << 60) + 1);
+    CHECK(j["targets"][0]["hidden"].get<std::uint64_t>() == 1);
+}
+
+TEST_CASE("toJsonArray is an array of the same objects, empty included") {
+    const synvis::QueryResult first = handMadeResult();
+    synvis::QueryResult second = handMadeResult();
+    second.algorithm = "color";
+    const nlohmann::json array = nlohmann::json::parse(synvis::toJsonArray({first, second}));
+    REQUIRE(array.is_array());
+    REQUIRE(array.size() == 2);
+    CHECK(array[0] == nlohmann::json::parse(synvis::toJson(first)));
+    CHECK(array[1]["algorithm"] == "color");
+    const nlohmann::json empty = nlohmann::json::parse(synvis::toJsonArray({}));
+    CHECK(empty.is_array());
+    CHECK(empty.empty());
+}
+
+TEST_CASE("printTable: header, aligned columns, timing") {
+    std::ostringstream out;
+    synvis::printTable(out, handMadeResult());
+    const std::vector<std::string> lines = linesOf(out.str());
+    INFO("table:\n" << out.str());
+    REQUIRE(lines.size() == 5);
+    CHECK(lines[0] == "observer eye \u2014 false-color on fbo-mrt/egl, 512x512, reduction pingpong:1");
+    for (const char* column : {"target", "total", "visible", "hazy", "hidden", "visible %", "status"})
+        CHECK_MESSAGE(contains(lines[1], column), column);
+    CHECK(contains(lines[2], "tank"));
+    CHECK(contains(lines[2], "72.93"));
+    CHECK(contains(lines[2], "ok"));
+    CHECK(contains(lines[3], "far-away-truck"));
+    CHECK(contains(lines[3], "not_in_view"));
+    CHECK(contains(lines[4], "timing"));
+    CHECK(contains(lines[4], "2.500"));
+
+    // Numbers end where their header ends.
+    const std::size_t total_end = lines[1].find("total") + std::string("total").size();
+    CHECK(lines[2].substr(total_end - 4, 4) == "1234");
+    const std::size_t hidden_end = lines[1].find("hidden") + std::string("hidden").size();
+    CHECK(lines[2].substr(hidden_end - 3, 3) == "234");
+    CHECK(lines[2].find("ok") == lines[1].find("status"));
+}
+
+TEST_CASE("printTable with no targets says so") {
+    synvis::QueryResult result = handMadeResult();
+    result.targets.clear();
+    std::ostringstream out;
+    synvis::printTable(out, result);
+    CHECK(contains(out.str(), "(no targets)"));
+}
+
+// ---- the command line ----
+
+TEST_CASE("synvis --version and --help") {
+    const CliRun version = runCli("--version");
+    CHECK(version.exit_code == 0);
+    CHECK(version.out.rfind("synvis ", 0) == 0);
+    const CliRun help = runCli("run --help");
+    CHECK(help.exit_code == 0);
+    for (const char* option : {"--algorithm", "--backend", "--context", "--reduction", "--size", "--observer",
+                               "--json", "--dump-images", "--disable", "--eye-x"})
+        CHECK_MESSAGE(contains(help.out, option), option);
+}
+
+TEST_CASE("synvis without or with an unknown subcommand is bad input") {
+    const CliRun none = runCli("");
+    CHECK(none.exit_code == 2);
+    checkMessageLines(none);
+    const CliRun unknown = runCli("frobnicate");
+    checkBadInput(unknown, {"frobnicate", "run or info"});
+}
+
+TEST_CASE("synvis run on the default scene prints a table") {
+    SKIP_WITHOUT_GL();
+    const CliRun run = runCli("run");
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exit_code == 0);
+    checkMessageLines(run);
+    CHECK(contains(run.err, "synvis: context "));
+    CHECK(contains(run.err, "; back end "));
+    CHECK(contains(run.out, "figure"));
+    CHECK(contains(run.out, "observer eye"));
+    CHECK(contains(run.out, "visible %"));
+    CHECK(contains(run.out, "timing"));
+}
+
+TEST_CASE("synvis run --json prints only the schema's array") {
+    SKIP_WITHOUT_GL();
+    const CliRun run = runCli("run --json");
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exit_code == 0);
+    nlohmann::json results;
+    REQUIRE_NOTHROW(results = nlohmann::json::parse(run.out));  // nothing else on stdout
+    REQUIRE(results.is_array());
+    CHECK(results.size() == 2);  // --algorithm all: every algorithm, one observer
+    std::vector<std::string> algorithms;
+    for (const nlohmann::json& result : results) {
+        checkResultSchema(result);
+        algorithms.push_back(result["algorithm"]);
+        CHECK(result["observer"] == "eye");
+        CHECK(result["width"] == 512);
+        CHECK(result["height"] == 512);
+        const nlohmann::json* figure = findTarget(result, "figure");
+        REQUIRE(figure != nullptr);
+        CHECK((*figure)["total"].get<std::uint64_t>() > 0);
+        if (result["algorithm"] == "false-color") CHECK((*figure)["hazy"] == 0);
+    }
+    CHECK(algorithms == std::vector<std::string>{"color", "false-color"});
+}
+
+TEST_CASE("synvis run passes the chosen back end, reduction, observer and size through") {
+    SKIP_WITHOUT_GL();
+    const CliRun run =
+        runCli("run --json --algorithm false-color --backend cpu-readback --reduction cpu --observer eye --size 96x64");
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exit_code == 0);
+    const nlohmann::json results = nlohmann::json::parse(run.out);
+    REQUIRE(results.size() == 1);
+    checkResultSchema(results[0]);
+    CHECK(results[0]["algorithm"] == "false-color");
+    CHECK(results[0]["backend"] == "cpu-readback");
+    CHECK(results[0]["reduction"] == "cpu");
+    CHECK(results[0]["width"] == 96);
+    CHECK(results[0]["height"] == 64);
+}
+
+TEST_CASE("synvis run on a scene file, and --dump-images") {
+    SKIP_WITHOUT_GL();
+    const fs::path scene = writeFile("valid.json", validScene());
+    const fs::path dump = scratchDir() / "dump" / "nested";
+    const CliRun run = runCli("run --json " + shellQuoted(scene.string()) + " --dump-images " + shellQuoted(dump.string()));
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exit_code == 0);
+    const nlohmann::json results = nlohmann::json::parse(run.out);
+    REQUIRE(results.size() == 2);
+    for (const nlohmann::json& result : results) {
+        checkResultSchema(result);
+        CHECK(result["width"] == 64);
+        const nlohmann::json* ball = findTarget(result, "ball");
+        REQUIRE(ball != nullptr);
+        CHECK((*ball)["total"].get<std::uint64_t>() > 0);
+    }
+    REQUIRE(fs::is_directory(dump));
+    int pngs = 0;
+    for (const auto& entry : fs::directory_iterator(dump)) pngs += entry.path().extension() == ".png";
+    CHECK_MESSAGE(pngs > 0, "--dump-images wrote no PNG into " << dump);
+}
+
+TEST_CASE("a valid scene file is not bad input") {
+    // Scene and options are checked before any context is made: without GL this is exit 3, not 2.
+    const fs::path scene = writeFile("valid-check.json", validScene());
+    const CliRun run = runCli("run --algorithm false-color " + shellQuoted(scene.string()));
+    INFO("stderr: " << run.err);
+    CHECK((run.exit_code == 0 || run.exit_code == 3));
+}
+
+TEST_CASE("bad scene files are exit 2 with file, JSON path and what was expected") {
+    SUBCASE("malformed JSON") {
+        const std::string text = validScene();
+        const fs::path scene = writeFile("malformed.json", text.substr(0, text.size() / 2));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string()});
+    }
+    SUBCASE("a missing mesh file") {
+        const fs::path scene = writeFile("missing-mesh.json", validScene(R"(, "figure": {"obj": "models/nosuch.obj"})"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "meshes.figure", "nosuch.obj", "expected"});
+    }
+    SUBCASE("an infinite number in a transform") {
+        const fs::path scene = writeFile("infinite.json", validScene("", "[0, 1e999, 0]"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "objects[1].transform.translate", "expected"});
+    }
+    SUBCASE("near >= far") {
+        const fs::path scene = writeFile("near-far.json", validScene("", "[0, 0, 0]", "\"near\": 10, \"far\": 5"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string(), "observers[0]", "far", "expected"});
+    }
+    SUBCASE("a scene file that does not exist") {
+        const std::string missing = (scratchDir() / "no-such-scene.json").string();
+        checkBadInput(runCli("run " + shellQuoted(missing)), {missing});
+    }
+}
+
+TEST_CASE("bad options are exit 2 with the option and what was expected") {
+    SUBCASE("--size 0x512") { checkBadInput(runCli("run --size 0x512"), {"--size", "0x512", "WxH"}); }
+    SUBCASE("--size malformed") { checkBadInput(runCli("run --size 512"), {"--size", "512", "WxH"}); }
+    SUBCASE("--size negative") { checkBadInput(runCli("run --size=-4x4"), {"--size", "-4x4", "negative"}); }
+    SUBCASE("--algorithm unknown") {
+        checkBadInput(runCli("run --algorithm telepathy"), {"--algorithm", "telepathy", "false-color", "run --help"});
+    }
+    SUBCASE("--backend unknown") {
+        checkBadInput(runCli("run --backend vulkan"), {"--backend", "vulkan", "cpu-readback", "run --help"});
+    }
+    SUBCASE("--context unknown") {
+        checkBadInput(runCli("run --context wayland"), {"--context", "wayland", "egl", "run --help"});
+    }
+    SUBCASE("--reduction unknown") {
+        checkBadInput(runCli("run --reduction magic"), {"--reduction", "magic", "pingpong"});
+    }
+    SUBCASE("--disable unknown capability") {
+        checkBadInput(runCli("run --disable warp_drive"), {"--disable", "warp_drive", "framebuffer_object"});
+    }
+    SUBCASE("--observer nosuch") { checkBadInput(runCli("run --observer nosuch"), {"--observer", "nosuch", "eye"}); }
+    SUBCASE("--eye-x with a scene file") {
+        const fs::path scene = writeFile("eye-x.json", validScene());
+        checkBadInput(runCli("run --eye-x 3 " + shellQuoted(scene.string())), {"--eye-x", scene.string()});
+    }
+}
+
+TEST_CASE("--size larger than the context supports is exit 2") {
+    SKIP_WITHOUT_GL();
+    const CliRun run = runCli("run --size 100000x100000");
+    INFO("stderr: " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    checkMessageLines(run);
+    CHECK(contains(run.err, "--size 100000x100000"));
+    CHECK(contains(run.err, "at most"));
+}
+
+TEST_CASE("synvis info lists the providers") {
+    const CliRun info = runCli("info");
+    INFO("stdout: " << info.out << "\nstderr: " << info.err);
+    CHECK((info.exit_code == 0 || info.exit_code == 3));
+    CHECK(contains(info.out, "context egl"));
+    CHECK(contains(info.out, "fbo-mrt"));
+    SKIP_WITHOUT_GL();
+    CHECK(info.exit_code == 0);
+    CHECK(contains(info.out, "works:"));
+    CHECK(contains(info.out, "max texture size"));
+
+    const CliRun json = runCli("info --json");
+    REQUIRE((json.exit_code == 0));
+    nlohmann::json report;
+    REQUIRE_NOTHROW(report = nlohmann::json::parse(json.out));
+    REQUIRE(report["contexts"].is_array());
+    bool egl_listed = false, one_works = false;
+    for (const nlohmann::json& context : report["contexts"]) {
+        egl_listed = egl_listed || context["name"] == "egl";
+        if (context["works"] == true) {
+            one_works = true;
+            CHECK(context["caps"]["limits"]["max_texture_size"].get<int>() > 0);
+            CHECK(context["backends"].is_array());
+        } else {
+            CHECK(context["error"].is_string());
+        }
+    }
+    CHECK(egl_listed);
+    CHECK(one_works);
+}
+
+}  // TEST_SUITE("cli")

@@ -1,0 +1,157 @@
+// Real meshes (the Stanford bunny, Keenan Crane's textured Spot) partly behind obstacles, against
+// one Embree ray per pixel centre. Pixels allowed to differ from the truth: those whose five rays
+// (centre, +-0.02 px in x and y) disagree, i.e. centres on a silhouette or obstacle edge that GL's
+// tie-breaking decides. A mesh has thousands of silhouette edges, so the tolerance is larger here
+// than in the planar tests, but it is still only pixels the truth itself cannot decide.
+#include <doctest/doctest.h>
+
+#if SYNVIS_WITH_EMBREE
+
+#include <sys/stat.h>
+
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/image_io.hpp"
+#include "core/mesh_primitives.hpp"
+#include "core/obj_loader.hpp"
+#include "tests/support/every_combination.hpp"
+#include "tests/truth/embree_truth.hpp"
+
+using namespace synvis;
+using synvis::testing::Evaluation;
+
+namespace {
+
+const std::string kModelDir = SYNVIS_SOURCE_DIR "/../shared/models";
+
+bool fileExists(const std::string& path) {
+    struct stat info;
+    return ::stat(path.c_str(), &info) == 0;
+}
+
+// Moves the mesh's bounding-box centre to `position`, its largest extent scaled to `size`, turned
+// about Y by `yaw_deg`.
+glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg) {
+    glm::vec3 low = mesh.positions.front(), high = low;
+    for (const glm::vec3& p : mesh.positions) {
+        low = glm::min(low, p);
+        high = glm::max(high, p);
+    }
+    const glm::vec3 extent = high - low;
+    const float scale = size / std::max(extent.x, std::max(extent.y, extent.z));
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+    m = glm::rotate(m, glm::radians(yaw_deg), glm::vec3(0, 1, 0));
+    m = glm::scale(m, glm::vec3(scale));
+    return glm::translate(m, -0.5f * (low + high));
+}
+
+int addMaterial(Scene& scene, const char* name, glm::vec3 color, int texture = -1) {
+    Material m;
+    m.name = name;
+    m.color = color;
+    m.texture = texture;
+    scene.materials.push_back(m);
+    return int(scene.materials.size()) - 1;
+}
+
+void addObject(Scene& scene, const char* name, MeshData mesh, int material, bool target, const glm::mat4& model) {
+    scene.meshes.push_back(std::move(mesh));
+    Object o;
+    o.name = name;
+    o.mesh = int(scene.meshes.size()) - 1;
+    o.material = material;
+    o.target = target;
+    o.model = model;
+    scene.objects.push_back(o);
+}
+
+void addLightsAndObserver(Scene& scene) {
+    scene.background = {0.55f, 0.65f, 0.78f};
+    scene.lights.push_back({Light::Type::Ambient, glm::vec3(0.35f), glm::vec3(0, -1, 0), false});
+    scene.lights.push_back(
+        {Light::Type::Directional, glm::vec3(0.65f), glm::normalize(glm::vec3(-1.0f, -2.0f, 1.5f)), false});
+    Observer eye;
+    eye.name = "eye";
+    eye.eye = {0.0f, 6.0f, -60.0f};
+    eye.look_at = {0.0f, 0.0f, 0.0f};
+    eye.fov_y_deg = 30.0f;
+    eye.width = 256;
+    eye.height = 256;
+    eye.near_plane = 0.5f;
+    eye.far_plane = 1000.0f;
+    scene.observers.push_back(eye);
+}
+
+// The bunny, 20 units across, with a crate in front of its right-hand part.
+Result<Scene> bunnyScene() {
+    Result<MeshData> bunny = loadObjMesh(kModelDir + "/stanford-bunny.obj");
+    if (!bunny) return bunny.error();
+    Scene scene;
+    scene.source = "<bunny behind a crate>";
+    const glm::mat4 place = placeMesh(*bunny, {0, 0, 0}, 20.0f, 200.0f);
+    addObject(scene, "bunny", std::move(*bunny), addMaterial(scene, "fur", {0.80f, 0.62f, 0.40f}), true, place);
+    addObject(scene, "crate", makeBox({10, 14, 4}), addMaterial(scene, "crate", {0.20f, 0.30f, 0.75f}), false,
+              glm::translate(glm::mat4(1.0f), glm::vec3(-7.0f, -4.0f, -18.0f)));
+    addLightsAndObserver(scene);
+    return scene;
+}
+
+// Spot, textured with its own texture, 20 units long, half behind a quad.
+Result<Scene> spotScene() {
+    Result<MeshData> spot = loadObjMesh(kModelDir + "/spot.obj");
+    if (!spot) return spot.error();
+    Result<Image> texture = loadImageRgba8(kModelDir + "/spot_texture.png");
+    if (!texture) return texture.error();
+    Scene scene;
+    scene.source = "<textured spot behind a quad>";
+    scene.images.push_back(std::move(*texture));
+    const glm::mat4 place = placeMesh(*spot, {0, 0, 0}, 20.0f, 100.0f);
+    addObject(scene, "spot", std::move(*spot), addMaterial(scene, "spot", glm::vec3(1.0f), 0), true, place);
+    // Saturated magenta: no shade of the texture comes within 2/255 of it in every channel.
+    addObject(scene, "fence", makeQuad(9.0f, 30.0f), addMaterial(scene, "fence", {1.0f, 0.0f, 1.0f}), false,
+              glm::translate(glm::mat4(1.0f), glm::vec3(-6.0f, 0.0f, -15.0f)));
+    addLightsAndObserver(scene);
+    return scene;
+}
+
+}  // namespace
+
+TEST_SUITE("backends") {
+
+TEST_CASE("real meshes partly behind obstacles match ray-cast truth in every combination") {
+    if (!fileExists(kModelDir + "/stanford-bunny.obj") || !fileExists(kModelDir + "/spot.obj")) {
+        MESSAGE("skipped: the test meshes are not in ", kModelDir);
+        return;
+    }
+    Result<Scene> bunny = bunnyScene();
+    REQUIRE_MESSAGE(bunny.ok(), bunny.error().message);
+    Result<Scene> spot = spotScene();
+    REQUIRE_MESSAGE(spot.ok(), spot.error().message);
+
+    const std::vector<const Scene*> scenes = {&*bunny, &*spot};
+    const std::vector<std::vector<Evaluation>> evaluations = synvis::testing::evaluateEveryCombination(scenes);
+    const char* target_names[] = {"bunny", "spot"};
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        INFO("scene: ", scenes[i]->source);
+        Result<truth::TruthCounts> rays = truth::embreeTruth(*scenes[i], scenes[i]->observers.front());
+        REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+        const truth::TargetTruth* t = rays->find(target_names[i]);
+        REQUIRE(t != nullptr);
+        // The scenes are what they say: a large target, partly but not mostly hidden.
+        CHECK(t->total > 5000);
+        CHECK(t->visible > 0.3 * t->total);
+        CHECK(t->visible < 0.9 * t->total);
+        // The truth undecided on a small share only, or the comparison would prove little.
+        CHECK(t->total_ambiguous < t->total / 20);
+        CHECK(t->visible_ambiguous < t->total / 20);
+
+        synvis::testing::checkAgainstTruth(evaluations[i], *rays);
+        synvis::testing::checkIdenticalAcrossCombinations(evaluations[i]);
+    }
+}
+
+}  // TEST_SUITE("backends")
+
+#endif  // SYNVIS_WITH_EMBREE
