@@ -26,7 +26,8 @@ struct AlgorithmNeeds {
     bool scene_color = false;        // whole-scene shaded colour
     bool scene_id = false;           // whole-scene false-colour IDs
     bool target_only_color = false;  // each target alone, shaded
-    const char* compare_shader = ""; // shaders/<name>.frag
+    const char* compare_shader = ""; // shaders/<name>.glsl
+    int classes = 2;                 // covered, visible (and hazy where the algorithm has it)
 };
 AlgorithmNeeds needsOf(Algorithm algorithm);
 

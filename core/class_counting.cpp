@@ -1,6 +1,9 @@
 #include "core/class_counting.hpp"
 
+#include <algorithm>
 #include <chrono>
+
+#include "core/count_encoding.hpp"
 
 namespace synvis {
 namespace {
@@ -8,90 +11,107 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-ClassCounts sumTexels(const std::vector<std::uint32_t>& texels) {
-    ClassCounts c;
-    for (std::size_t i = 0; i + 3 < texels.size(); i += 4) {
-        c.covered += texels[i];
-        c.visible += texels[i + 1];
-        c.hazy += texels[i + 2];
-    }
-    return c;
-}
-
-rhi::RenderTargetDesc countTarget(const char* label, int w, int h) {
-    return {label, w, h, {{rhi::TextureFormat::RGBA32UI, rhi::AttachmentRole::ShaderOutput}}, false};
+rhi::RenderTargetDesc countTarget(const char* label, int w, int h, rhi::TextureFormat format) {
+    return {label, w, h, {{format, rhi::AttachmentRole::ShaderOutput}}, false};
 }
 
 }  // namespace
 
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes) {
+    const CountEncoding encoding = chooseCountEncoding(device.caps());
     const AlgorithmNeeds needs = needsOf(in.algorithm);
-    auto program = resources.program(needs.compare_shader);
-    if (!program) return program.error();
-    auto class_target = resources.target(countTarget("classes", in.width, in.height));
+    const std::string out_type = countOutputType(encoding);
+    auto compare = resources.program({encodeShaderName(encoding), needs.compare_shader}, {{out_type, "o_counts"}});
+    if (!compare) return compare.error();
+    auto reduce = resources.program({reduceShaderName(encoding)}, {{out_type, "o_sum"}});
+    if (!reduce) return reduce.error();
+    const rhi::TextureFormat format = countFormat(encoding);
+    auto class_target = resources.target(countTarget("classes", in.width, in.height, format));
     if (!class_target) return class_target.error();
-
-    // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
-    const auto t_compare = Clock::now();
-    rhi::FullscreenPassDesc pass;
-    pass.label = std::string(algorithmName(in.algorithm)) + " compare";
-    pass.program = *program;
-    pass.viewport = {0, 0, in.rect.width, in.rect.height};
-    if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
-    if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
-    if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
-    pass.textures.push_back({"u_target_id", in.target_id_texture});
+    // Two half-size targets, alternated: each reduction step reads one and writes the other.
+    rhi::RenderTargetId ping[2];
+    for (int i = 0; i < 2; ++i) {
+        auto t = resources.target(countTarget(i == 0 ? "reduce-a" : "reduce-b", (in.width + 1) / 2,
+                                              (in.height + 1) / 2, format));
+        if (!t) return t.error();
+        ping[i] = *t;
+    }
     const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
                                    float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
-    pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
-                     rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
-                     rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels))};
-    SYNVIS_TRY(device.drawFullscreen(*class_target, pass));
-    device.finish();
-    times.compare_ms += msSince(t_compare);
+    const std::size_t texel_bytes = rhi::bytesPerPixel(format);
+    if (classes) classes->assign(std::size_t(in.rect.area()), PixelClass{});
 
-    const auto t_reduce = Clock::now();
-    rhi::TextureId source = device.attachment(*class_target, 0);
-    int w = in.rect.width, h = in.rect.height;
-    if (classes) {
-        std::vector<std::uint32_t> texels(std::size_t(w) * std::size_t(h) * 4);
-        SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size() * 4));
-        classes->resize(std::size_t(w) * std::size_t(h));
-        for (std::size_t i = 0; i < classes->size(); ++i) (*classes)[i] = {texels[i * 4] != 0, texels[i * 4 + 1] != 0};
-    }
-    if (reduction.kind == Reduction::Kind::PingPong) {
-        auto reduce = resources.program("reduce_sum");
-        if (!reduce) return reduce.error();
-        // Two half-size targets, alternated: each step reads one and writes the other.
-        const int half_w = (in.width + 1) / 2, half_h = (in.height + 1) / 2;
-        rhi::RenderTargetId ping[2];
-        for (int i = 0; i < 2; ++i) {
-            auto t = resources.target(countTarget(i == 0 ? "reduce-a" : "reduce-b", half_w, half_h));
-            if (!t) return t.error();
-            ping[i] = *t;
+    // One pass gives every class, except with digits: there one pass per class.
+    const int passes = encoding == CountEncoding::Rgba8Digits ? needs.classes : 1;
+    std::uint64_t by_class[3] = {0, 0, 0};
+    for (int pass_class = 0; pass_class < passes; ++pass_class) {
+        // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
+        const auto t_compare = Clock::now();
+        rhi::FullscreenPassDesc pass;
+        pass.label = std::string(algorithmName(in.algorithm)) + " compare";
+        pass.program = *compare;
+        pass.viewport = {0, 0, in.rect.width, in.rect.height};
+        if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
+        if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
+        if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
+        pass.textures.push_back({"u_target_id", in.target_id_texture});
+        pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
+                         rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
+                         rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
+                         rhi::Uniform::ints("u_class", pass_class)};
+        SYNVIS_TRY(device.drawFullscreen(*class_target, pass));
+        device.finish();
+        times.compare_ms += msSince(t_compare);
+
+        const auto t_reduce = Clock::now();
+        rhi::TextureId source = device.attachment(*class_target, 0);
+        int w = in.rect.width, h = in.rect.height;
+        if (classes) {
+            std::vector<std::uint8_t> texels(std::size_t(in.rect.area()) * texel_bytes);
+            SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size()));
+            for (std::size_t i = 0; i < classes->size(); ++i) {
+                const std::vector<std::uint8_t> one(texels.begin() + std::ptrdiff_t(i * texel_bytes),
+                                                    texels.begin() + std::ptrdiff_t((i + 1) * texel_bytes));
+                const ChannelSums c = sumCountTexels(encoding, one);
+                PixelClass& p = (*classes)[i];
+                if (passes == 1) {
+                    p = {c.channel[0] != 0, c.channel[1] != 0};
+                } else if (pass_class == 0) {
+                    p.covered = c.channel[0] != 0;
+                } else if (pass_class == 1) {
+                    p.visible = c.channel[0] != 0;
+                }
+            }
         }
-        const int k = std::max(1, reduction.stop_size);
-        for (int step = 0; w > k || h > k; ++step) {
-            const int nw = (w + 1) / 2, nh = (h + 1) / 2;
-            rhi::FullscreenPassDesc r;
-            r.label = "reduce step " + std::to_string(step);
-            r.program = *reduce;
-            r.viewport = {0, 0, nw, nh};
-            r.textures = {{"u_source", source}};
-            r.uniforms = {rhi::Uniform::ivec2("u_source_size", w, h)};
-            SYNVIS_TRY(device.drawFullscreen(ping[step % 2], r));
-            source = device.attachment(ping[step % 2], 0);
-            w = nw;
-            h = nh;
+        if (reduction.kind == Reduction::Kind::PingPong) {
+            const int k = std::max(1, reduction.stop_size);
+            for (int step = 0; (w > k || h > k) && step < maxReductionSteps(encoding); ++step) {
+                const int nw = (w + 1) / 2, nh = (h + 1) / 2;
+                rhi::FullscreenPassDesc r;
+                r.label = "reduce step " + std::to_string(step);
+                r.program = *reduce;
+                r.viewport = {0, 0, nw, nh};
+                r.textures = {{"u_source", source}};
+                r.uniforms = {rhi::Uniform::ivec2("u_source_size", w, h)};
+                SYNVIS_TRY(device.drawFullscreen(ping[step % 2], r));
+                source = device.attachment(ping[step % 2], 0);
+                w = nw;
+                h = nh;
+            }
         }
+        // What is left (k x k, or the whole rectangle for Cpu) is added up here, in 64 bits.
+        std::vector<std::uint8_t> texels(std::size_t(w) * std::size_t(h) * texel_bytes);
+        SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size()));
+        const ChannelSums sums = sumCountTexels(encoding, texels);
+        if (passes == 1) {
+            for (int c = 0; c < 3; ++c) by_class[c] = sums.channel[c];
+        } else {
+            by_class[pass_class] = sums.channel[0];
+        }
+        times.reduce_ms += msSince(t_reduce);
     }
-    // What is left (k x k, or the whole rectangle for Cpu) is added up here, in 64 bits.
-    std::vector<std::uint32_t> texels(std::size_t(w) * std::size_t(h) * 4);
-    SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size() * 4));
-    const ClassCounts counts = sumTexels(texels);
-    times.reduce_ms += msSince(t_reduce);
-    return counts;
+    return ClassCounts{by_class[0], by_class[1], by_class[2]};
 }
 
 Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes) {

@@ -4,22 +4,22 @@
 #include "core/scene_json.hpp"
 
 // Where the figure is hidden. The wall spans x in [2, 14], y in [-7, 7], z in [-41, -39]; the
-// figure x in [-2.85, 2.85], y in [-9, 9], z in [-1.15, 1.15]. A figure point (x, y, 0) seen from
-// (ex, 0, -100) is behind the wall when its ray crosses z = -40 (60% of the way) inside the wall:
+// figure x in [-2.825, 2.825], y in [-9, 9], z in [-0.975, 0.975]. A figure point (x, y, 0) seen
+// from (ex, 0, -100) is behind the wall when its ray crosses z = -40 (60% of the way) inside it:
 //   2 <= ex + 0.6 (x - ex) <= 14   and   |0.6 y| <= 7   (0.6 * 9 = 5.4: height never saves it).
-// ex = 0:  0.6 x <= 0.6 * 2.85 = 1.71 < 2 (1.75 for the arm's near corner x = 2.85, z = -0.65 seen
-//          past the wall's far face z = -39): nothing hidden, the whole figure is visible.
+// ex = 0:  0.6 x <= 0.6 * 2.825 = 1.70 < 2 (1.74 for the arm's near corner x = 2.825, z = -0.725
+//          seen past the wall's far face z = -39): nothing hidden, the whole figure is visible.
 // ex = 5:  5 + 0.6 (x - 5) >= 2  <=>  x >= 0: the half x >= 0 is hidden (the wall's near face
 //          z = -41 moves the edge to x = -0.08), and the figure is symmetric: about half hidden.
-// ex = 20: x = -2.85 gives 20 - 0.6 * 22.85 = 6.29 and x = 2.85 gives 9.71, both in [2, 14]: all
-//          hidden, as for ex from about (2 + 1.71) / 0.4 = 9.3 to (14 - 1.71) / 0.4 = 30.7.
-// A ray cast through every pixel centre agrees: 1282 figure pixels at ex = 0, all visible; 641 of
-// 1282 hidden at ex = 5; all 1432 hidden at ex = 20.
+// ex = 20: x = -2.825 gives 20 - 0.6 * 22.825 = 6.31 and x = 2.825 gives 9.70, both in [2, 14]:
+//          all hidden, as for ex from about (2 + 1.70) / 0.4 = 9.2 to (14 - 1.70) / 0.4 = 30.8.
+// One ray per pixel centre agrees: 1322 figure pixels at ex = 0, all visible; 661 of 1322 hidden
+// at ex = 5; all 1366 hidden at ex = 20.
 // Screen x = 256 - 443.4 x / (z + 100) at ex = 0 (443.4 = 256 / tan 30; world +x is screen left).
-// Every edge of the figure projects at least 0.047 pixel away from every pixel centre at ex = 0 and
-// 5, the wall's left edges (the ones that cross the figure) at least 0.037, so exact ground-truth
-// counts do not hinge on rounding. (The wall's far right edge, x = 14, passes 0.0015 pixel from centres at
-// ex = 5; it covers no figure pixel.)
+// The figure's sizes were searched so that each of its edges projects at least 0.044 pixel from
+// every pixel centre at ex = 0 and 5 (0.028 at ex = 20); the wall's left edges, the ones that cross
+// the figure, stay 0.037 away. So exact ground-truth counts do not hinge on rounding. (The wall's
+// far right edge, x = 14, passes 0.0015 pixel from centres at ex = 5; it covers no figure pixel.)
 
 namespace synvis {
 namespace {
@@ -39,12 +39,16 @@ struct FigurePart {
 // Feet at y = -9 (on the ground), head top at y = 9; parts touch, so the outline is one piece.
 // The odd-looking sizes keep edges off pixel centres (see the top of this file).
 constexpr FigurePart kFigureParts[] = {
-    {{-0.8f, -5.025f, 0.0f}, {1.2f, 7.95f, 1.35f}},  // legs: x in [-1.4, -0.2] and [0.2, 1.4], y in [-9, -1.05]
-    {{0.8f, -5.025f, 0.0f}, {1.2f, 7.95f, 1.35f}},
-    {{0.0f, 2.525f, 0.0f}, {3.6f, 7.15f, 2.1f}},     // torso: x in [-1.8, 1.8], y in [-1.05, 6.1]
-    {{0.0f, 7.55f, 0.0f}, {2.2f, 2.9f, 2.3f}},       // head (helmeted): y in [6.1, 9]
-    {{-2.325f, 2.825f, 0.0f}, {1.05f, 6.45f, 1.3f}}, // arms: x in [-2.85, -1.8] and [1.8, 2.85], y in [-0.4, 6.05]
-    {{2.325f, 2.825f, 0.0f}, {1.05f, 6.45f, 1.3f}},
+    // Legs: x in [-1.55, -0.2] and [0.2, 1.55], y in [-9, -0.95].
+    {{-0.875f, -4.975f, 0.0f}, {1.35f, 8.05f, 1.2f}},
+    {{0.875f, -4.975f, 0.0f}, {1.35f, 8.05f, 1.2f}},
+    // Torso: x in [-1.775, 1.775], y in [-0.95, 6.1].
+    {{0.0f, 2.575f, 0.0f}, {3.55f, 7.05f, 1.95f}},
+    // Head: y in [6.1, 9].
+    {{0.0f, 7.55f, 0.0f}, {1.7f, 2.9f, 1.5f}},
+    // Arms, hanging beside the torso: x in [-2.825, -1.775] and [1.775, 2.825], y in [-0.5, 6.05].
+    {{-2.3f, 2.775f, 0.0f}, {1.05f, 6.55f, 1.45f}},
+    {{2.3f, 2.775f, 0.0f}, {1.05f, 6.55f, 1.45f}},
 };
 
 MeshData makeFigure() {

@@ -19,13 +19,20 @@ Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& 
     return *id;
 }
 
-Result<rhi::ProgramId> FrameResources::program(const std::string& name) {
-    if (auto it = programs_.find(name); it != programs_.end()) return it->second;
-    const char* source = shaderSource(name.c_str());
-    if (!source) return internalError("no shader named '" + name + "' was embedded at build time");
-    auto id = device_.createProgram({name, source});
+Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& files,
+                                               const std::vector<rhi::ShaderOutput>& outputs) {
+    std::string key, source;
+    for (const std::string& file : files) {
+        const char* text = shaderSource(file.c_str());
+        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
+        key += (key.empty() ? "" : "+") + file;
+        source += text;
+        source += "\n";
+    }
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    auto id = device_.createProgram({key, source, outputs});
     if (!id) return id.error();
-    programs_.emplace(name, *id);
+    programs_.emplace(key, *id);
     return *id;
 }
 

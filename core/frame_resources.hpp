@@ -3,6 +3,7 @@
 #pragma once
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/rhi.hpp"
 
@@ -17,8 +18,9 @@ public:
 
     // The target with exactly this description (label, size, attachments, depth).
     Result<rhi::RenderTargetId> target(const rhi::RenderTargetDesc& desc);
-    // The full-screen program built from shaders/<name>.glsl.
-    Result<rhi::ProgramId> program(const std::string& name);
+    // The full-screen program whose fragment shader is shaders/<file>.glsl for each file, in
+    // order (e.g. a count encoding, then the compare that calls it).
+    Result<rhi::ProgramId> program(const std::vector<std::string>& files, const std::vector<rhi::ShaderOutput>& outputs);
 
 private:
     rhi::Device& device_;

@@ -31,9 +31,11 @@ Status checkSize(const std::string& path, int width, int height, const void* pix
 Result<Image> loadImageRgba8(const std::string& path) {
     std::ifstream file(path, std::ios::binary);
     if (!file) return badInput(path + ": cannot open image file: " + std::strerror(errno));
-    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(file),
+                                           std::istreambuf_iterator<char>()};
     if (bytes.empty()) return badInput(path + ": image file is empty");
-    if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) return badInput(path + ": image file too large");
+    if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
+        return badInput(path + ": image file too large");
 
     // Another part of the program may have asked stb for bottom-up loading; rows here are top-down.
     stbi_set_flip_vertically_on_load_thread(0);
@@ -53,17 +55,20 @@ Result<Image> loadImageRgba8(const std::string& path) {
     return image;
 }
 
-Status writePngRgba8TopDown(const std::string& path, int width, int height, const std::uint8_t* rgba_top_down_rows) {
+Status writePngRgba8TopDown(const std::string& path, int width, int height,
+                            const std::uint8_t* rgba_top_down_rows) {
     SYNVIS_TRY(checkSize(path, width, height, rgba_top_down_rows));
     errno = 0;
     if (!stbi_write_png(path.c_str(), width, height, 4, rgba_top_down_rows, width * 4)) {
         const int err = errno;
-        return badInput(path + ": cannot write PNG" + (err ? std::string(": ") + std::strerror(err) : std::string()));
+        return badInput(path + ": cannot write PNG" +
+                        (err ? std::string(": ") + std::strerror(err) : std::string()));
     }
     return {};
 }
 
-Status writePngRgba8(const std::string& path, int width, int height, const std::uint8_t* rgba_bottom_up_rows) {
+Status writePngRgba8(const std::string& path, int width, int height,
+                     const std::uint8_t* rgba_bottom_up_rows) {
     SYNVIS_TRY(checkSize(path, width, height, rgba_bottom_up_rows));
     // Flipped into a copy rather than with stbi_flip_vertically_on_write, a process-wide flag.
     const std::size_t row_bytes = std::size_t(width) * 4;

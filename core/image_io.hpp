@@ -17,6 +17,7 @@ Result<Image> loadImageRgba8(const std::string& path);
 Status writePngRgba8(const std::string& path, int width, int height, const std::uint8_t* rgba_bottom_up_rows);
 
 // As above, rows already top-down (an Image, or a CPU-made buffer).
-Status writePngRgba8TopDown(const std::string& path, int width, int height, const std::uint8_t* rgba_top_down_rows);
+Status writePngRgba8TopDown(const std::string& path, int width, int height,
+                            const std::uint8_t* rgba_top_down_rows);
 
 }  // namespace synvis

@@ -110,7 +110,8 @@ Result<MeshData> loadObjMesh(const std::string& path) {
                 const std::size_t v = std::size_t(idx.vertex_index);
                 const glm::vec3 p(float(attrib.vertices[3 * v]), float(attrib.vertices[3 * v + 1]),
                                   float(attrib.vertices[3 * v + 2]));
-                if (!finite(p)) return badInput(path + ": OBJ vertex " + std::to_string(v + 1) + " is not finite");
+                if (!finite(p))
+                    return badInput(path + ": OBJ vertex " + std::to_string(v + 1) + " is not finite");
                 mesh.positions.push_back(p);
                 file_position_of.push_back(std::uint32_t(v));
                 if (all_have_normals) {
@@ -118,7 +119,8 @@ Result<MeshData> loadObjMesh(const std::string& path) {
                     glm::vec3 normal(float(attrib.normals[3 * n]), float(attrib.normals[3 * n + 1]),
                                      float(attrib.normals[3 * n + 2]));
                     const float len = glm::length(normal);
-                    if (!finite(normal)) return badInput(path + ": OBJ normal " + std::to_string(n + 1) + " is not finite");
+                    if (!finite(normal))
+                        return badInput(path + ": OBJ normal " + std::to_string(n + 1) + " is not finite");
                     mesh.normals.push_back(len > 0.0f ? normal / len : glm::vec3(0, 0, 1));
                 }
                 if (any_has_uv) {

@@ -86,10 +86,11 @@ std::string toJsonArray(const std::vector<QueryResult>& results) {
 
 void printTable(std::ostream& out, const QueryResult& result) {
     out << "observer " << result.observer << " \u2014 " << result.algorithm << " on " << result.backend << "/"
-        << result.context << ", " << result.width << "x" << result.height << ", reduction " << result.reduction
-        << "\n";
+        << result.context << ", " << result.width << "x" << result.height << ", reduction "
+        << result.reduction << "\n";
 
-    const std::vector<std::string> headers = {"target", "total", "visible", "hazy", "hidden", "visible %", "status"};
+    const std::vector<std::string> headers = {
+        "target", "total", "visible", "hazy", "hidden", "visible %", "status"};
     std::vector<std::vector<std::string>> rows;
     for (const TargetResult& target : result.targets) {
         const bool in_view = target.status != "not_in_view";

@@ -32,8 +32,9 @@ struct Rect {
 };
 
 enum class TextureFormat {
-    RGBA8,    // unsigned normalised, 4 bytes per pixel
-    RGBA32UI  // unsigned integer, 16 bytes per pixel: exact counts up to 2^32 - 1
+    RGBA8,     // unsigned normalised, 4 bytes per pixel
+    RGBA32UI,  // unsigned integer, 16 bytes per pixel: exact counts up to 2^32 - 1
+    RGBA32F    // float, 16 bytes per pixel: integers exact up to 2^24
 };
 std::size_t bytesPerPixel(TextureFormat format);
 
@@ -88,9 +89,15 @@ struct TextureBinding {
     TextureId texture = 0;
 };
 
+struct ShaderOutput {
+    std::string type;  // "vec4", "uvec4"
+    std::string name;  // output location = index in ProgramDesc::outputs = attachment index
+};
+
 struct ProgramDesc {
     std::string name;             // "compare_color", for messages
     std::string fragment_source;  // from shaders/, without #version: the device adds its dialect
+    std::vector<ShaderOutput> outputs;
 };
 
 // Draws a full-screen triangle into `viewport` of the target; fragment outputs go to the

@@ -10,7 +10,8 @@
 //   lights         ambient [0.3, 0.3, 0.3] + directional [-1, -2, -1] [0.7, 0.7, 0.7] without shadows
 //                          (DESIGN.md's example); an explicit [] means no lights at all.
 //                          {"type": "ambient", "color": [1, 1, 1]}
-//                          {"type": "directional", "direction" required, "color": [1, 1, 1], "shadows": false}
+//                          {"type": "directional", "direction" required, "color": [1, 1, 1],
+//                           "shadows": false}
 //   fog            {"color": [0.6, 0.7, 0.8], "density": 0}
 //   background     [0.4, 0.6, 0.8]
 //   observers      required, at least one:
@@ -29,6 +30,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -80,7 +83,8 @@ public:
             case json::parse_event_t::key: {
                 Frame& top = frames_.back();
                 top.key = parsed.get<std::string>();
-                if (!top.keys.insert(top.key).second && duplicate_.empty()) duplicate_ = member(top.path, top.key);
+                if (!top.keys.insert(top.key).second && duplicate_.empty())
+                    duplicate_ = member(top.path, top.key);
                 break;
             }
             case json::parse_event_t::object_end:
@@ -120,27 +124,28 @@ private:
 std::string jsonErrorText(const json::exception& e) {
     std::string text = e.what();
     const std::size_t bracket = text.find("] ");
-    if (text.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) text = text.substr(bracket + 2);
+    if (text.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos)
+        text = text.substr(bracket + 2);
     const std::string at = "parse error at ";
     if (text.rfind(at, 0) == 0) text = text.substr(at.size());
     return text;
 }
 
-void sinCosDegrees(double degrees, double& s, double& c) {
+// (sin, cos), exact at multiples of 90 degrees, where std::sin and std::cos leave 1e-16 residues.
+glm::dvec2 sinCosDegrees(double degrees) {
     double turn = std::fmod(degrees, 360.0);
     if (turn < 0) turn += 360.0;
-    if (turn == 0.0) { s = 0; c = 1; return; }
-    if (turn == 90.0) { s = 1; c = 0; return; }
-    if (turn == 180.0) { s = 0; c = -1; return; }
-    if (turn == 270.0) { s = -1; c = 0; return; }
+    if (turn == 0.0) return {0, 1};
+    if (turn == 90.0) return {1, 0};
+    if (turn == 180.0) return {0, -1};
+    if (turn == 270.0) return {-1, 0};
     const double radians = degrees * 3.14159265358979323846 / 180.0;
-    s = std::sin(radians);
-    c = std::cos(radians);
+    return {std::sin(radians), std::cos(radians)};
 }
 
 glm::dmat4 rotationAbout(int axis, double degrees) {
-    double s = 0, c = 1;
-    sinCosDegrees(degrees, s, c);
+    const glm::dvec2 sin_cos = sinCosDegrees(degrees);
+    const double s = sin_cos.x, c = sin_cos.y;
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // the plane that turns: (y, z), (z, x), (x, y)
     glm::dmat4 r(1.0);
     r[a][a] = c;
@@ -161,8 +166,9 @@ public:
         scene.source = source_;
         if (!root.is_object()) return expected("(document)", "a JSON object", &root);
         SYNVIS_TRY(readVersion(root));
-        SYNVIS_TRY(checkKeys(root, "", {"synvis_scene", "meshes", "materials", "objects", "lights", "fog",
-                                        "background", "observers"}));
+        SYNVIS_TRY(checkKeys(
+            root, "",
+            {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers"}));
         SYNVIS_TRY(readMeshes(root, scene));
         SYNVIS_TRY(readMaterials(root, scene));
         SYNVIS_TRY(readObjects(root, scene));
@@ -191,7 +197,8 @@ private:
         return it == object.end() ? nullptr : &*it;
     }
 
-    Status checkKeys(const json& object, const std::string& path, std::initializer_list<const char*> allowed) const {
+    Status checkKeys(const json& object, const std::string& path,
+                     std::initializer_list<const char*> allowed) const {
         for (auto it = object.begin(); it != object.end(); ++it) {
             bool known = false;
             for (const char* key : allowed) known = known || it.key() == key;
@@ -321,14 +328,14 @@ private:
             return std::move(*mesh);
         }
         if (kind == "box") {
-            auto size = readNumbers(value, value_path, 3, "[sx, sy, sz] with each a positive finite number", 0.0,
-                                    HUGE_VAL, true);
+            auto size = readNumbers(value, value_path, 3, "[sx, sy, sz] with each a positive finite number",
+                                    0.0, HUGE_VAL, true);
             SYNVIS_TRY(size);
             return makeBox(glm::vec3(float((*size)[0]), float((*size)[1]), float((*size)[2])));
         }
         if (kind == "quad") {
-            auto size = readNumbers(value, value_path, 2, "[w, h] with each a positive finite number", 0.0, HUGE_VAL,
-                                    true);
+            auto size = readNumbers(value, value_path, 2, "[w, h] with each a positive finite number", 0.0,
+                                    HUGE_VAL, true);
             SYNVIS_TRY(size);
             return makeQuad(float((*size)[0]), float((*size)[1]));
         }
@@ -354,13 +361,15 @@ private:
     Status readMaterials(const json& root, Scene& scene) {
         const json* materials = find(root, "materials");
         if (!materials) return {};
-        if (!materials->is_object()) return expected("materials", "an object of material name -> material", materials);
+        if (!materials->is_object())
+            return expected("materials", "an object of material name -> material", materials);
         std::map<std::string, int> image_of_file;
         for (auto it = materials->begin(); it != materials->end(); ++it) {
             const std::string path = member("materials", it.key());
             if (it.key().empty()) return problem(path, "expected a non-empty material name");
             const json& spec = it.value();
-            if (!spec.is_object()) return expected(path, "an object with \"color\", \"alpha\", \"texture\"", &spec);
+            if (!spec.is_object())
+                return expected(path, "an object with \"color\", \"alpha\", \"texture\"", &spec);
             SYNVIS_TRY(checkKeys(spec, path, {"color", "alpha", "texture"}));
             Material material;
             material.name = it.key();
@@ -372,7 +381,8 @@ private:
                 auto known = image_of_file.find(file);
                 if (known == image_of_file.end()) {
                     auto image = loadImageRgba8(file);
-                    if (!image) return problem(texture_path, "expected a loadable image: " + image.error().message);
+                    if (!image)
+                        return problem(texture_path, "expected a loadable image: " + image.error().message);
                     known = image_of_file.emplace(file, int(scene.images.size())).first;
                     scene.images.push_back(std::move(*image));
                 }
@@ -411,8 +421,9 @@ private:
             Object object;
 
             const json* name = find(spec, "name");
-            auto parsed_name = name ? readName(*name, member(path, "name"), "a non-empty string")
-                                    : Result<std::string>(expected(member(path, "name"), "a non-empty string", name));
+            auto parsed_name =
+                name ? readName(*name, member(path, "name"), "a non-empty string")
+                     : Result<std::string>(expected(member(path, "name"), "a non-empty string", name));
             SYNVIS_TRY(parsed_name);
             object.name = *parsed_name;
             const auto [earlier, fresh] = first_with_name.emplace(object.name, i);
@@ -507,7 +518,8 @@ private:
             const std::string path = element("lights", i);
             const json& spec = (*lights)[i];
             const char* types = "\"ambient\" or \"directional\"";
-            if (!spec.is_object()) return expected(path, std::string("an object with \"type\": ") + types, &spec);
+            if (!spec.is_object())
+                return expected(path, std::string("an object with \"type\": ") + types, &spec);
             const json* type = find(spec, "type");
             Light light;
             if (type && *type == "ambient") {
@@ -524,7 +536,8 @@ private:
                 SYNVIS_TRY(parsed);
                 const glm::dvec3 d((*parsed)[0], (*parsed)[1], (*parsed)[2]);
                 const double length = glm::length(d);
-                if (!(length > 0.0) || !std::isfinite(length)) return expected(direction_path, what, direction);
+                if (!(length > 0.0) || !std::isfinite(length))
+                    return expected(direction_path, what, direction);
                 light.direction = glm::vec3(d / length);
                 if (const json* shadows = find(spec, "shadows")) {
                     auto flag = readBool(*shadows, member(path, "shadows"));
@@ -567,7 +580,8 @@ private:
     Status readObservers(const json& root, Scene& scene) const {
         const json* observers = find(root, "observers");
         const char* what = "a non-empty array of observers (a scene needs at least one eye)";
-        if (!observers || !observers->is_array() || observers->empty()) return expected("observers", what, observers);
+        if (!observers || !observers->is_array() || observers->empty())
+            return expected("observers", what, observers);
         std::map<std::string, std::size_t> first_with_name;
         for (std::size_t i = 0; i < observers->size(); ++i) {
             const std::string path = element("observers", i);
@@ -586,8 +600,8 @@ private:
 
     Result<Observer> readObserver(const json& spec, const std::string& path) const {
         if (!spec.is_object()) return expected(path, "an object with \"eye\", \"look_at\", ...", &spec);
-        SYNVIS_TRY(checkKeys(spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near",
-                                          "far"}));
+        SYNVIS_TRY(checkKeys(
+            spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far"}));
         Observer observer;
         if (const json* name = find(spec, "name")) {
             auto parsed = readName(*name, member(path, "name"), "a non-empty string");
@@ -617,14 +631,16 @@ private:
         const double up_length = glm::length(up);
         if (!(up_length > 0.0) ||
             !(glm::length(glm::cross(view_direction / view_length, up / up_length)) > 1e-6))
-            return expected(member(path, "up"), "a non-zero vector not parallel to the view direction (look_at - eye)",
+            return expected(member(path, "up"),
+                            "a non-zero vector not parallel to the view direction (look_at - eye)",
                             find(spec, "up") ? find(spec, "up") : &kDefaultUp);
 
         if (const json* fov = find(spec, "fov_y_deg")) {
             const char* fov_what = "a number of degrees in (0, 180)";
             auto parsed = readNumber(*fov, member(path, "fov_y_deg"), fov_what);
             SYNVIS_TRY(parsed);
-            if (!(*parsed > 0.0 && *parsed < 180.0)) return expected(member(path, "fov_y_deg"), fov_what, fov);
+            if (!(*parsed > 0.0 && *parsed < 180.0))
+                return expected(member(path, "fov_y_deg"), fov_what, fov);
             observer.fov_y_deg = float(*parsed);
         }
         for (const char* key : {"width", "height"}) {
@@ -638,7 +654,8 @@ private:
             auto parsed = readPositive(*near_value, member(path, "near"));
             SYNVIS_TRY(parsed);
             observer.near_plane = float(*parsed);
-            if (!(observer.near_plane > 0.0f)) return expected(member(path, "near"), "a positive finite number", near_value);
+            if (!(observer.near_plane > 0.0f))
+                return expected(member(path, "near"), "a positive finite number", near_value);
         }
         const json* far_value = find(spec, "far");
         if (far_value) {
@@ -669,7 +686,8 @@ const json SceneReader::kDefaultUp = json::array({0, 1, 0});
 
 glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale) {
     glm::dmat4 model = glm::translate(glm::dmat4(1.0), glm::dvec3(translate));
-    model = model * rotationAbout(2, rotate_deg.z) * rotationAbout(1, rotate_deg.y) * rotationAbout(0, rotate_deg.x);
+    model = model * rotationAbout(2, rotate_deg.z) * rotationAbout(1, rotate_deg.y) *
+            rotationAbout(0, rotate_deg.x);
     model = glm::scale(model, glm::dvec3(scale));
     return glm::mat4(model);
 }

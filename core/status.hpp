@@ -30,8 +30,8 @@ int exitCodeFor(ErrorKind kind);
 template <class T>
 class [[nodiscard]] Result {
 public:
-    Result(T value) : v_(std::move(value)) {}
-    Result(Error error) : v_(std::move(error)) {}
+    Result(T result) : v_(std::move(result)) {}
+    Result(Error failure) : v_(std::move(failure)) {}
     bool ok() const { return v_.index() == 0; }
     explicit operator bool() const { return ok(); }
     T& value() { return std::get<0>(v_); }
@@ -50,7 +50,7 @@ private:
 class [[nodiscard]] Status {
 public:
     Status() = default;
-    Status(Error error) : error_(std::move(error)), failed_(true) {}
+    Status(Error failure) : error_(std::move(failure)), failed_(true) {}
     bool ok() const { return !failed_; }
     explicit operator bool() const { return ok(); }
     const Error& error() const { return error_; }

@@ -1,5 +1,6 @@
-// One triangle that covers the viewport; no vertex buffer needed.
+// One triangle that covers the viewport: corners (-1,-1), (3,-1), (-1,3).
+SV_ATTRIBUTE vec2 a_corner;
+
 void main() {
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+    gl_Position = vec4(a_corner, 0.0, 1.0);
 }

@@ -1,8 +1,10 @@
 // Lambert shading (ambient + directional lights) and exponential fog; the object's ID goes to
-// the second output. Surfaces are two-sided: the normal is turned toward the eye.
-in vec3 v_world_position;
-in vec3 v_world_normal;
-in vec2 v_uv;
+// the second output (outputs o_color, o_id). Surfaces are two-sided: the normal is turned toward
+// the eye. With SV_SINGLE_OUTPUT (MRT emulated by one pass per attachment) u_write_id says which
+// of the two this pass writes.
+SV_VARYING vec3 v_world_position;
+SV_VARYING vec3 v_world_normal;
+SV_VARYING vec2 v_uv;
 
 uniform vec4 u_color;        // material colour and alpha
 uniform int u_has_texture;
@@ -15,9 +17,9 @@ uniform vec3 u_eye;
 uniform vec3 u_fog_color;
 uniform float u_fog_density;
 uniform vec4 u_id_color;     // the 24-bit ID as bytes / 255: exact in RGBA8
-
-out vec4 o_color;
-out vec4 o_id;
+#ifdef SV_SINGLE_OUTPUT
+uniform int u_write_id;
+#endif
 
 void main() {
     vec3 to_eye = u_eye - v_world_position;
@@ -29,9 +31,14 @@ void main() {
         light += u_light_color[i] * max(dot(n, u_to_light[i]), 0.0);
     }
     vec4 base = u_color;
-    if (u_has_texture != 0) base *= texture(u_texture, v_uv);
+    if (u_has_texture != 0) base *= SV_TEXTURE(u_texture, v_uv);
     vec3 shaded = base.rgb * light;
     float fog = exp(-u_fog_density * length(to_eye));
-    o_color = vec4(mix(u_fog_color, shaded, fog), base.a);
+    vec4 color = vec4(mix(u_fog_color, shaded, fog), base.a);
+#ifdef SV_SINGLE_OUTPUT
+    o_color = (u_write_id != 0) ? u_id_color : color;
+#else
+    o_color = color;
     o_id = u_id_color;
+#endif
 }

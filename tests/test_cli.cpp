@@ -65,7 +65,8 @@ fs::path writeFile(const std::string& name, const std::string& text) {
 CliRun runCli(const std::string& args) {
     static int call = 0;
     const fs::path err_path = scratchDir() / ("stderr-" + std::to_string(++call) + ".txt");
-    const std::string command = shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
+    const std::string command =
+        shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
     CliRun run;
     FILE* pipe = ::popen(command.c_str(), "r");
     REQUIRE_MESSAGE(pipe != nullptr, "cannot run " << command);
@@ -73,7 +74,8 @@ CliRun runCli(const std::string& args) {
     std::size_t n = 0;
     while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
     const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    run.exit_code =
+        WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     run.err = readFile(err_path);
     return run;
 }
@@ -84,15 +86,31 @@ bool haveGl() {
     return have;
 }
 
-#define SKIP_WITHOUT_GL()                                                                          \
-    do {                                                                                           \
-        if (!haveGl()) {                                                                           \
-            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)");           \
-            return;                                                                                \
-        }                                                                                          \
+#define SKIP_WITHOUT_GL()                                                               \
+    do {                                                                                \
+        if (!haveGl()) {                                                                \
+            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)"); \
+            return;                                                                     \
+        }                                                                               \
     } while (0)
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+// Whether `synvis info` finds a working context on which `backend` can run.
+bool backendRunsSomewhere(const std::string& backend) {
+    const CliRun info = runCli("info --json");
+    if (info.exit_code != 0) return false;
+    const nlohmann::json report = nlohmann::json::parse(info.out, nullptr, false);
+    if (report.is_discarded() || !report.contains("contexts")) return false;
+    for (const nlohmann::json& context : report["contexts"]) {
+        if (context.value("works", false) != true) continue;
+        for (const nlohmann::json& verdict : context["backends"])
+            if (verdict["name"] == backend && verdict["can_run"] == true) return true;
+    }
+    return false;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 // Every line on stderr is a "synvis: " message.
 void checkMessageLines(const CliRun& run) {
@@ -108,7 +126,8 @@ void checkBadInput(const CliRun& run, const std::vector<std::string>& parts) {
     CHECK(run.out.empty());
     CHECK_FALSE(run.err.empty());
     checkMessageLines(run);
-    for (const std::string& part : parts) CHECK_MESSAGE(contains(run.err, part), "message should name " << part);
+    for (const std::string& part : parts)
+        CHECK_MESSAGE(contains(run.err, part), "message should name " << part);
 }
 
 // A small valid scene; the bad-input cases each break one thing in it.
@@ -139,7 +158,7 @@ std::string validScene(const std::string& meshes_extra = "", const std::string& 
 // The result object of DESIGN.md's --json schema, checked key by key.
 void checkResultSchema(const nlohmann::json& result) {
     REQUIRE(result.is_object());
-    const std::vector<std::string> keys = {"observer", "algorithm", "backend", "context", "reduction",
+    const std::vector<std::string> keys = {"observer", "algorithm", "backend", "context",  "reduction",
                                            "width",    "height",    "targets", "timing_ms"};
     CHECK(result.size() == keys.size());
     for (const std::string& key : keys) REQUIRE_MESSAGE(result.contains(key), "missing key " << key);
@@ -167,7 +186,8 @@ void checkResultSchema(const nlohmann::json& result) {
             CHECK(target["visible_fraction"].get<double>() == 0.0);
         } else {
             CHECK(target["status"] == "ok");
-            CHECK(target["visible_fraction"].get<double>() == doctest::Approx(double(visible) / double(total)));
+            CHECK(target["visible_fraction"].get<double>() ==
+                  doctest::Approx(double(visible) / double(total)));
             CHECK(target["hazy_fraction"].get<double>() == doctest::Approx(double(hazy) / double(total)));
         }
     }
@@ -217,7 +237,7 @@ std::vector<std::string> linesOf(const std::string& text) {
 
 }  // namespace
 
-TEST_SUITE("cli") {
+TEST_SUITE_BEGIN("cli");
 
 // ---- the renderings, on hand-made results (no GL) ----
 
@@ -402,27 +422,53 @@ TEST_CASE("synvis run --json prints only the schema's array") {
     CHECK(algorithms == std::vector<std::string>{"color", "false-color"});
 }
 
-TEST_CASE("synvis run passes the chosen back end, reduction, observer and size through") {
+TEST_CASE("synvis run passes the chosen reduction, observer and size through") {
     SKIP_WITHOUT_GL();
     const CliRun run =
-        runCli("run --json --algorithm false-color --backend cpu-readback --reduction cpu --observer eye --size 96x64");
+        runCli("run --json --algorithm false-color --reduction cpu --observer eye --size 96x64");
     INFO("stderr: " << run.err);
     REQUIRE(run.exit_code == 0);
     const nlohmann::json results = nlohmann::json::parse(run.out);
     REQUIRE(results.size() == 1);
     checkResultSchema(results[0]);
     CHECK(results[0]["algorithm"] == "false-color");
-    CHECK(results[0]["backend"] == "cpu-readback");
     CHECK(results[0]["reduction"] == "cpu");
     CHECK(results[0]["width"] == 96);
     CHECK(results[0]["height"] == 64);
+
+    const CliRun pingpong = runCli("run --json --algorithm false-color --reduction pingpong:4");
+    INFO("stderr: " << pingpong.err);
+    REQUIRE(pingpong.exit_code == 0);
+    CHECK(nlohmann::json::parse(pingpong.out)[0]["reduction"] == "pingpong:4");
+}
+
+TEST_CASE("synvis run --backend NAME runs that back end") {
+    SKIP_WITHOUT_GL();
+    for (const std::string backend : {"fbo-mrt", "cpu-readback"}) {
+        CAPTURE(backend);
+        if (!backendRunsSomewhere(backend)) {
+            MESSAGE("skipped: 'synvis info' finds no context that " << backend << " can run on");
+            continue;
+        }
+        const CliRun run = runCli("run --json --backend " + backend);
+        INFO("stderr: " << run.err);
+        REQUIRE(run.exit_code == 0);
+        CHECK(contains(run.err, "back end " + backend));
+        const nlohmann::json results = nlohmann::json::parse(run.out);
+        REQUIRE(results.size() == 2);
+        for (const nlohmann::json& result : results) {
+            checkResultSchema(result);
+            CHECK(result["backend"] == backend);
+        }
+    }
 }
 
 TEST_CASE("synvis run on a scene file, and --dump-images") {
     SKIP_WITHOUT_GL();
     const fs::path scene = writeFile("valid.json", validScene());
     const fs::path dump = scratchDir() / "dump" / "nested";
-    const CliRun run = runCli("run --json " + shellQuoted(scene.string()) + " --dump-images " + shellQuoted(dump.string()));
+    const CliRun run =
+        runCli("run --json " + shellQuoted(scene.string()) + " --dump-images " + shellQuoted(dump.string()));
     INFO("stderr: " << run.err);
     REQUIRE(run.exit_code == 0);
     const nlohmann::json results = nlohmann::json::parse(run.out);
@@ -455,7 +501,8 @@ TEST_CASE("bad scene files are exit 2 with file, JSON path and what was expected
         checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string()});
     }
     SUBCASE("a missing mesh file") {
-        const fs::path scene = writeFile("missing-mesh.json", validScene(R"(, "figure": {"obj": "models/nosuch.obj"})"));
+        const fs::path scene =
+            writeFile("missing-mesh.json", validScene(R"(, "figure": {"obj": "models/nosuch.obj"})"));
         checkBadInput(runCli("run " + shellQuoted(scene.string())),
                       {scene.string(), "meshes.figure", "nosuch.obj", "expected"});
     }
@@ -465,8 +512,10 @@ TEST_CASE("bad scene files are exit 2 with file, JSON path and what was expected
                       {scene.string(), "objects[1].transform.translate", "expected"});
     }
     SUBCASE("near >= far") {
-        const fs::path scene = writeFile("near-far.json", validScene("", "[0, 0, 0]", "\"near\": 10, \"far\": 5"));
-        checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string(), "observers[0]", "far", "expected"});
+        const fs::path scene =
+            writeFile("near-far.json", validScene("", "[0, 0, 0]", "\"near\": 10, \"far\": 5"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "observers[0]", "far", "expected"});
     }
     SUBCASE("a scene file that does not exist") {
         const std::string missing = (scratchDir() / "no-such-scene.json").string();
@@ -479,7 +528,8 @@ TEST_CASE("bad options are exit 2 with the option and what was expected") {
     SUBCASE("--size malformed") { checkBadInput(runCli("run --size 512"), {"--size", "512", "WxH"}); }
     SUBCASE("--size negative") { checkBadInput(runCli("run --size=-4x4"), {"--size", "-4x4", "negative"}); }
     SUBCASE("--algorithm unknown") {
-        checkBadInput(runCli("run --algorithm telepathy"), {"--algorithm", "telepathy", "false-color", "run --help"});
+        checkBadInput(runCli("run --algorithm telepathy"),
+                      {"--algorithm", "telepathy", "false-color", "run --help"});
     }
     SUBCASE("--backend unknown") {
         checkBadInput(runCli("run --backend vulkan"), {"--backend", "vulkan", "cpu-readback", "run --help"});
@@ -493,7 +543,9 @@ TEST_CASE("bad options are exit 2 with the option and what was expected") {
     SUBCASE("--disable unknown capability") {
         checkBadInput(runCli("run --disable warp_drive"), {"--disable", "warp_drive", "framebuffer_object"});
     }
-    SUBCASE("--observer nosuch") { checkBadInput(runCli("run --observer nosuch"), {"--observer", "nosuch", "eye"}); }
+    SUBCASE("--observer nosuch") {
+        checkBadInput(runCli("run --observer nosuch"), {"--observer", "nosuch", "eye"});
+    }
     SUBCASE("--eye-x with a scene file") {
         const fs::path scene = writeFile("eye-x.json", validScene());
         checkBadInput(runCli("run --eye-x 3 " + shellQuoted(scene.string())), {"--eye-x", scene.string()});
@@ -542,4 +594,4 @@ TEST_CASE("synvis info lists the providers") {
     CHECK(one_works);
 }
 
-}  // TEST_SUITE("cli")
+TEST_SUITE_END();

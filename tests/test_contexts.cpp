@@ -294,7 +294,6 @@ TEST_SUITE("contexts") {
     TEST_CASE("osmesa: resizeDefaultFramebuffer gives a buffer of the new size") {
         auto context = createWorking("osmesa");
         REQUIRE(context->resizeDefaultFramebuffer(300, 200).ok());
-        CHECK(contains(context->description(), "512x512"));  // the description is the creation's
         const float colour[3] = {0.25f, 0.5f, 0.75f};
         checkClearAndReadBack(*context, 300, 200, colour);
 

@@ -139,6 +139,12 @@ TEST_CASE("real meshes partly behind obstacles match ray-cast truth in every com
         REQUIRE_MESSAGE(rays.ok(), rays.error().message);
         const truth::TargetTruth* t = rays->find(target_names[i]);
         REQUIRE(t != nullptr);
+        REQUIRE_FALSE(evaluations[i].empty());
+        const TargetResult* measured = synvis::testing::findTarget(evaluations[i].front().result, target_names[i]);
+        REQUIRE(measured != nullptr);
+        MESSAGE(std::string(target_names[i]), ": truth total ", t->total, " (+-", t->total_ambiguous, ") visible ", t->visible,
+                " (+-", t->visible_ambiguous, "); ", evaluations[i].front().combination.label(), " total ",
+                measured->total, " visible ", measured->visible);
         // The scenes are what they say: a large target, partly but not mostly hidden.
         CHECK(t->total > 5000);
         CHECK(t->visible > 0.3 * t->total);

@@ -4,6 +4,7 @@
 // avoid depth ties, so in practice only edge pixels may differ.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 

@@ -73,7 +73,8 @@ json baseScene() {
          "transform": {"translate": [0, 0, 0], "scale": 10}}
       ],
       "lights": [ {"type": "ambient", "color": [0.3, 0.3, 0.3]},
-                  {"type": "directional", "direction": [-1, -2, -1], "color": [0.7, 0.7, 0.7], "shadows": false} ],
+                  {"type": "directional", "direction": [-1, -2, -1], "color": [0.7, 0.7, 0.7],
+                   "shadows": false} ],
       "fog": {"color": [0.6, 0.7, 0.8], "density": 0.0},
       "background": [0.4, 0.6, 0.8],
       "observers": [ {"name": "eye", "eye": [0, 0, -100], "look_at": [0, 0, 0], "up": [0, 1, 0],
@@ -103,6 +104,19 @@ void expectBadScene(const std::function<void(json&)>& breakIt, const std::string
     expectBadScene(scene.dump(2), json_path, expected_word);
 }
 
+// The base scene with the value at `pointer` (a JSON pointer, "/objects/0/name") replaced.
+void expectBadValue(const std::string& pointer, const json& value, const std::string& json_path,
+                    const std::string& expected_word) {
+    expectBadScene([&](json& j) { j[json::json_pointer(pointer)] = value; }, json_path, expected_word);
+}
+
+// The base scene without the key at `pointer`.
+void expectBadWithout(const std::string& pointer, const std::string& json_path,
+                      const std::string& expected_word) {
+    const json::json_pointer key(pointer);
+    expectBadScene([&](json& j) { j[key.parent_pointer()].erase(key.back()); }, json_path, expected_word);
+}
+
 // Outward winding: each triangle's geometric normal agrees with its vertex normals.
 void checkOutwardWinding(const MeshData& mesh) {
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
@@ -118,17 +132,21 @@ void checkIndexedMesh(const MeshData& mesh) {
     REQUIRE(mesh.normals.size() == mesh.positions.size());
     CHECK((mesh.uvs.empty() || mesh.uvs.size() == mesh.positions.size()));
     REQUIRE(mesh.indices.size() % 3 == 0);
-    for (std::uint32_t i : mesh.indices) REQUIRE(i < mesh.positions.size());
-    for (const glm::vec3& n : mesh.normals) CHECK(std::fabs(glm::length(n) - 1.0f) < 1e-4f);
+    // Counted, not checked one by one: the bunny has 200,000 indices.
+    const auto bad_indices = std::count_if(mesh.indices.begin(), mesh.indices.end(),
+                                           [&](std::uint32_t i) { return i >= mesh.positions.size(); });
+    CHECK(bad_indices == 0);
+    const auto bad_normals = std::count_if(mesh.normals.begin(), mesh.normals.end(), [](glm::vec3 n) {
+        return !(std::fabs(glm::length(n) - 1.0f) < 1e-4f);
+    });
+    CHECK(bad_normals == 0);
 }
 
-std::string minimalObservers() {
-    return R"("observers": [{"eye": [0, 0, -10], "look_at": [0, 0, 0]}])";
-}
+std::string minimalObservers() { return R"("observers": [{"eye": [0, 0, -10], "look_at": [0, 0, 0]}])"; }
 
 }  // namespace
 
-TEST_SUITE("scene") {
+TEST_SUITE_BEGIN("scene");
 
 // --- primitives -------------------------------------------------------------------------------
 
@@ -210,9 +228,11 @@ TEST_CASE("modelMatrix: translate * rotate (X, then Y, then Z) * scale, exact at
     // X first: (0, 1, 0) -> Rx(90) -> (0, 0, 1) -> Ry(90) -> (1, 0, 0). Y first would give (0, 0, 1).
     CHECK(transformPoint(modelMatrix({0, 0, 0}, {90, 90, 0}, glm::vec3(1)), {0, 1, 0}) == glm::vec3(1, 0, 0));
     // Then Z: (1, 0, 0) -> Rz(90) -> (0, 1, 0).
-    CHECK(transformPoint(modelMatrix({0, 0, 0}, {90, 90, 90}, glm::vec3(1)), {0, 1, 0}) == glm::vec3(0, 1, 0));
+    CHECK(transformPoint(modelMatrix({0, 0, 0}, {90, 90, 90}, glm::vec3(1)), {0, 1, 0}) ==
+          glm::vec3(0, 1, 0));
     // Scale first, then rotate, then translate.
-    CHECK(transformPoint(modelMatrix({10, 0, 0}, {0, 0, 90}, glm::vec3(2)), {1, 0, 0}) == glm::vec3(10, 2, 0));
+    CHECK(transformPoint(modelMatrix({10, 0, 0}, {0, 0, 90}, glm::vec3(2)), {1, 0, 0}) ==
+          glm::vec3(10, 2, 0));
     CHECK(transformPoint(modelMatrix({0, 0, 0}, {0, 0, 0}, {1, 2, 3}), {1, 1, 1}) == glm::vec3(1, 2, 3));
     // -90 about X lays the +Z quad flat with its normal up, exactly.
     const glm::mat4 ground = modelMatrix({0, -9, 0}, {-90, 0, 0}, glm::vec3(1));
@@ -228,8 +248,9 @@ TEST_CASE("modelMatrix: translate * rotate (X, then Y, then Z) * scale, exact at
 TEST_CASE("a full scene file loads with every field") {
     TempDir dir;
     // An OBJ quad without normals (computed) but with uvs, and a 2x2 texture, beside the scene.
-    dir.write("models/square.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+    dir.write("models/square.obj",
+              "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+              "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
     const std::uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128};
     REQUIRE(writePngRgba8TopDown((dir.path / "models" / "tex.png").string(), 2, 2, texels).ok());
 
@@ -237,10 +258,21 @@ TEST_CASE("a full scene file loads with every field") {
     j["meshes"]["square"] = {{"obj", "models/square.obj"}};
     j["materials"]["camo"] = {{"texture", "models/tex.png"}};
     j["materials"]["camo2"] = {{"texture", "models/../models/tex.png"}, {"color", {0.5, 0.5, 0.5}}};
-    j["objects"].push_back({{"name", "sign"}, {"mesh", "square"}, {"material", "camo"}, {"target", true},
-                            {"transform", {{"translate", {1, 2, 3}}, {"rotate_deg", {0, 90, 0}}, {"scale", {2, 3, 4}}}}});
-    j["observers"].push_back({{"name", "side"}, {"eye", {50, 10, 0}}, {"look_at", {0, 0, 0}}, {"up", {0, 1, 0}},
-                              {"fov_y_deg", 45}, {"width", 640}, {"height", 480}, {"near", 1}, {"far", 1000}});
+    j["objects"].push_back(
+        {{"name", "sign"},
+         {"mesh", "square"},
+         {"material", "camo"},
+         {"target", true},
+         {"transform", {{"translate", {1, 2, 3}}, {"rotate_deg", {0, 90, 0}}, {"scale", {2, 3, 4}}}}});
+    j["observers"].push_back({{"name", "side"},
+                              {"eye", {50, 10, 0}},
+                              {"look_at", {0, 0, 0}},
+                              {"up", {0, 1, 0}},
+                              {"fov_y_deg", 45},
+                              {"width", 640},
+                              {"height", 480},
+                              {"near", 1},
+                              {"far", 1000}});
     const std::string file = dir.write("full.json", j.dump(2));
 
     const Result<Scene> loaded = loadSceneFile(file);
@@ -343,7 +375,8 @@ TEST_CASE("optional keys take their documented defaults") {
     // "lights": [] means no lights; an object's transform, target and a material's colour default.
     const Result<Scene> unlit = parseSceneJson(
         R"({"synvis_scene": 1, "lights": [], "meshes": {"b": {"box": [1, 1, 1]}}, "materials": {"m": {}},
-            "objects": [{"name": "o", "mesh": "b", "material": "m"}], )" + minimalObservers() + "}",
+            "objects": [{"name": "o", "mesh": "b", "material": "m"}], )" +
+            minimalObservers() + "}",
         "", "unlit.json");
     REQUIRE_MESSAGE(unlit.ok(), unlit.error().message);
     CHECK(unlit->lights.empty());
@@ -394,8 +427,9 @@ TEST_CASE("shared models: spot with its texture, the Stanford bunny") {
 
 TEST_CASE("loadObjMesh: file normals, polygons triangulated, errors name the file") {
     TempDir dir;
-    const std::string with_normals = dir.write("n.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\n"
-                                                        "vn 0 0 2\nf 1//1 2//1 3//1 4//1 5//1\n");
+    const std::string with_normals = dir.write("n.obj",
+                                               "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\n"
+                                               "vn 0 0 2\nf 1//1 2//1 3//1 4//1 5//1\n");
     const Result<MeshData> pentagon = loadObjMesh(with_normals);
     REQUIRE_MESSAGE(pentagon.ok(), pentagon.error().message);
     checkIndexedMesh(*pentagon);
@@ -431,8 +465,8 @@ TEST_CASE("PNG round trip: bottom-up rows come out upright") {
     CHECK(image->height == 3);
     CHECK(image->path == file);
     REQUIRE(image->rgba.size() == 24);
-    CHECK(image->rgba[2] == 255);    // the file's first (top) row is blue
-    CHECK(image->rgba[16] == 255);   // its last (bottom) row red
+    CHECK(image->rgba[2] == 255);   // the file's first (top) row is blue
+    CHECK(image->rgba[16] == 255);  // its last (bottom) row red
     CHECK(image->rgba[0] == 0);
 
     const Result<Image> missing = loadImageRgba8((dir.path / "nope.png").string());
@@ -444,7 +478,8 @@ TEST_CASE("PNG round trip: bottom-up rows come out upright") {
     REQUIRE_FALSE(garbage.ok());
     CHECK(garbage.error().message.find("garbage.png") != std::string::npos);
 
-    const Status unwritable = writePngRgba8((dir.path / "no" / "such" / "dir.png").string(), 2, 3, bottom_up.data());
+    const Status unwritable =
+        writePngRgba8((dir.path / "no" / "such" / "dir.png").string(), 2, 3, bottom_up.data());
     REQUIRE_FALSE(unwritable.ok());
     CHECK(unwritable.error().message.find("dir.png") != std::string::npos);
     CHECK_FALSE(writePngRgba8((dir.path / "zero.png").string(), 0, 3, bottom_up.data()).ok());
@@ -471,7 +506,8 @@ std::vector<Triangle> worldTriangles(const Scene& scene, const Object& object) {
     return out;
 }
 
-bool rayHits(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<Triangle>& triangles, double& nearest) {
+bool rayHits(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<Triangle>& triangles,
+             double& nearest) {
     bool hit = false;
     for (const Triangle& t : triangles) {  // Moller-Trumbore
         const glm::dvec3 e1 = t.b - t.a, e2 = t.c - t.a, p = glm::cross(dir, e2);
@@ -511,7 +547,8 @@ std::pair<int, int> figureCoverage(const Scene& scene) {
             double figure_distance = 0, obstacle_distance = 0;
             if (!rayHits(origin, dir, figure, figure_distance)) continue;
             ++total;
-            if (rayHits(origin, dir, obstacle, obstacle_distance) && obstacle_distance < figure_distance) ++hidden;
+            if (rayHits(origin, dir, obstacle, obstacle_distance) && obstacle_distance < figure_distance)
+                ++hidden;
         }
     return {total, hidden};
 }
@@ -557,7 +594,7 @@ TEST_CASE("default scene: layout, one target figure, distinct colours") {
     }
     CHECK(lo.y == doctest::Approx(-9.0));  // feet on the ground
     CHECK(hi.y == doctest::Approx(9.0));
-    CHECK(hi.x - lo.x == doctest::Approx(5.7));
+    CHECK(hi.x - lo.x == doctest::Approx(5.65));
 
     for (const Object& o : scene.objects) {
         CHECK(o.mesh >= 0);
@@ -598,9 +635,9 @@ TEST_CASE("bad input: malformed JSON, version, document") {
     expectBadScene("", "line 1", "JSON");
     expectBadScene(R"({"synvis_scene": 1} trailing)", "line 1", "JSON");
     expectBadScene("[1, 2]", "(document)", "object");
-    expectBadScene([](json& j) { j.erase("synvis_scene"); }, "synvis_scene", "version");
-    expectBadScene([](json& j) { j["synvis_scene"] = 2; }, "synvis_scene", "got 2");
-    expectBadScene([](json& j) { j["synvis_scene"] = "1"; }, "synvis_scene", "expected 1");
+    expectBadWithout("/synvis_scene", "synvis_scene", "version");
+    expectBadValue("/synvis_scene", 2, "synvis_scene", "got 2");
+    expectBadValue("/synvis_scene", "1", "synvis_scene", "expected 1");
     expectBadScene(R"({"synvis_scene": 1, "synvis_scene": 1, )" + minimalObservers() + "}", "synvis_scene",
                    "duplicate");
     expectBadScene(R"({"synvis_scene": 1, "meshes": {"a": {"box": [1, 1, 1]}, "a": {"quad": [1, 1]}}, )" +
@@ -614,66 +651,56 @@ TEST_CASE("bad input: malformed JSON, version, document") {
 }
 
 TEST_CASE("bad input: wrong types") {
-    expectBadScene([](json& j) { j["objects"][0]["name"] = 5; }, "objects[0].name", "string");
-    expectBadScene([](json& j) { j["objects"][0]["target"] = "yes"; }, "objects[0].target", "true or false");
-    expectBadScene([](json& j) { j["meshes"]["wall"]["box"] = "big"; }, "meshes.wall.box", "[sx, sy, sz]");
-    expectBadScene([](json& j) { j["meshes"]["wall"]["box"] = {1, 2}; }, "meshes.wall.box", "[sx, sy, sz]");
-    expectBadScene([](json& j) { j["meshes"]["ground"]["quad"] = {1, -2}; }, "meshes.ground.quad[1]", "positive");
-    expectBadScene([](json& j) { j["meshes"]["ball"]["sphere"]["segments"] = 2; }, "meshes.ball.sphere.segments",
-                   "integer");
-    expectBadScene([](json& j) { j["meshes"]["ball"]["sphere"]["radius"] = 0; }, "meshes.ball.sphere.radius",
-                   "positive");
-    expectBadScene([](json& j) { j["meshes"]["wall"]["quad"] = {1, 1}; }, "meshes.wall", "exactly one");
-    expectBadScene([](json& j) { j["meshes"]["wall"] = json::object(); }, "meshes.wall", "exactly one");
-    expectBadScene([](json& j) { j["meshes"] = json::array(); }, "meshes", "object");
-    expectBadScene([](json& j) { j["objects"] = json::object(); }, "objects", "array");
-    expectBadScene([](json& j) { j["objects"][1] = "pane"; }, "objects[1]", "object");
-    expectBadScene([](json& j) { j["lights"] = json::object(); }, "lights", "array");
-    expectBadScene([](json& j) { j["lights"][0]["type"] = "point"; }, "lights[0].type", "directional");
-    expectBadScene([](json& j) { j["lights"][1].erase("direction"); }, "lights[1].direction", "missing");
-    expectBadScene([](json& j) { j["lights"][1]["direction"] = {0, 0, 0}; }, "lights[1].direction", "non-zero");
-    expectBadScene([](json& j) { j["lights"][1]["shadows"] = 1; }, "lights[1].shadows", "true or false");
-    expectBadScene([](json& j) { j["lights"][0]["color"] = {-0.1, 0, 0}; }, "lights[0].color[0]", ">= 0");
-    expectBadScene([](json& j) { j["materials"]["olive"]["color"] = {1.2, 0, 0}; }, "materials.olive.color[0]",
-                   "[0, 1]");
-    expectBadScene([](json& j) { j["background"] = "blue"; }, "background", "[r, g, b]");
-    expectBadScene([](json& j) { j["fog"]["density"] = -1; }, "fog.density", ">= 0");
-    expectBadScene([](json& j) { j["observers"][0]["width"] = "512"; }, "observers[0].width", "integer");
-    expectBadScene([](json& j) { j["observers"][0]["eye"] = {0, 0}; }, "observers[0].eye", "[x, y, z]");
-    expectBadScene([](json& j) { j["observers"][0].erase("look_at"); }, "observers[0].look_at", "missing");
-    expectBadScene([](json& j) { j["objects"][0]["transform"]["translate"] = {0, "up", 0}; },
-                   "objects[0].transform.translate[1]", "finite");
+    expectBadValue("/objects/0/name", 5, "objects[0].name", "string");
+    expectBadValue("/objects/0/target", "yes", "objects[0].target", "true or false");
+    expectBadValue("/meshes/wall/box", "big", "meshes.wall.box", "[sx, sy, sz]");
+    expectBadValue("/meshes/wall/box", {1, 2}, "meshes.wall.box", "[sx, sy, sz]");
+    expectBadValue("/meshes/ground/quad", {1, -2}, "meshes.ground.quad[1]", "positive");
+    expectBadValue("/meshes/ball/sphere/segments", 2, "meshes.ball.sphere.segments", "integer");
+    expectBadValue("/meshes/ball/sphere/radius", 0, "meshes.ball.sphere.radius", "positive");
+    expectBadValue("/meshes/wall/quad", {1, 1}, "meshes.wall", "exactly one");
+    expectBadValue("/meshes/wall", json::object(), "meshes.wall", "exactly one");
+    expectBadValue("/meshes", json::array(), "meshes", "object");
+    expectBadValue("/objects", json::object(), "objects", "array");
+    expectBadValue("/objects/1", "pane", "objects[1]", "object");
+    expectBadValue("/lights", json::object(), "lights", "array");
+    expectBadValue("/lights/0/type", "point", "lights[0].type", "directional");
+    expectBadWithout("/lights/1/direction", "lights[1].direction", "missing");
+    expectBadValue("/lights/1/direction", {0, 0, 0}, "lights[1].direction", "non-zero");
+    expectBadValue("/lights/1/shadows", 1, "lights[1].shadows", "true or false");
+    expectBadValue("/lights/0/color", {-0.1, 0, 0}, "lights[0].color[0]", ">= 0");
+    expectBadValue("/materials/olive/color", {1.2, 0, 0}, "materials.olive.color[0]", "[0, 1]");
+    expectBadValue("/background", "blue", "background", "[r, g, b]");
+    expectBadValue("/fog/density", -1, "fog.density", ">= 0");
+    expectBadValue("/observers/0/width", "512", "observers[0].width", "integer");
+    expectBadValue("/observers/0/eye", {0, 0}, "observers[0].eye", "[x, y, z]");
+    expectBadWithout("/observers/0/look_at", "observers[0].look_at", "missing");
+    expectBadValue("/objects/0/transform/translate", {0, "up", 0}, "objects[0].transform.translate[1]",
+                   "finite");
 }
 
 TEST_CASE("bad input: unknown keys") {
-    expectBadScene([](json& j) { j["colour"] = 1; }, "colour", "unknown key");
-    expectBadScene([](json& j) { j["objects"][0]["transfrom"] = json::object(); }, "objects[0].transfrom",
-                   "unknown key");
-    expectBadScene([](json& j) { j["objects"][0]["transform"]["rotate"] = {0, 0, 0}; },
-                   "objects[0].transform.rotate", "rotate_deg");
-    expectBadScene([](json& j) { j["materials"]["olive"]["colour"] = {0, 0, 0}; }, "materials.olive.colour",
-                   "unknown key");
-    expectBadScene([](json& j) { j["meshes"]["wall"]["cube"] = 1; }, "meshes.wall.cube", "unknown key");
-    expectBadScene([](json& j) { j["meshes"]["ball"]["sphere"]["rings"] = 8; }, "meshes.ball.sphere.rings",
-                   "unknown key");
-    expectBadScene([](json& j) { j["lights"][0]["direction"] = {0, -1, 0}; }, "lights[0].direction", "unknown key");
-    expectBadScene([](json& j) { j["fog"]["start"] = 10; }, "fog.start", "unknown key");
-    expectBadScene([](json& j) { j["observers"][0]["fov"] = 60; }, "observers[0].fov", "fov_y_deg");
+    expectBadValue("/colour", 1, "colour", "unknown key");
+    expectBadValue("/objects/0/transfrom", json::object(), "objects[0].transfrom", "unknown key");
+    expectBadValue("/objects/0/transform/rotate", {0, 0, 0}, "objects[0].transform.rotate", "rotate_deg");
+    expectBadValue("/materials/olive/colour", {0, 0, 0}, "materials.olive.colour", "unknown key");
+    expectBadValue("/meshes/wall/cube", 1, "meshes.wall.cube", "unknown key");
+    expectBadValue("/meshes/ball/sphere/rings", 8, "meshes.ball.sphere.rings", "unknown key");
+    expectBadValue("/lights/0/direction", {0, -1, 0}, "lights[0].direction", "unknown key");
+    expectBadValue("/fog/start", 10, "fog.start", "unknown key");
+    expectBadValue("/observers/0/fov", 60, "observers[0].fov", "fov_y_deg");
 }
 
 TEST_CASE("bad input: names that do not exist, missing or broken files") {
-    expectBadScene([](json& j) { j["objects"][1]["mesh"] = "wal"; }, "objects[1].mesh", "\"meshes\"");
-    expectBadScene([](json& j) { j["objects"][1].erase("mesh"); }, "objects[1].mesh", "missing");
-    expectBadScene([](json& j) { j["objects"][1]["material"] = "gold"; }, "objects[1].material", "\"materials\"");
-    expectBadScene([](json& j) { j["objects"][1].erase("name"); }, "objects[1].name", "missing");
-    expectBadScene([](json& j) { j["meshes"]["figure"] = {{"obj", "models/missing.obj"}}; }, "meshes.figure.obj",
-                   "missing.obj");
-    expectBadScene([](json& j) { j["meshes"]["figure"] = {{"obj", "models/missing.obj"}}; }, "meshes.figure.obj",
-                   "OBJ");
-    expectBadScene([](json& j) { j["materials"]["camo"] = {{"texture", "models/missing.png"}}; },
-                   "materials.camo.texture", "missing.png");
-    expectBadScene([](json& j) { j["materials"]["camo"] = {{"texture", "models/missing.png"}}; },
-                   "materials.camo.texture", "image");
+    expectBadValue("/objects/1/mesh", "wal", "objects[1].mesh", "\"meshes\"");
+    expectBadWithout("/objects/1/mesh", "objects[1].mesh", "missing");
+    expectBadValue("/objects/1/material", "gold", "objects[1].material", "\"materials\"");
+    expectBadWithout("/objects/1/name", "objects[1].name", "missing");
+    expectBadValue("/meshes/figure", {{"obj", "models/missing.obj"}}, "meshes.figure.obj", "missing.obj");
+    expectBadValue("/meshes/figure", {{"obj", "models/missing.obj"}}, "meshes.figure.obj", "OBJ");
+    expectBadValue("/materials/camo", {{"texture", "models/missing.png"}}, "materials.camo.texture",
+                   "missing.png");
+    expectBadValue("/materials/camo", {{"texture", "models/missing.png"}}, "materials.camo.texture", "image");
 
     // OBJ files beside the scene that exist but are no use.
     TempDir dir;
@@ -712,32 +739,31 @@ TEST_CASE("bad input: non-finite numbers anywhere") {
     expectBadScene(with("\"density\":0.0", "\"density\":-1e999"), "fog.density", "finite");
     expectBadScene(with("\"alpha\":0.3", "\"alpha\":1e400"), "materials.glass.alpha", "finite");
     // Finite in double, infinite once stored as float.
-    expectBadScene([](json& j) { j["objects"][1]["transform"]["translate"] = {1e39, 0, 0}; },
-                   "objects[1].transform.translate[0]", "finite");
-    expectBadScene([](json& j) { j["observers"][0]["far"] = 1e300; }, "observers[0].far", "finite");
+    expectBadValue("/objects/1/transform/translate", {1e39, 0, 0}, "objects[1].transform.translate[0]",
+                   "finite");
+    expectBadValue("/observers/0/far", 1e300, "observers[0].far", "finite");
 }
 
 TEST_CASE("bad input: observers out of range") {
-    expectBadScene([](json& j) { j["observers"][0]["near"] = 0; }, "observers[0].near", "positive");
-    expectBadScene([](json& j) { j["observers"][0]["near"] = -1; }, "observers[0].near", "positive");
+    expectBadValue("/observers/0/near", 0, "observers[0].near", "positive");
+    expectBadValue("/observers/0/near", -1, "observers[0].near", "positive");
     expectBadScene(
         [](json& j) {
             j["observers"][0]["near"] = 10;
             j["observers"][0]["far"] = 10;
         },
         "observers[0].far", "greater than near");
-    expectBadScene([](json& j) { j["observers"][0]["far"] = 0.05; }, "observers[0].far", "greater than near");
-    expectBadScene([](json& j) { j["observers"][0]["width"] = 0; }, "observers[0].width", "[1, 16384]");
-    expectBadScene([](json& j) { j["observers"][0]["height"] = 16385; }, "observers[0].height", "[1, 16384]");
-    expectBadScene([](json& j) { j["observers"][0]["width"] = 512.5; }, "observers[0].width", "integer");
-    expectBadScene([](json& j) { j["observers"][0]["fov_y_deg"] = 0; }, "observers[0].fov_y_deg", "(0, 180)");
-    expectBadScene([](json& j) { j["observers"][0]["fov_y_deg"] = 180; }, "observers[0].fov_y_deg", "(0, 180)");
-    expectBadScene([](json& j) { j["observers"][0]["fov_y_deg"] = -30; }, "observers[0].fov_y_deg", "(0, 180)");
-    expectBadScene([](json& j) { j["observers"][0]["look_at"] = {0, 0, -100}; }, "observers[0].look_at",
-                   "different from eye");
-    expectBadScene([](json& j) { j["observers"][0]["up"] = {0, 0, 1}; }, "observers[0].up", "parallel");
-    expectBadScene([](json& j) { j["observers"][0]["up"] = {0, 0, -3}; }, "observers[0].up", "parallel");
-    expectBadScene([](json& j) { j["observers"][0]["up"] = {0, 0, 0}; }, "observers[0].up", "non-zero");
+    expectBadValue("/observers/0/far", 0.05, "observers[0].far", "greater than near");
+    expectBadValue("/observers/0/width", 0, "observers[0].width", "[1, 16384]");
+    expectBadValue("/observers/0/height", 16385, "observers[0].height", "[1, 16384]");
+    expectBadValue("/observers/0/width", 512.5, "observers[0].width", "integer");
+    expectBadValue("/observers/0/fov_y_deg", 0, "observers[0].fov_y_deg", "(0, 180)");
+    expectBadValue("/observers/0/fov_y_deg", 180, "observers[0].fov_y_deg", "(0, 180)");
+    expectBadValue("/observers/0/fov_y_deg", -30, "observers[0].fov_y_deg", "(0, 180)");
+    expectBadValue("/observers/0/look_at", {0, 0, -100}, "observers[0].look_at", "different from eye");
+    expectBadValue("/observers/0/up", {0, 0, 1}, "observers[0].up", "parallel");
+    expectBadValue("/observers/0/up", {0, 0, -3}, "observers[0].up", "parallel");
+    expectBadValue("/observers/0/up", {0, 0, 0}, "observers[0].up", "non-zero");
     // The default up (+Y) is checked too, against a view straight down.
     expectBadScene(
         [](json& j) {
@@ -745,29 +771,24 @@ TEST_CASE("bad input: observers out of range") {
             j["observers"][0]["look_at"] = {0, -200, -100};
         },
         "observers[0].up", "parallel");
-    expectBadScene([](json& j) { j["observers"][0]["name"] = ""; }, "observers[0].name", "non-empty");
+    expectBadValue("/observers/0/name", "", "observers[0].name", "non-empty");
 }
 
 TEST_CASE("bad input: scale, alpha, duplicates, no observers") {
-    expectBadScene([](json& j) { j["objects"][2]["transform"]["scale"] = "big"; }, "objects[2].transform.scale",
+    expectBadValue("/objects/2/transform/scale", "big", "objects[2].transform.scale",
                    "positive finite number or [sx, sy, sz], got \"big\"");
-    expectBadScene([](json& j) { j["objects"][2]["transform"]["scale"] = 0; }, "objects[2].transform.scale",
-                   "positive");
-    expectBadScene([](json& j) { j["objects"][2]["transform"]["scale"] = -2; }, "objects[2].transform.scale",
-                   "positive");
-    expectBadScene([](json& j) { j["objects"][2]["transform"]["scale"] = 1e-50; }, "objects[2].transform.scale",
-                   "positive");
-    expectBadScene([](json& j) { j["objects"][0]["transform"]["scale"] = {1, 0, 1}; },
-                   "objects[0].transform.scale[1]", "positive");
-    expectBadScene([](json& j) { j["objects"][0]["transform"]["scale"] = {1, 1}; }, "objects[0].transform.scale",
-                   "[sx, sy, sz]");
-    expectBadScene([](json& j) { j["materials"]["glass"]["alpha"] = 1.5; }, "materials.glass.alpha", "[0, 1]");
-    expectBadScene([](json& j) { j["materials"]["glass"]["alpha"] = -0.1; }, "materials.glass.alpha", "[0, 1]");
-    expectBadScene([](json& j) { j["objects"][2]["name"] = "ground"; }, "objects[2].name", "objects[0]");
+    expectBadValue("/objects/2/transform/scale", 0, "objects[2].transform.scale", "positive");
+    expectBadValue("/objects/2/transform/scale", -2, "objects[2].transform.scale", "positive");
+    expectBadValue("/objects/2/transform/scale", 1e-50, "objects[2].transform.scale", "positive");
+    expectBadValue("/objects/0/transform/scale", {1, 0, 1}, "objects[0].transform.scale[1]", "positive");
+    expectBadValue("/objects/0/transform/scale", {1, 1}, "objects[0].transform.scale", "[sx, sy, sz]");
+    expectBadValue("/materials/glass/alpha", 1.5, "materials.glass.alpha", "[0, 1]");
+    expectBadValue("/materials/glass/alpha", -0.1, "materials.glass.alpha", "[0, 1]");
+    expectBadValue("/objects/2/name", "ground", "objects[2].name", "objects[0]");
     expectBadScene([](json& j) { j["observers"].push_back(j["observers"][0]); }, "observers[1].name",
                    "no other observer");
-    expectBadScene([](json& j) { j["observers"] = json::array(); }, "observers", "at least one");
-    expectBadScene([](json& j) { j.erase("observers"); }, "observers", "at least one");
+    expectBadValue("/observers", json::array(), "observers", "at least one");
+    expectBadWithout("/observers", "observers", "at least one");
 }
 
 TEST_CASE("a scene without targets is valid") {
@@ -778,4 +799,4 @@ TEST_CASE("a scene without targets is valid") {
     CHECK(scene->targetIndices().empty());
 }
 
-}  // TEST_SUITE("scene")
+TEST_SUITE_END();

@@ -239,7 +239,7 @@ Result<std::unique_ptr<Context>> createAuto(const ContextOptions& options) {
     for (const ProviderRow& row : kProviders) {
         std::string note = std::string("; chosen by auto");
         for (std::size_t i = 0; i < failures.size(); ++i) {
-            note += (i == 0 ? " after " : "; ") + failures[i].second;
+            note += (i == 0 ? " after " : " | ") + failures[i].second;
         }
         auto context = createWithRow(row, options, /*chosen_by_auto=*/true, note);
         if (context) {

@@ -126,19 +126,11 @@ namespace {
 // A config able to render desktop OpenGL. Surfaceless contexts never draw to the config's
 // buffers, so any such config does; EGL_KHR_no_config_context lets us go without one.
 Result<EGLConfig> chooseConfig(EGLDisplay display, const char* provider) {
-    const EGLint with_pbuffer[] = {EGL_RENDERABLE_TYPE,
-                                   EGL_OPENGL_BIT,
-                                   EGL_SURFACE_TYPE,
-                                   EGL_PBUFFER_BIT,
-                                   EGL_RED_SIZE,
-                                   8,
-                                   EGL_GREEN_SIZE,
-                                   8,
-                                   EGL_BLUE_SIZE,
-                                   8,
-                                   EGL_ALPHA_SIZE,
-                                   8,
+    // clang-format off
+    const EGLint with_pbuffer[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                   EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
                                    EGL_NONE};
+    // clang-format on
     const EGLint any_surface[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_DONT_CARE,
                                   EGL_NONE};
     std::string last_error = "no matching config";
@@ -146,7 +138,8 @@ Result<EGLConfig> chooseConfig(EGLDisplay display, const char* provider) {
         EGLConfig config = nullptr;
         EGLint count = 0;
         if (eglChooseConfig(display, attributes, &config, 1, &count) && count > 0) return config;
-        if (count == 0 && eglGetError() != EGL_SUCCESS) last_error = lastError();
+        const EGLint error = eglGetError();
+        if (error != EGL_SUCCESS) last_error = errorName(error);
     }
     if (hasExtension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context")) {
         return EGL_NO_CONFIG_KHR;
@@ -160,8 +153,8 @@ struct VersionRequest {
     int minor;
 };
 
-// Versions to ask for, highest first: EGL hands out exactly the version asked for or fails, so
-// walking down finds the highest one the implementation gives.
+// Versions to ask for, highest first: asking for more than the implementation has fails, and a
+// lower request may be answered with exactly that, so walking down finds the highest it gives.
 const VersionRequest kCompatibilityVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1},
                                                  {4, 0}, {3, 3}, {3, 2}, {3, 1}, {3, 0}};
 const VersionRequest kCoreVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};

@@ -15,7 +15,6 @@ constexpr const char* kProvider = "egl-device";
 struct DeviceCandidate {
     EGLDeviceEXT device;
     int index;
-    bool software;
     std::string label;  // "software device (EGL_MESA_device_software)", "/dev/dri/card1, NVIDIA H100"
 };
 
@@ -28,10 +27,12 @@ std::string describeDevice(EGLDeviceEXT device, PFNEGLQUERYDEVICESTRINGEXTPROC q
         if (part == nullptr || *part == '\0') return;
         label += (label.empty() ? "" : ", ") + std::string(part);
     };
-    if (egl::hasExtension(extensions, "EGL_EXT_device_drm"))
+    if (egl::hasExtension(extensions, "EGL_EXT_device_drm")) {
         add(query_device_string(device, EGL_DRM_DEVICE_FILE_EXT));
-    if (egl::hasExtension(extensions, "EGL_EXT_device_query_name"))
+    }
+    if (egl::hasExtension(extensions, "EGL_EXT_device_query_name")) {
         add(query_device_string(device, EGL_RENDERER_EXT));
+    }
     if (label.empty() && egl::hasExtension(extensions, "EGL_NV_device_cuda")) add("NVIDIA CUDA device");
     eglGetError();  // a string the device lacks is not an error worth keeping
     return label.empty() ? std::string("hardware device") : label;
@@ -73,8 +74,9 @@ Result<std::unique_ptr<Context>> createEglDeviceContext(const ContextOptions& op
         return unavailable(std::string(kProvider) + ": eglQueryDevicesEXT failed: " + egl::lastError());
     }
     devices.resize(static_cast<std::size_t>(count));
-    if (devices.empty())
+    if (devices.empty()) {
         return unavailable(std::string(kProvider) + ": eglQueryDevicesEXT found no EGL devices");
+    }
 
     // Real hardware first, in EGL's order; Mesa's software device last.
     std::vector<DeviceCandidate> hardware, software;
@@ -83,7 +85,7 @@ Result<std::unique_ptr<Context>> createEglDeviceContext(const ContextOptions& op
         const bool is_software =
             egl::hasExtension(query_device_string(device, EGL_EXTENSIONS), "EGL_MESA_device_software");
         (is_software ? software : hardware)
-            .push_back({device, i, is_software, describeDevice(device, query_device_string, is_software)});
+            .push_back({device, i, describeDevice(device, query_device_string, is_software)});
     }
     if (require_hardware && hardware.empty()) {
         return unavailable(std::string(kProvider) + ": no EGL device other than Mesa's software renderer");
@@ -111,8 +113,9 @@ Result<std::unique_ptr<Context>> createEglDeviceContext(const ContextOptions& op
                     "): " + withoutProviderPrefix(context.error().message);
     }
     std::string message = std::string(kProvider) + ": no EGL device gave a context (" + failures + ")";
-    if (require_hardware && !software.empty())
+    if (require_hardware && !software.empty()) {
         message += "; Mesa's software device was left to the egl provider";
+    }
     return unavailable(message);
 }
 

@@ -132,8 +132,8 @@ public:
         for (;;) {
             glfwPollEvents();
             glfwGetFramebufferSize(window_, &got_width, &got_height);
-            if ((got_width == width && got_height == height) || std::chrono::steady_clock::now() > deadline)
-                break;
+            const bool arrived = got_width == width && got_height == height;
+            if (arrived || std::chrono::steady_clock::now() > deadline) break;
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
         if (got_width != width || got_height != height) {

@@ -3,12 +3,14 @@
 #include <cstring>
 
 #include "backends/gl/gl_program.hpp"
+#include "backends/gl/glsl_dialect.hpp"
 #include "core/shader_sources.hpp"
 
 namespace synvis {
 namespace {
 
-constexpr const char* kPreamble = "#version 330 core\n";
+using gl::GlslDialect;
+using gl::ShaderStage;
 
 struct GlFormat {
     GLint internal;
@@ -19,6 +21,7 @@ GlFormat glFormatOf(rhi::TextureFormat f) {
     switch (f) {
         case rhi::TextureFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
         case rhi::TextureFormat::RGBA32UI: return {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT};
+        case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F, GL_RGBA, GL_FLOAT};
     }
     return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
 }
@@ -42,7 +45,6 @@ std::string fboMrtMissing(const Caps& c) {
     };
     need(c.glsl_330, "GLSL 3.30");
     need(c.framebuffer_object, "framebuffer objects (GL 3.0 / ARB_framebuffer_object)");
-    need(c.texture_integer, "integer textures (GL 3.0 / EXT_texture_integer)");
     need(c.vertex_array_object, "vertex array objects");
     need(c.max_draw_buffers >= 2, "2 draw buffers (MRT)");
     if (missing.empty()) return {};
@@ -61,9 +63,12 @@ FboMrtDevice::FboMrtDevice(Context& context, const Caps& caps) : context_(contex
 Status FboMrtDevice::init() {
     SYNVIS_TRY(context_.makeCurrent());
     gl_.load(context_);
-    gl::ProgramSources scene{"scene", kPreamble, shaderSource("scene_vertex"), shaderSource("scene_fragment"),
-                             {{"a_position", 0}, {"a_normal", 1}, {"a_uv", 2}},
-                             {{"o_color", 0}, {"o_id", 1}}};
+    gl::ProgramSources scene{"scene",
+                             gl::glslPreamble(GlslDialect::Glsl330, ShaderStage::Vertex, {}),
+                             gl::glslPreamble(GlslDialect::Glsl330, ShaderStage::Fragment,
+                                              {{"vec4", "o_color"}, {"vec4", "o_id"}}),
+                             shaderSource("scene_vertex"), shaderSource("scene_fragment"),
+                             {{"a_position", 0}, {"a_normal", 1}, {"a_uv", 2}}, {}};
     auto program = gl::buildProgram(gl_, scene);
     if (!program) return program.error();
     scene_program_ = *program;
@@ -72,7 +77,16 @@ Status FboMrtDevice::init() {
                        loc("u_has_texture"), loc("u_texture"),   loc("u_ambient"),       loc("u_light_count"),
                        loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),         loc("u_fog_color"),
                        loc("u_fog_density"), loc("u_id_color")};
-    gl_.GenVertexArrays(1, &empty_vertex_array_);
+    // The full-screen triangle: one vertex array for every full-screen pass.
+    const GLfloat corners[] = {-1.0f, -1.0f, 3.0f, -1.0f, -1.0f, 3.0f};
+    gl_.GenVertexArrays(1, &fullscreen_vertex_array_);
+    gl_.BindVertexArray(fullscreen_vertex_array_);
+    gl_.GenBuffers(1, &fullscreen_buffer_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, fullscreen_buffer_);
+    gl_.BufferData(GL_ARRAY_BUFFER, sizeof(corners), corners, GL_STATIC_DRAW);
+    gl_.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_.EnableVertexAttribArray(0);
+    gl_.BindVertexArray(0);
     gl_.GenFramebuffers(1, &read_framebuffer_);
     return checkErrors("fbo-mrt: creating the device");
 }
@@ -86,12 +100,13 @@ FboMrtDevice::~FboMrtDevice() {
     for (GLuint p : programs_)
         if (p) gl_.DeleteProgram(p);
     if (scene_program_) gl_.DeleteProgram(scene_program_);
-    gl_.DeleteVertexArrays(1, &empty_vertex_array_);
+    gl_.DeleteVertexArrays(1, &fullscreen_vertex_array_);
+    gl_.DeleteBuffers(1, &fullscreen_buffer_);
     gl_.DeleteFramebuffers(1, &read_framebuffer_);
 }
 
 std::string FboMrtDevice::choices() const {
-    return "MRT: native (colour + ID + depth in one pass); counts: RGBA32UI integer textures; "
+    return "MRT: native (colour + ID + depth in one pass); shaders: GLSL 3.30; "
            "read-back: glReadPixels from a read FBO";
 }
 
@@ -180,7 +195,9 @@ rhi::TextureId FboMrtDevice::attachment(rhi::RenderTargetId id, int index) const
 
 Result<rhi::ProgramId> FboMrtDevice::createProgram(const rhi::ProgramDesc& desc) {
     SYNVIS_TRY(context_.makeCurrent());
-    gl::ProgramSources s{desc.name, kPreamble, shaderSource("fullscreen_vertex"), desc.fragment_source, {}, {}};
+    gl::ProgramSources s{desc.name, gl::glslPreamble(GlslDialect::Glsl330, ShaderStage::Vertex, {}),
+                         gl::glslPreamble(GlslDialect::Glsl330, ShaderStage::Fragment, desc.outputs),
+                         shaderSource("fullscreen_vertex"), desc.fragment_source, {{"a_corner", 0}}, {}};
     auto program = gl::buildProgram(gl_, s);
     if (!program) return program.error();
     programs_.push_back(*program);
@@ -211,7 +228,7 @@ Status FboMrtDevice::drawFullscreen(rhi::RenderTargetId id, const rhi::Fullscree
         gl_.Uniform1i(gl_.GetUniformLocation(program, pass.textures[unit].sampler.c_str()), GLint(unit));
     }
     for (const rhi::Uniform& u : pass.uniforms) gl::setUniform(gl_, program, u);
-    gl_.BindVertexArray(empty_vertex_array_);
+    gl_.BindVertexArray(fullscreen_vertex_array_);
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     gl_.ActiveTexture(GL_TEXTURE0);
     ++counters_.passes;

@@ -75,7 +75,7 @@ private:
     gl::Functions gl_;
     GLuint scene_program_ = 0;
     SceneUniforms scene_uniforms_{};
-    GLuint empty_vertex_array_ = 0;  // core profiles need one bound even for attribute-less draws
+    GLuint fullscreen_vertex_array_ = 0, fullscreen_buffer_ = 0;
     GLuint read_framebuffer_ = 0;
     std::vector<TextureRecord> textures_{1};  // index 0 is "none"
     std::vector<TargetRecord> targets_{1};

@@ -105,7 +105,7 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     if (const char* e = std::getenv("SYNVIS_DISABLE")) env_mask = e;
     const std::string full_mask = mask + (mask.empty() || env_mask.empty() ? "" : ",") + env_mask;
     const std::string bad = applyCapabilityMask(c, full_mask);
-    if (!bad.empty()) return badInput(bad);
+    if (!bad.empty()) return badInput("capability mask '" + full_mask + "' (from --disable and SYNVIS_DISABLE): " + bad);
     return c;
 }
 

@@ -19,10 +19,11 @@ std::string programLog(const Functions& gl, GLuint program) {
     return log.c_str();
 }
 
-Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& s, const std::string& body) {
+Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& s, const std::string& preamble,
+                       const std::string& body) {
     const GLuint shader = gl.CreateShader(stage);
     if (!shader) return glFailure("shader '" + s.name + "': glCreateShader failed (" + drainErrors(gl) + ")");
-    const char* parts[] = {s.preamble.c_str(), "#line 1\n", body.c_str()};
+    const char* parts[] = {preamble.c_str(), "#line 1\n", body.c_str()};
     gl.ShaderSource(shader, 3, parts, nullptr);
     gl.CompileShader(shader);
     GLint ok = GL_FALSE;
@@ -31,7 +32,7 @@ Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& 
         const std::string log = shaderLog(gl, shader);
         gl.DeleteShader(shader);
         return glFailure("shader '" + s.name + "' (" + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                         ") failed to compile with preamble '" + s.preamble.substr(0, s.preamble.find('\n')) +
+                         ") failed to compile as '" + preamble.substr(0, preamble.find('\n')) +
                          "':\n" + log);
     }
     return shader;
@@ -40,9 +41,9 @@ Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& 
 }  // namespace
 
 Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& s) {
-    auto vs = compile(gl, GL_VERTEX_SHADER, s, s.vertex);
+    auto vs = compile(gl, GL_VERTEX_SHADER, s, s.vertex_preamble, s.vertex);
     if (!vs) return vs.error();
-    auto fs = compile(gl, GL_FRAGMENT_SHADER, s, s.fragment);
+    auto fs = compile(gl, GL_FRAGMENT_SHADER, s, s.fragment_preamble, s.fragment);
     if (!fs) {
         gl.DeleteShader(*vs);
         return fs.error();

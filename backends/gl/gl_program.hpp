@@ -12,7 +12,8 @@ namespace synvis::gl {
 
 struct ProgramSources {
     std::string name;      // for messages
-    std::string preamble;  // "#version 330 core\n" and dialect defines
+    std::string vertex_preamble;    // "#version ..." and dialect macros (glsl_dialect.hpp)
+    std::string fragment_preamble;
     std::string vertex;
     std::string fragment;
     std::vector<std::pair<std::string, GLuint>> attribute_locations;  // bound before linking

@@ -73,9 +73,8 @@ CLI::Validator capabilityMaskValidator() {
 }
 
 void addDisableOption(CLI::App& app, std::string& disable) {
-    app.add_option("--disable", disable,
-                   "Capabilities to remove before choosing a back end, comma-separated (added to "
-                   "SYNVIS_DISABLE), e.g. framebuffer_object,texture_float")
+    app.add_option("--disable", disable, "Capabilities to remove first (added to SYNVIS_DISABLE)")
+        ->type_name("CAPS")
         ->check(capabilityMaskValidator());
 }
 
@@ -109,22 +108,27 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
            "Moves the default scene's eye sideways (only without a scene file)")
         ->type_name("X");
     run.add_option("--algorithm", options.algorithm, "Visibility algorithm (all: every one in turn)")
+        ->type_name("ALGORITHM")
         ->check(CLI::IsMember(algorithmChoices()))
         ->capture_default_str();
     run.add_option("--backend", options.backend, "Back end (auto: the first that can run here)")
+        ->type_name("BACKEND")
         ->check(CLI::IsMember(backendChoices()))
         ->capture_default_str();
     run.add_option("--context", options.context, "Context provider (auto: the first that works here)")
+        ->type_name("CONTEXT")
         ->check(CLI::IsMember(contextChoices()))
         ->capture_default_str();
     run.add_option("--reduction", options.reduction,
-                   "How class buffers become counts: auto, cpu, pingpong (to 1x1) or pingpong:K (to KxK, "
-                   "then the CPU)")
+                   "How class buffers become counts: pingpong:K reduces on the GPU to KxK, then the CPU adds")
+        ->type_name("REDUCTION")
         ->check(reductionValidator())
         ->capture_default_str();
     run.add_option("--size", options.size, "Image size for every observer, overriding the scene's")
+        ->type_name("SIZE")
         ->check(sizeValidator());
-    run.add_option("--observer", options.observer, "Evaluate only this observer of the scene")->type_name("NAME");
+    run.add_option("--observer", options.observer, "Evaluate only this observer of the scene")
+        ->type_name("NAME");
     run.add_flag("--json", options.json, "Print one JSON array of results on stdout (DESIGN.md's schema)");
     run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
         ->type_name("DIR");

@@ -111,7 +111,8 @@ void printCaps(std::ostream& out, const Caps& caps) {
     for (const auto& [name, has] : capabilityFlags(caps)) (has ? present : missing).push_back(name);
     out << "  has:          " << wrappedList(present) << "\n";
     out << "  lacks:        " << wrappedList(missing) << "\n";
-    if (!caps.disabled.empty()) out << "  disabled:     " << joinWith(caps.disabled, ", ") << " (capability mask)\n";
+    if (!caps.disabled.empty())
+        out << "  disabled:     " << joinWith(caps.disabled, ", ") << " (capability mask)\n";
 }
 
 void printReports(std::ostream& out, const std::vector<ProviderReport>& reports) {
@@ -126,7 +127,8 @@ void printReports(std::ostream& out, const std::vector<ProviderReport>& reports)
         printCaps(out, *report.caps);
         for (const BackendVerdict& backend : report.backends)
             out << "  back end " << backend.name << ": "
-                << (backend.why_not.empty() ? std::string("can run") : "cannot run: " + backend.why_not) << "\n";
+                << (backend.why_not.empty() ? std::string("can run") : "cannot run: " + backend.why_not)
+                << "\n";
     }
     out << "\nback ends:\n";
     for (const BackendInfo& backend : backends())
@@ -180,7 +182,8 @@ nlohmann::ordered_json reportsObject(const std::vector<ProviderReport>& reports)
     }
     j["backends"] = nlohmann::ordered_json::array();
     for (const BackendInfo& backend : backends())
-        j["backends"].push_back({{"name", backend.name}, {"summary", backend.summary}, {"needs", backend.needs}});
+        j["backends"].push_back(
+            {{"name", backend.name}, {"summary", backend.summary}, {"needs", backend.needs}});
     return j;
 }
 

@@ -18,26 +18,30 @@ constexpr int kExitBadInput = 2;
 int runCli(int argc, char** argv) {
     using namespace synvis::cli;
 
-    CLI::App app{"synvis: synthetic vision. Which targets can an observer see? Renders the scene off-screen "
-                 "from the observer's eye and compares images on the GPU.",
-                 "synvis"};
+    CLI::App app{
+        "synvis: synthetic vision. Which targets can an observer see? Renders the scene off-screen "
+        "from the observer's eye and compares images on the GPU.",
+        "synvis"};
     app.set_version_flag("--version", std::string("synvis ") + versionString());
     app.require_subcommand(1);
 
     RunOptions run_options;
-    CLI::App* run = app.add_subcommand("run", "Evaluate which targets each observer sees, and print the counts");
+    CLI::App* run =
+        app.add_subcommand("run", "Evaluate which targets each observer sees, and print the counts");
     addRunOptions(*run, run_options);
 
     InfoOptions info_options;
-    CLI::App* info =
-        app.add_subcommand("info", "List the context providers and back ends, whether they work here, and limits");
+    CLI::App* info = app.add_subcommand(
+        "info", "List the context providers and back ends, whether they work here, and limits");
     addInfoOptions(*info, info_options);
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
         if (error.get_exit_code() == 0) return app.exit(error);  // --help, --version: printed on stdout
-        const char* help = run->parsed() ? "synvis run --help" : info->parsed() ? "synvis info --help" : "synvis --help";
+        const char* help = run->parsed()    ? "synvis run --help"
+                           : info->parsed() ? "synvis info --help"
+                                            : "synvis --help";
         // CLI11 reports a mistyped subcommand as a missing one; say what was typed instead.
         const bool unknown_subcommand = !run->parsed() && !info->parsed() && argc > 1 && argv[1][0] != '-';
         if (unknown_subcommand)

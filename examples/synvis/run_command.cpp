@@ -75,11 +75,12 @@ Status checkSizesFit(const std::vector<Observer>& observers, const Scene& scene,
     for (const Observer& observer : observers) {
         if (observer.width <= max_width && observer.height <= max_height) continue;
         const std::string size = std::to_string(observer.width) + "x" + std::to_string(observer.height);
-        if (!options.size.empty()) return badInput("--size " + options.size + ": larger than supported (" + limit + ")");
+        if (!options.size.empty())
+            return badInput("--size " + options.size + ": larger than supported (" + limit + ")");
         std::size_t index = 0;
         while (index < scene.observers.size() && scene.observers[index].name != observer.name) ++index;
-        return badInput(scene.source + ": observers[" + std::to_string(index) + "] (" + observer.name + "): size " +
-                        size + " is larger than supported (" + limit + ")");
+        return badInput(scene.source + ": observers[" + std::to_string(index) + "] (" + observer.name +
+                        "): size " + size + " is larger than supported (" + limit + ")");
     }
     return {};
 }
@@ -88,7 +89,8 @@ Status prepareDumpDirectory(const std::string& directory) {
     if (directory.empty()) return {};
     std::error_code error;
     std::filesystem::create_directories(directory, error);
-    if (error) return badInput("--dump-images " + directory + ": cannot create the directory: " + error.message());
+    if (error)
+        return badInput("--dump-images " + directory + ": cannot create the directory: " + error.message());
     if (!std::filesystem::is_directory(directory))
         return badInput("--dump-images " + directory + ": exists and is not a directory");
     return {};
@@ -110,7 +112,8 @@ int runCommand(const RunOptions& options) {
     QueryOptions query;
     query.reduction = *parseReduction(options.reduction);  // validated by the option
     query.dump_images_dir = options.dump_images_dir;
-    if (Status prepared = prepareDumpDirectory(options.dump_images_dir); !prepared) return reportError(prepared.error());
+    if (Status prepared = prepareDumpDirectory(options.dump_images_dir); !prepared)
+        return reportError(prepared.error());
 
     SessionOptions session_options;
     session_options.context = options.context;
@@ -128,7 +131,8 @@ int runCommand(const RunOptions& options) {
         printMessage("back end choices: " + session.device().choices());
     }
 
-    if (Status fits = checkSizesFit(*observers, scene, options, session.caps()); !fits) return reportError(fits.error());
+    if (Status fits = checkSizesFit(*observers, scene, options, session.caps()); !fits)
+        return reportError(fits.error());
     if (Status uploaded = session.setScene(scene); !uploaded) return reportError(uploaded.error());
 
     std::vector<QueryResult> results;
@@ -138,7 +142,8 @@ int runCommand(const RunOptions& options) {
             Result<QueryResult> result = session.evaluate(observer, algorithm, query);
             if (!result) {
                 Error error = result.error();
-                error.message = "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
+                error.message =
+                    "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
                 return reportError(error);
             }
             if (options.json) {
