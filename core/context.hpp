@@ -27,6 +27,10 @@ public:
     // A default framebuffer (pbuffer, OSMesa buffer, window) that passes can draw into without FBOs.
     virtual bool hasDefaultFramebuffer() const = 0;
     virtual Status resizeDefaultFramebuffer(int width, int height) = 0;
+
+    // Whether the drawable can be bound as a texture image (EGL_BIND_TO_TEXTURE_RGBA with
+    // eglBindTexImage, the EGL form of WGL_ARB_render_texture), which would make copies needless.
+    virtual bool drawableBindsToTexture() const { return false; }
 };
 
 // One row per provider: DESIGN.md's creator table.

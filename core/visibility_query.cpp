@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/class_counting.hpp"
+#include "core/count_encoding.hpp"
 #include "core/pass_images.hpp"
 #include "core/screen_rect.hpp"
 
@@ -73,6 +74,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.algorithm = algorithmName(algorithm);
     result.backend = device.name();
     result.reduction = reduction->name();
+    result.count_encoding = on_gpu ? countEncodingName(chooseCountEncoding(device.caps())) : "cpu";
     result.width = w;
     result.height = h;
 
