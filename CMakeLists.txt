@@ -45,7 +45,8 @@ add_custom_command(
 
 file(GLOB SYNVIS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 file(GLOB SYNVIS_GL_SOURCES CONFIGURE_DEPENDS backends/gl/*.cpp)
-file(GLOB SYNVIS_BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cpp backends/fbo_mrt/*.cpp backends/cpu_readback/*.cpp)
+file(GLOB SYNVIS_BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cpp backends/fbo_mrt/*.cpp backends/rtt_copy/*.cpp
+  backends/cpu_readback/*.cpp)
 set(SYNVIS_CONTEXT_SOURCES
   backends/context/context_registry.cpp
   backends/context/egl_common.cpp

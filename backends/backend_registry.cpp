@@ -3,6 +3,7 @@
 
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
+#include "backends/rtt_copy/rtt_copy_device.hpp"
 #include "core/backend.hpp"
 
 namespace synvis {
@@ -18,6 +19,10 @@ const BackendRow kBackendRows[] = {
     {{"fbo-mrt", "framebuffer objects with multiple render targets; GPU compare and ping-pong reduction",
       "GL 3.3 core features: GLSL 3.30, FBOs, integer textures, 2 draw buffers"},
      fboMrtMissing, createFboMrtDevice},
+    {{"rtt-copy", "GL 2.1 render-to-texture: draw into the drawable, glCopyTexSubImage2D into textures, "
+                  "copy-back reductions",
+      "GLSL 1.10, ARB_depth_texture and a drawable (pbuffer, OSMesa buffer or window); no FBO"},
+     rttCopyMissing, createRttCopyDevice},
     {{"cpu-readback", "fixed-function passes read back with glReadPixels; compare and count on the CPU",
       "GL 1.1 fixed function (compatibility context), and FBOs or a drawable"},
      cpuReadbackMissing, createCpuReadbackDevice},

@@ -84,7 +84,7 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
                 }
             }
         }
-        if (reduction.kind == Reduction::Kind::PingPong) {
+        if (reduction.kind == Reduction::Kind::PingPong || reduction.kind == Reduction::Kind::CopyReduce) {
             const int k = std::max(1, reduction.stop_size);
             for (int step = 0; (w > k || h > k) && step < maxReductionSteps(encoding); ++step) {
                 const int nw = (w + 1) / 2, nh = (h + 1) / 2;

@@ -1,6 +1,7 @@
 #include "core/reduction.hpp"
 
 #include <cstdlib>
+#include <utility>
 
 namespace synvis {
 
@@ -9,6 +10,7 @@ std::string Reduction::name() const {
         case Kind::Auto: return "auto";
         case Kind::Cpu: return "cpu";
         case Kind::PingPong: return "pingpong:" + std::to_string(stop_size);
+        case Kind::CopyReduce: return "copy-reduce:" + std::to_string(stop_size);
     }
     return "?";
 }
@@ -20,9 +22,11 @@ std::optional<Reduction> parseReduction(const std::string& text) {
         r.kind = Reduction::Kind::Cpu;
         return r;
     }
-    const std::string prefix = "pingpong";
-    if (text.rfind(prefix, 0) != 0) return std::nullopt;
-    r.kind = Reduction::Kind::PingPong;
+    std::string prefix;
+    for (const auto& [name, kind] : {std::pair<std::string, Reduction::Kind>{"pingpong", Reduction::Kind::PingPong},
+                                     {"copy-reduce", Reduction::Kind::CopyReduce}})
+        if (text.rfind(name, 0) == 0) prefix = name, r.kind = kind;
+    if (prefix.empty()) return std::nullopt;
     if (text.size() == prefix.size()) return r;
     if (text[prefix.size()] != ':' || text.size() == prefix.size() + 1) return std::nullopt;
     const std::string digits = text.substr(prefix.size() + 1);

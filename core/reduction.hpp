@@ -8,16 +8,17 @@ namespace synvis {
 struct Reduction {
     enum class Kind {
         Auto,      // the device's best
-        PingPong,  // quarter-area GPU passes down to k x k, then the CPU adds the rest
-        Cpu        // read the class buffer back and count on the CPU
+        PingPong,    // quarter-area GPU passes between FBO textures down to k x k, the CPU adds the rest
+        CopyReduce,  // the same steps drawn into the drawable and copied back (glCopyTexSubImage2D)
+        Cpu          // read the class buffer back and count on the CPU
     };
     Kind kind = Kind::Auto;
-    int stop_size = 1;  // k, for PingPong
+    int stop_size = 1;  // k, for PingPong and CopyReduce
 
-    std::string name() const;  // "auto", "pingpong:1", "cpu"
+    std::string name() const;  // "auto", "pingpong:1", "copy-reduce:16", "cpu"
 };
 
-// "auto", "cpu", "pingpong" (k = 1) or "pingpong:K".
+// "auto", "cpu", "pingpong" / "copy-reduce" (k = 1) or "pingpong:K" / "copy-reduce:K".
 std::optional<Reduction> parseReduction(const std::string& text);
 
 }  // namespace synvis

@@ -115,6 +115,7 @@ struct Counters {
     long long passes = 0;
     long long draw_calls = 0;
     long long pixels_read_back = 0;
+    long long texture_copies = 0;  // glCopyTexSubImage2D from the drawable (rtt-copy)
 };
 
 class Device {

@@ -46,13 +46,20 @@ rhi::TextureId attachmentWithRole(rhi::Device& device, rhi::RenderTargetId targe
 }
 
 Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
+    using Kind = Reduction::Kind;
     if (!caps.shaders) {
-        if (asked.kind == Reduction::Kind::PingPong)
+        if (asked.kind == Kind::PingPong || asked.kind == Kind::CopyReduce)
             return unavailable("reduction " + asked.name() +
                                " needs shaders; this back end compares and counts on the CPU (use --reduction cpu)");
-        return Reduction{Reduction::Kind::Cpu, 1};
+        return Reduction{Kind::Cpu, 1};
     }
-    if (asked.kind == Reduction::Kind::Auto) return Reduction{Reduction::Kind::PingPong, 1};
+    // The GPU steps render into textures: through FBOs (pingpong) or through the drawable (copy-reduce).
+    const Kind gpu_steps = caps.framebuffer_object ? Kind::PingPong : Kind::CopyReduce;
+    if (asked.kind == Kind::Auto) return Reduction{gpu_steps, 1};
+    if (asked.kind != Kind::Cpu && asked.kind != gpu_steps)
+        return unavailable("reduction " + asked.name() + " does not exist on this back end: it renders into textures " +
+                           (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"
+                                                    : "by copying the drawable (use copy-reduce:K)"));
     return asked;
 }
 

@@ -73,6 +73,10 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     if (atLeast(3, 2)) c.core_profile = (getInt(gl, GL_CONTEXT_PROFILE_MASK) & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
     const std::string glsl = (atLeast(2, 0) || has("GL_ARB_shading_language_100")) ? str(gl, GL_SHADING_LANGUAGE_VERSION) : "";
     if (!glsl.empty()) std::sscanf(glsl.c_str(), "%d.%d", &c.glsl_major, &c.glsl_minor);
+    // GL 2.0 mandates GLSL 1.10. Mesa answers no string at all when told to pretend to be GLSL 1.10
+    // (MESA_GLSL_VERSION_OVERRIDE=110: "Invalid GLSL version in shading_language_version()"),
+    // yet compiles #version 110; the version number decides, not the missing string.
+    if (c.glsl_major == 0 && atLeast(2, 0) && gl.CreateShader) c.glsl_major = 1, c.glsl_minor = 10;
     c.shaders = (c.glsl_major > 1 || (c.glsl_major == 1 && c.glsl_minor >= 10)) && gl.CreateShader && gl.LinkProgram;
     c.glsl_330 = c.shaders && (c.glsl_major > 3 || (c.glsl_major == 3 && c.glsl_minor >= 30));
     c.framebuffer_object = (atLeast(3, 0) || has("GL_ARB_framebuffer_object")) && gl.GenFramebuffers;

@@ -23,7 +23,7 @@ namespace synvis::gl {
     X(ClearColor) X(ClearDepth) X(Clear) X(ReadPixels) X(PixelStorei) X(Finish) X(Flush)          \
     X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(TexSubImage2D) X(TexParameteri)  \
     X(DepthFunc) X(DepthMask) X(ColorMask) X(BlendFunc) X(DrawElements) X(DrawArrays) X(ReadBuffer)  \
-    X(DrawBuffer) X(CopyTexSubImage2D)
+    X(DrawBuffer) X(CopyTexSubImage2D) X(GetTexImage)
 
 // Fixed function (compatibility contexts only)
 #define SYNVIS_GL_FUNCTIONS_FIXED(X)                                                                \

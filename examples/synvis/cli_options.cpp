@@ -56,9 +56,9 @@ CLI::Validator reductionValidator() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             if (parseReduction(text)) return {};
-            return "'" + text + "' is not a reduction; expected auto, cpu, pingpong or pingpong:K";
+            return "'" + text + "' is not a reduction; expected auto, cpu, pingpong[:K] or copy-reduce[:K]";
         },
-        "auto|cpu|pingpong|pingpong:K");
+        "auto|cpu|pingpong[:K]|copy-reduce[:K]");
 }
 
 // Checked with the library's own mask parser on empty caps, so the CLI accepts exactly what
@@ -120,7 +120,8 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->check(CLI::IsMember(contextChoices()))
         ->capture_default_str();
     run.add_option("--reduction", options.reduction,
-                   "How class buffers become counts: pingpong:K reduces on the GPU to KxK, then the CPU adds")
+                   "How class buffers become counts: pingpong:K (FBO back ends) or copy-reduce:K (rtt-copy) "
+                   "reduce on the GPU to KxK, then the CPU adds the rest; cpu counts it all on the CPU")
         ->type_name("REDUCTION")
         ->check(reductionValidator())
         ->capture_default_str();
