@@ -49,6 +49,8 @@ nlohmann::ordered_json resultObject(const QueryResult& result) {
     j["backend"] = result.backend;
     j["context"] = result.context;
     j["reduction"] = result.reduction;
+    j["backend_reason"] = result.backend_reason;
+    j["count_encoding"] = result.count_encoding;
     j["width"] = result.width;
     j["height"] = result.height;
     j["targets"] = nlohmann::ordered_json::array();

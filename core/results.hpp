@@ -23,6 +23,7 @@ struct TimingMs {
 
 struct QueryResult {
     std::string observer, algorithm, backend, context, reduction;
+    std::string backend_reason;  // why this back end: "asked for", or auto's one line
     std::string count_encoding;  // how the GPU held counts: "uint32", "float32", "rgba8-digits"; "cpu" when none
     int width = 0, height = 0;
     std::vector<TargetResult> targets;

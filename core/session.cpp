@@ -67,6 +67,7 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
     auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
     if (!result) return result.error();
     result->context = s.context->provider();
+    result->backend_reason = s.reason;
     return result;
 }
 

@@ -1,5 +1,7 @@
 // Whole-scene and target-only passes share this exact vertex code, so a target's pixels and
-// depths agree bit for bit between the two renders.
+// depths agree bit for bit between the two renders. Lighting is per vertex (Gouraud), as in
+// fixed-function GL and the CPU model of core/lighting.cpp: Lambert from ambient and directional
+// lights with the normal turned toward the eye (two-sided surfaces), then exponential fog.
 SV_ATTRIBUTE vec3 a_position;
 SV_ATTRIBUTE vec3 a_normal;
 SV_ATTRIBUTE vec2 a_uv;
@@ -7,16 +9,32 @@ SV_ATTRIBUTE vec2 a_uv;
 uniform mat4 u_mvp;            // proj * view * model, rounded once on the CPU
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;  // inverse transpose of the model's upper 3x3
+uniform vec3 u_ambient;
+uniform int u_light_count;
+uniform vec3 u_to_light[4];    // unit vectors toward each directional light
+uniform vec3 u_light_color[4];
+uniform vec3 u_eye;
+uniform float u_fog_density;
 
-SV_VARYING vec3 v_world_position;
-SV_VARYING vec3 v_world_normal;
+SV_VARYING vec3 v_light;       // what multiplies the material colour
+SV_VARYING float v_fog;        // 1: no fog, 0: all fog
 SV_VARYING vec2 v_uv;
 
 SV_INVARIANT_POSITION
 
 void main() {
     gl_Position = u_mvp * vec4(a_position, 1.0);
-    v_world_position = (u_model * vec4(a_position, 1.0)).xyz;
-    v_world_normal = u_normal_matrix * a_normal;
+    vec3 world = (u_model * vec4(a_position, 1.0)).xyz;
+    vec3 to_eye = u_eye - world;
+    vec3 n = u_normal_matrix * a_normal;
+    n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
+    if (dot(n, to_eye) < 0.0) n = -n;
+    vec3 light = u_ambient;
+    for (int i = 0; i < 4; ++i) {
+        if (i >= u_light_count) break;
+        light += u_light_color[i] * max(dot(n, u_to_light[i]), 0.0);
+    }
+    v_light = light;
+    v_fog = exp(-u_fog_density * length(to_eye));
     v_uv = a_uv;
 }

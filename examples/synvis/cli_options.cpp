@@ -134,6 +134,12 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
         ->type_name("DIR");
     addDisableOption(run, options.disable);
+    run.add_option("--frames", options.frames,
+                   "Evaluate each query N times: the first warms up (shader compiles, allocations), timings "
+                   "are the medians of the rest, and every frame must give the same counts")
+        ->type_name("N")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
     run.add_flag("-v,--verbose", options.verbose, "Say what the library chose and why");
 }
 

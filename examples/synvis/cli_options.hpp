@@ -24,6 +24,7 @@ struct RunOptions {
     std::string observer;
     bool json = false;
     std::string dump_images_dir;
+    int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     std::string disable;
     bool verbose = false;
 };

@@ -1,5 +1,6 @@
 #include "examples/synvis/run_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -96,6 +97,47 @@ Status prepareDumpDirectory(const std::string& directory) {
     return {};
 }
 
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+bool sameCounts(const QueryResult& a, const QueryResult& b) {
+    if (a.targets.size() != b.targets.size()) return false;
+    for (std::size_t i = 0; i < a.targets.size(); ++i)
+        if (a.targets[i].total != b.targets[i].total || a.targets[i].visible != b.targets[i].visible ||
+            a.targets[i].hazy != b.targets[i].hazy)
+            return false;
+    return true;
+}
+
+// Runs one query `frames` times; images are dumped from the last frame only.
+Result<QueryResult> evaluateFrames(Session& session, const Observer& observer, Algorithm algorithm,
+                                   const QueryOptions& query, int frames) {
+    QueryOptions quiet = query;
+    quiet.dump_images_dir.clear();
+    std::vector<QueryResult> runs;
+    for (int frame = 0; frame < frames; ++frame) {
+        Result<QueryResult> result = session.evaluate(observer, algorithm, frame + 1 == frames ? query : quiet);
+        if (!result) return result.error();
+        if (!runs.empty() && !sameCounts(runs.front(), *result))
+            return internalError("frame " + std::to_string(frame) + " gave other counts than frame 0");
+        runs.push_back(std::move(*result));
+    }
+    QueryResult last = runs.back();
+    if (frames > 1) {
+        const auto pick = [&](double TimingMs::*field) {
+            std::vector<double> v;
+            for (std::size_t i = 1; i < runs.size(); ++i) v.push_back(runs[i].timing_ms.*field);
+            return median(v);
+        };
+        last.timing_ms = {pick(&TimingMs::render), pick(&TimingMs::compare), pick(&TimingMs::reduce),
+                          pick(&TimingMs::total)};
+    }
+    return last;
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& options) {
@@ -139,7 +181,7 @@ int runCommand(const RunOptions& options) {
     bool first_table = true;
     for (const Observer& observer : *observers) {
         for (Algorithm algorithm : algorithms) {
-            Result<QueryResult> result = session.evaluate(observer, algorithm, query);
+            Result<QueryResult> result = evaluateFrames(session, observer, algorithm, query, options.frames);
             if (!result) {
                 Error error = result.error();
                 error.message =
