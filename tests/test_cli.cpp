@@ -158,11 +158,12 @@ std::string validScene(const std::string& meshes_extra = "", const std::string& 
 // The result object of DESIGN.md's --json schema, checked key by key.
 void checkResultSchema(const nlohmann::json& result) {
     REQUIRE(result.is_object());
-    const std::vector<std::string> keys = {"observer", "algorithm", "backend", "context",  "reduction",
-                                           "width",    "height",    "targets", "timing_ms"};
+    const std::vector<std::string> keys = {"observer", "algorithm", "backend",  "context", "reduction",
+                                           "backend_reason", "count_encoding", "width", "height", "targets",
+                                           "timing_ms"};
     CHECK(result.size() == keys.size());
     for (const std::string& key : keys) REQUIRE_MESSAGE(result.contains(key), "missing key " << key);
-    for (const char* key : {"observer", "algorithm", "backend", "context", "reduction"})
+    for (const char* key : {"observer", "algorithm", "backend", "context", "reduction", "backend_reason", "count_encoding"})
         CHECK_MESSAGE(result[key].is_string(), key);
     CHECK(result["width"].is_number_integer());
     CHECK(result["height"].is_number_integer());
