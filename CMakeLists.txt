@@ -10,6 +10,7 @@ endif()
 
 option(SYNVIS_WITH_OSMESA "OSMesa context provider" ON)
 option(SYNVIS_WITH_GLFW "GLFW window context provider" ON)
+option(SYNVIS_WITH_GLX "GLX pbuffer context provider (X11; Debian: libx11-dev libglx-dev)" ON)
 option(SYNVIS_WITH_EMBREE "Embree ray-casting ground truth and peer" ON)
 option(SYNVIS_BUILD_TESTS "doctest unit and end-to-end tests" ON)
 
@@ -25,6 +26,10 @@ if(SYNVIS_WITH_OSMESA)
 endif()
 if(SYNVIS_WITH_GLFW)
   find_package(glfw3 3.3 REQUIRED)
+endif()
+if(SYNVIS_WITH_GLX)
+  pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
+  pkg_check_modules(GLX REQUIRED IMPORTED_TARGET glx)
 endif()
 if(SYNVIS_WITH_EMBREE)
   find_package(embree 3 REQUIRED)
@@ -51,12 +56,16 @@ set(SYNVIS_CONTEXT_SOURCES
   backends/context/context_registry.cpp
   backends/context/egl_common.cpp
   backends/context/egl_surfaceless_context.cpp
-  backends/context/egl_device_context.cpp)
+  backends/context/egl_device_context.cpp
+  legacy/egl_pbuffer_context.cpp)
 if(SYNVIS_WITH_OSMESA)
   list(APPEND SYNVIS_CONTEXT_SOURCES backends/context/osmesa_context.cpp)
 endif()
 if(SYNVIS_WITH_GLFW)
   list(APPEND SYNVIS_CONTEXT_SOURCES backends/context/glfw_context.cpp)
+endif()
+if(SYNVIS_WITH_GLX)
+  list(APPEND SYNVIS_CONTEXT_SOURCES legacy/glx_pbuffer_context.cpp)
 endif()
 
 add_library(synvis STATIC
@@ -67,6 +76,7 @@ target_compile_options(synvis PRIVATE ${SYNVIS_WARNINGS})
 target_compile_definitions(synvis PUBLIC
   $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
   $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
+  $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>
   GLM_FORCE_CTOR_INIT)
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
 target_link_libraries(synvis PUBLIC glm::glm PRIVATE PkgConfig::EGL nlohmann_json::nlohmann_json
@@ -76,6 +86,10 @@ if(SYNVIS_WITH_OSMESA)
 endif()
 if(SYNVIS_WITH_GLFW)
   target_link_libraries(synvis PRIVATE glfw)
+endif()
+if(SYNVIS_WITH_GLX)
+  # libGLX (glvnd) and libX11 only: GLX entry points, not libGL's gl* symbols.
+  target_link_libraries(synvis PRIVATE PkgConfig::GLX PkgConfig::X11)
 endif()
 
 file(GLOB SYNVIS_CLI_SOURCES CONFIGURE_DEPENDS examples/synvis/*.cpp)
@@ -104,3 +118,7 @@ if(SYNVIS_BUILD_TESTS)
   add_dependencies(synvis_tests synvis_cli)
   include(${CMAKE_SOURCE_DIR}/cmake/test_registration.cmake)
 endif()
+
+add_executable(synvis_minimal_example examples/minimal/minimal_example.cpp)
+target_compile_options(synvis_minimal_example PRIVATE ${SYNVIS_WARNINGS})
+target_link_libraries(synvis_minimal_example PRIVATE synvis)
