@@ -7,9 +7,9 @@
 
 namespace synvis {
 
-enum class Algorithm { Color, FalseColor };
+enum class Algorithm { Color, FalseColor, Hazy };
 
-const char* algorithmName(Algorithm algorithm);  // "color", "false-color"
+const char* algorithmName(Algorithm algorithm);  // "color", "false-color", "hazy"
 std::optional<Algorithm> parseAlgorithm(const std::string& name);
 const std::vector<Algorithm>& allAlgorithms();
 
@@ -26,8 +26,9 @@ struct AlgorithmNeeds {
     bool scene_color = false;        // whole-scene shaded colour
     bool scene_id = false;           // whole-scene false-colour IDs
     bool target_only_color = false;  // each target alone, shaded
+    bool depth_textures = false;     // scene and target-only depths are compared
     const char* compare_shader = ""; // shaders/<name>.glsl
-    int classes = 2;                 // covered, visible (and hazy where the algorithm has it)
+    int classes = 2;                 // covered, visible; hazy adds hazy and the colour-difference sum
 };
 AlgorithmNeeds needsOf(Algorithm algorithm);
 
@@ -35,12 +36,31 @@ AlgorithmNeeds needsOf(Algorithm algorithm);
 struct PixelClass {
     bool covered = false;  // the target covers the pixel when drawn alone
     bool visible = false;
+    bool hazy = false;
+    int color_difference = 0;  // hazy pixels: RGB distance / sqrt(3), in 1/255 units (0..255)
 };
+
+// Largest difference of two 24-bit depth values (in units of 1 / (2^24 - 1)) that counts as "the
+// same depth". Both passes run the same vertex code with the same matrix (invariant gl_Position),
+// so a target's depths agree bit for bit on one driver; 2 units absorbs a driver that rounds the
+// two passes' interpolation differently, and is far below any real gap between two surfaces
+// (one unit is 1/16777215 of the near-far range in window depth).
+constexpr std::uint32_t kDepthToleranceUnits = 2;
 
 // The CPU reference of each compare shader (used where a device has no shaders).
 // Colours are RGBA8, IDs 24-bit as written by ObjectId attachments.
-PixelClass classifyPixel(Algorithm algorithm, std::uint32_t target_id, const std::uint8_t* scene_rgba,
-                         std::uint32_t scene_id, const std::uint8_t* target_rgba, std::uint32_t target_only_id);
+struct PixelInputs {
+    const std::uint8_t* scene_rgba = nullptr;   // RGBA8
+    std::uint32_t scene_id = 0;
+    std::uint32_t scene_depth = 0;              // 24-bit window depth
+    const std::uint8_t* target_rgba = nullptr;
+    std::uint32_t target_only_id = 0;
+    std::uint32_t target_depth = 0;
+};
+PixelClass classifyPixel(Algorithm algorithm, std::uint32_t target_id, const PixelInputs& in);
+
+// RGB distance of two RGBA8 colours over sqrt(3), in 1/255 units, rounded: 0..255.
+int colorDifference(const std::uint8_t* a, const std::uint8_t* b);
 
 bool colorsMatch(const std::uint8_t* a, const std::uint8_t* b, int tolerance_levels = kColorToleranceLevels);
 

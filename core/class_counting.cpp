@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "core/count_encoding.hpp"
 
@@ -44,7 +45,10 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
 
     // One pass gives every class, except with digits: there one pass per class.
     const int passes = encoding == CountEncoding::Rgba8Digits ? needs.classes : 1;
-    std::uint64_t by_class[3] = {0, 0, 0};
+    std::uint64_t by_class[4] = {0, 0, 0, 0};
+    // The colour-difference channel adds up to 255 per pixel: after 12 quarter-area steps a texel
+    // holds at most 255 * 4^12 < 2^32, so the GPU stops there and the CPU adds the rest.
+    const int max_steps = needs.classes > 3 ? std::min(12, maxReductionSteps(encoding)) : maxReductionSteps(encoding);
     for (int pass_class = 0; pass_class < passes; ++pass_class) {
         // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
         const auto t_compare = Clock::now();
@@ -55,10 +59,13 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
         if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
         if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
         if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
+        if (in.scene_depth) pass.textures.push_back({"u_scene_depth", in.scene_depth});
+        if (in.target_depth) pass.textures.push_back({"u_target_depth", in.target_depth});
         pass.textures.push_back({"u_target_id", in.target_id_texture});
         pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
                          rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
                          rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
+                         rhi::Uniform::floats("u_depth_tolerance", float(kDepthToleranceUnits)),
                          rhi::Uniform::ints("u_class", pass_class)};
         SYNVIS_TRY(device.drawFullscreen(*class_target, pass));
         device.finish();
@@ -76,17 +83,21 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
                 const ChannelSums c = sumCountTexels(encoding, one);
                 PixelClass& p = (*classes)[i];
                 if (passes == 1) {
-                    p = {c.channel[0] != 0, c.channel[1] != 0};
+                    p = {c.channel[0] != 0, c.channel[1] != 0, c.channel[2] != 0, int(c.channel[3])};
                 } else if (pass_class == 0) {
                     p.covered = c.channel[0] != 0;
                 } else if (pass_class == 1) {
                     p.visible = c.channel[0] != 0;
+                } else if (pass_class == 2) {
+                    p.hazy = c.channel[0] != 0;
+                } else {
+                    p.color_difference = int(c.channel[0]);
                 }
             }
         }
         if (reduction.kind == Reduction::Kind::PingPong || reduction.kind == Reduction::Kind::CopyReduce) {
             const int k = std::max(1, reduction.stop_size);
-            for (int step = 0; (w > k || h > k) && step < maxReductionSteps(encoding); ++step) {
+            for (int step = 0; (w > k || h > k) && step < max_steps; ++step) {
                 const int nw = (w + 1) / 2, nh = (h + 1) / 2;
                 rhi::FullscreenPassDesc r;
                 r.label = "reduce step " + std::to_string(step);
@@ -105,19 +116,19 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
         SYNVIS_TRY(device.readTexture(source, {0, 0, w, h}, texels.data(), texels.size()));
         const ChannelSums sums = sumCountTexels(encoding, texels);
         if (passes == 1) {
-            for (int c = 0; c < 3; ++c) by_class[c] = sums.channel[c];
+            for (int c = 0; c < 4; ++c) by_class[c] = sums.channel[c];
         } else {
             by_class[pass_class] = sums.channel[0];
         }
         times.reduce_ms += msSince(t_reduce);
     }
-    return ClassCounts{by_class[0], by_class[1], by_class[2]};
+    return ClassCounts{by_class[0], by_class[1], by_class[2], needs.classes > 3 ? by_class[3] : 0};
 }
 
 Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes) {
     const auto t0 = Clock::now();
     const std::size_t n = std::size_t(in.rect.area());
-    std::vector<std::uint8_t> scene_color, scene_id, target_color, target_id(n * 4);
+    std::vector<std::uint8_t> scene_color, scene_id, target_color, target_id, scene_depth, target_depth;
     const auto read = [&](rhi::TextureId t, std::vector<std::uint8_t>& dst) -> Status {
         if (!t) return {};
         dst.resize(n * 4);
@@ -127,16 +138,31 @@ Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, Cou
     SYNVIS_TRY(read(in.scene_id, scene_id));
     SYNVIS_TRY(read(in.target_color, target_color));
     SYNVIS_TRY(read(in.target_id_texture, target_id));
+    SYNVIS_TRY(read(in.scene_depth, scene_depth));
+    SYNVIS_TRY(read(in.target_depth, target_depth));
     if (classes) classes->resize(n);
     static const std::uint8_t kNone[4] = {0, 0, 0, 0};
+    // Depths read back as GL_UNSIGNED_INT carry the 24-bit value in the high bits.
+    const auto depthAt = [&](const std::vector<std::uint8_t>& d, std::size_t i) -> std::uint32_t {
+        if (d.empty()) return 0;
+        std::uint32_t v;
+        std::memcpy(&v, &d[i * 4], 4);
+        return v >> 8;
+    };
     ClassCounts counts;
     for (std::size_t i = 0; i < n; ++i) {
-        const std::uint8_t* sc = scene_color.empty() ? kNone : &scene_color[i * 4];
-        const std::uint32_t sid = scene_id.empty() ? 0 : decodeId(&scene_id[i * 4]);
-        const std::uint8_t* tc = target_color.empty() ? kNone : &target_color[i * 4];
-        const PixelClass c = classifyPixel(in.algorithm, in.target_id, sc, sid, tc, decodeId(&target_id[i * 4]));
+        PixelInputs p;
+        p.scene_rgba = scene_color.empty() ? kNone : &scene_color[i * 4];
+        p.scene_id = scene_id.empty() ? 0 : decodeId(&scene_id[i * 4]);
+        p.scene_depth = depthAt(scene_depth, i);
+        p.target_rgba = target_color.empty() ? kNone : &target_color[i * 4];
+        p.target_only_id = target_id.empty() ? 0 : decodeId(&target_id[i * 4]);
+        p.target_depth = depthAt(target_depth, i);
+        const PixelClass c = classifyPixel(in.algorithm, in.target_id, p);
         counts.covered += c.covered;
         counts.visible += c.visible;
+        counts.hazy += c.hazy;
+        counts.difference_sum += std::uint64_t(c.color_difference);
         if (classes) (*classes)[i] = c;
     }
     // Reading back is this path's reduction; classifying is its compare.

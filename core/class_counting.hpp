@@ -13,6 +13,7 @@ namespace synvis {
 
 struct ClassCounts {
     std::uint64_t covered = 0, visible = 0, hazy = 0;
+    std::uint64_t difference_sum = 0;  // over hazy pixels, in 1/255 units
 };
 
 // What the compare reads for one target. Textures are 0 where the algorithm needs none.
@@ -22,6 +23,7 @@ struct CompareInputs {
     rhi::Rect rect;  // the target's screen rectangle; everything outside is not the target's
     int width = 0, height = 0;
     rhi::TextureId scene_color = 0, scene_id = 0, target_color = 0, target_id_texture = 0;
+    rhi::TextureId scene_depth = 0, target_depth = 0;
 };
 
 struct CountTimes {

@@ -10,7 +10,7 @@ FrameResources::~FrameResources() {
 
 Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& desc) {
     std::string key = desc.label + "/" + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                      (desc.depth ? "/d" : "");
+                      (desc.depth ? "/d" : "") + (desc.depth_texture ? "t" : "");
     for (const rhi::AttachmentDesc& a : desc.colors) key += "/" + std::to_string(int(a.format)) + std::to_string(int(a.role));
     if (auto it = targets_.find(key); it != targets_.end()) return it->second;
     auto id = device_.createRenderTarget(desc);

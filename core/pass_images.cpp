@@ -70,6 +70,8 @@ Status PassImages::writeVisibleSurface(int width, int height, rhi::Rect rect, co
             std::uint8_t* p = &rgba[(std::size_t(rect.y + y) * std::size_t(width) + std::size_t(rect.x + x)) * 4];
             if (c.visible) {
                 p[1] = 220;
+            } else if (c.hazy) {
+                p[0] = 230, p[1] = 200;
             } else if (c.covered) {
                 p[0] = 200;
             }

@@ -20,7 +20,7 @@ public:
     Status writeAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
                            const std::string& what, Kind kind, rhi::Rect region = {});
 
-    // Visible pixels green, covered-but-hidden red, the rest black.
+    // Visible pixels green, hazy yellow, covered-but-hidden red, the rest black.
     Status writeVisibleSurface(int width, int height, rhi::Rect rect, const ClassImage& classes,
                                const std::string& what);
 

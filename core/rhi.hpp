@@ -34,7 +34,9 @@ struct Rect {
 enum class TextureFormat {
     RGBA8,     // unsigned normalised, 4 bytes per pixel
     RGBA32UI,  // unsigned integer, 16 bytes per pixel: exact counts up to 2^32 - 1
-    RGBA32F    // float, 16 bytes per pixel: integers exact up to 2^24
+    RGBA32F,   // float, 16 bytes per pixel: integers exact up to 2^24
+    Depth24    // a render target's depth: read back as one uint32 per pixel, the 24-bit value in
+               // the high bits (GL_UNSIGNED_INT), sampled as a float in [0, 1]
 };
 std::size_t bytesPerPixel(TextureFormat format);
 
@@ -54,7 +56,8 @@ struct RenderTargetDesc {
     std::string label;
     int width = 0, height = 0;
     std::vector<AttachmentDesc> colors;
-    bool depth = false;  // a depth buffer for scene passes (depth test LESS)
+    bool depth = false;          // a depth buffer for scene passes (depth test LESS)
+    bool depth_texture = false;  // ... that passes can also sample and read back (depthAttachment)
 };
 
 // One object of the uploaded scene, drawn with the given matrix and ID.
@@ -69,6 +72,7 @@ struct ScenePassDesc {
     std::optional<Rect> scissor;  // clear and draw only here
     glm::vec4 clear_color{0.0f};  // for ShadedColor attachments (ObjectId clears to 0)
     glm::vec3 eye{0.0f};          // world-space eye, for two-sided lighting and fog
+    bool fog = true;              // false for a target alone: fog lies between eye and target
     std::vector<ObjectDraw> draws;
 };
 
@@ -116,6 +120,7 @@ struct Counters {
     long long draw_calls = 0;
     long long pixels_read_back = 0;
     long long texture_copies = 0;  // glCopyTexSubImage2D from the drawable (rtt-copy)
+    long long pixels_touched = 0;  // area of every pass's viewport or scissor
 };
 
 class Device {
@@ -133,9 +138,13 @@ public:
     virtual Result<RenderTargetId> createRenderTarget(const RenderTargetDesc& desc) = 0;
     virtual void destroyRenderTarget(RenderTargetId target) = 0;
     virtual TextureId attachment(RenderTargetId target, int index) const = 0;
+    virtual TextureId depthAttachment(RenderTargetId target) const = 0;  // 0 unless depth_texture
 
     // Scene draws write every colour attachment according to its role: in one pass where the
-    // device has MRT, emulated by one pass per attachment where not.
+    // device has MRT, emulated by one pass per attachment where not. Objects whose material has
+    // alpha < 1 are blended over what is behind them in ShadedColor attachments and write no
+    // depth; in ObjectId attachments they write their ID like any other surface. Materials with
+    // an alpha cut-off discard the texels below it in every attachment.
     virtual Status drawScene(RenderTargetId target, const ScenePassDesc& pass) = 0;
 
     // Full-screen passes need caps().shaders.

@@ -37,6 +37,7 @@ struct Material {
     glm::vec3 color{0.8f, 0.8f, 0.8f};
     float alpha = 1.0f;  // < 1: translucent
     int texture = -1;    // index into Scene::images, multiplied with color
+    float alpha_cutoff = 0.0f;  // > 0: texels whose alpha is below it are cut away (foliage, nets)
 };
 
 struct Object {

@@ -3,7 +3,8 @@
 //   meshes         {}      name -> exactly one of
 //                          {"obj": "path"} | {"box": [sx, sy, sz]} | {"quad": [w, h]} |
 //                          {"sphere": {"radius": 1, "segments": 32}}   (segments an integer in [4, 1024])
-//   materials      {}      name -> {"color": [0.8, 0.8, 0.8], "alpha": 1, "texture": "path"}
+//   materials      {}      name -> {"color": [0.8, 0.8, 0.8], "alpha": 1, "texture": "path",
+//                                   "alpha_cutoff": 0 (> 0: texels with alpha below it are cut away)}
 //                          (color defaults to [1, 1, 1] when a texture is given: it multiplies the texture)
 //   objects        []      [{"name" required, "mesh" required, "material" required, "target": false,
 //                            "transform": {"translate": [0, 0, 0], "rotate_deg": [0, 0, 0], "scale": 1}}]
@@ -370,7 +371,7 @@ private:
             const json& spec = it.value();
             if (!spec.is_object())
                 return expected(path, "an object with \"color\", \"alpha\", \"texture\"", &spec);
-            SYNVIS_TRY(checkKeys(spec, path, {"color", "alpha", "texture"}));
+            SYNVIS_TRY(checkKeys(spec, path, {"color", "alpha", "texture", "alpha_cutoff"}));
             Material material;
             material.name = it.key();
             if (const json* texture = find(spec, "texture")) {
@@ -400,6 +401,13 @@ private:
                 SYNVIS_TRY(parsed);
                 if (*parsed < 0.0 || *parsed > 1.0) return expected(alpha_path, "a number in [0, 1]", alpha);
                 material.alpha = float(*parsed);
+            }
+            if (const json* cutoff = find(spec, "alpha_cutoff")) {
+                const std::string cutoff_path = member(path, "alpha_cutoff");
+                auto parsed = readNumber(*cutoff, cutoff_path, "a number in [0, 1]");
+                SYNVIS_TRY(parsed);
+                if (*parsed < 0.0 || *parsed > 1.0) return expected(cutoff_path, "a number in [0, 1]", cutoff);
+                material.alpha_cutoff = float(*parsed);
             }
             material_index_[it.key()] = int(scene.materials.size());
             scene.materials.push_back(std::move(material));

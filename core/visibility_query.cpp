@@ -1,5 +1,6 @@
 #include "core/visibility_query.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/class_counting.hpp"
@@ -23,7 +24,7 @@ Status checkSize(const Observer& o, const Caps& caps) {
 
 // Colour where the algorithm compares colours, IDs where it compares IDs; depth for occlusion.
 rhi::RenderTargetDesc sceneTargetDesc(const AlgorithmNeeds& needs, int w, int h) {
-    rhi::RenderTargetDesc d{"scene", w, h, {}, true};
+    rhi::RenderTargetDesc d{"scene", w, h, {}, true, needs.depth_textures};
     if (needs.scene_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
     if (needs.scene_id) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
     return d;
@@ -32,7 +33,8 @@ rhi::RenderTargetDesc sceneTargetDesc(const AlgorithmNeeds& needs, int w, int h)
 // The target alone: its ID (coverage) always, its shaded colour where compared. Depth only
 // matters when colour is kept: a target hiding part of itself shows its front surface.
 rhi::RenderTargetDesc targetOnlyDesc(const AlgorithmNeeds& needs, int w, int h) {
-    rhi::RenderTargetDesc d{"target-only", w, h, {}, needs.target_only_color};
+    rhi::RenderTargetDesc d{"target-only", w, h, {}, needs.target_only_color || needs.depth_textures,
+                            needs.depth_textures};
     if (needs.target_only_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
     d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
     return d;
@@ -61,6 +63,20 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
                            (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"
                                                     : "by copying the drawable (use copy-reduce:K)"));
     return asked;
+}
+
+// Opaque objects first, then translucent ones far to near, so each blends over what is behind it.
+std::vector<int> drawOrder(const Scene& scene, const Observer& observer) {
+    std::vector<int> opaque, translucent;
+    for (int i = 0; i < int(scene.objects.size()); ++i)
+        (scene.materials[std::size_t(scene.objects[std::size_t(i)].material)].alpha < 1.0f ? translucent : opaque)
+            .push_back(i);
+    const auto distance = [&](int i) {
+        return glm::length(glm::vec3(scene.objects[std::size_t(i)].model[3]) - observer.eye);
+    };
+    std::stable_sort(translucent.begin(), translucent.end(), [&](int a, int b) { return distance(a) > distance(b); });
+    opaque.insert(opaque.end(), translucent.begin(), translucent.end());
+    return opaque;
 }
 
 }  // namespace
@@ -93,8 +109,10 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     scene_pass.label = "whole scene";
     scene_pass.clear_color = glm::vec4(scene.background, 1.0f);
     scene_pass.eye = observer.eye;
-    for (int i = 0; i < int(scene.objects.size()); ++i)
-        scene_pass.draws.push_back({i, id_of[std::size_t(i)], modelViewProjection(observer, scene.objects[std::size_t(i)].model)});
+    std::vector<glm::mat4> mvp_of;
+    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(observer, object.model));
+    for (int i : drawOrder(scene, observer))
+        scene_pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
 
     const auto t_render = Clock::now();
     const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(needs, w, h);
@@ -116,7 +134,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         const Object& object = scene.objects[std::size_t(object_index)];
         TargetResult& target = result.targets.emplace_back();
         target.name = object.name;
-        const glm::mat4 mvp = scene_pass.draws[std::size_t(object_index)].mvp;
+        const glm::mat4 mvp = mvp_of[std::size_t(object_index)];
         target.screen_rect = screenRect(scene.meshes[std::size_t(object.mesh)], mvp, w, h);
         if (target.screen_rect.empty()) {  // off-screen or behind the eye: nothing to draw
             finaliseCounts(target);
@@ -130,6 +148,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         alone.scissor = target.screen_rect;
         alone.clear_color = scene_pass.clear_color;
         alone.eye = observer.eye;
+        alone.fog = false;  // the target as it looks with nothing between it and the eye
         alone.draws = {{object_index, targetId(int(slot)), mvp}};
         SYNVIS_TRY(device.drawScene(*target_rt, alone));
         device.finish();
@@ -145,6 +164,8 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         in.scene_id = scene_id;
         in.target_color = attachmentWithRole(device, *target_rt, target_desc, rhi::AttachmentRole::ShadedColor);
         in.target_id_texture = attachmentWithRole(device, *target_rt, target_desc, rhi::AttachmentRole::ObjectId);
+        in.scene_depth = device.depthAttachment(*scene_target);
+        in.target_depth = device.depthAttachment(*target_rt);
         CountTimes times;
         ClassImage classes;
         ClassImage* keep = images.enabled() ? &classes : nullptr;
@@ -157,6 +178,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         target.visible = counts->visible;
         target.hazy = counts->hazy;
         finaliseCounts(target);
+        if (target.hazy > 0) target.mean_color_difference = double(counts->difference_sum) / 255.0 / double(target.hazy);
 
         const rhi::TextureId shown = in.target_color ? in.target_color : in.target_id_texture;
         SYNVIS_TRY(images.writeAttachment(device, shown, w, h, object.name + "-target-only",

@@ -15,5 +15,5 @@ void main() {
     vec3 a = SV_ROUND(SV_FETCH(u_scene_color, p).rgb * 255.0);
     vec3 b = SV_ROUND(SV_FETCH(u_target_color, p).rgb * 255.0);
     bool same = all(lessThanEqual(abs(a - b), vec3(u_tolerance)));
-    sv_write_classes(covered, covered && same, false);
+    sv_write_classes(covered, covered && same, false, 0.0);
 }

@@ -11,5 +11,5 @@ void main() {
     vec3 want = SV_ROUND(u_id_color.rgb * 255.0);
     bool covered = all(equal(SV_ROUND(SV_FETCH(u_target_id, p).rgb * 255.0), want));
     bool seen = all(equal(SV_ROUND(SV_FETCH(u_scene_id, p).rgb * 255.0), want));
-    sv_write_classes(covered, covered && seen, false);
+    sv_write_classes(covered, covered && seen, false, 0.0);
 }

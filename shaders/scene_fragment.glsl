@@ -8,6 +8,7 @@ SV_VARYING vec2 v_uv;
 uniform vec4 u_color;        // material colour and alpha
 uniform int u_has_texture;
 uniform sampler2D u_texture;
+uniform float u_alpha_cutoff;  // > 0: cut-out texels (foliage, nets) hide nothing
 uniform vec3 u_fog_color;
 uniform vec4 u_id_color;     // the 24-bit ID as bytes / 255: exact in RGBA8
 #ifdef SV_SINGLE_OUTPUT
@@ -17,6 +18,7 @@ uniform int u_write_id;
 void main() {
     vec4 base = u_color;
     if (u_has_texture != 0) base *= SV_TEXTURE(u_texture, v_uv);
+    if (base.a < u_alpha_cutoff) discard;
     vec4 color = vec4(mix(u_fog_color, clamp(base.rgb * v_light, 0.0, 1.0), v_fog), base.a);
 #ifdef SV_SINGLE_OUTPUT
     o_color = (u_write_id != 0) ? u_id_color : color;

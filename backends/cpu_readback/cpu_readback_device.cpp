@@ -131,20 +131,37 @@ Result<rhi::RenderTargetId> CpuReadbackDevice::createRenderTarget(const rhi::Ren
     for (const rhi::AttachmentDesc& a : desc.colors) {
         if (a.format != rhi::TextureFormat::RGBA8)
             return unavailable("cpu-readback: only RGBA8 attachments exist here (no integer textures on GL 1.x)");
-        CpuTexture t;
-        t.width = desc.width;
-        t.height = desc.height;
-        t.rgba.assign(std::size_t(desc.width) * std::size_t(desc.height) * 4, 0);
-        textures_.push_back(std::move(t));
-        rt.textures.push_back(rhi::TextureId(textures_.size() - 1));
+        rt.textures.push_back(newCpuTexture(desc.width, desc.height));
     }
+    if (desc.depth && desc.depth_texture) rt.depth_texture = newCpuTexture(desc.width, desc.height);
     targets_.push_back(std::move(rt));
     return rhi::RenderTargetId(targets_.size() - 1);
+}
+
+rhi::TextureId CpuReadbackDevice::newCpuTexture(int width, int height) {
+    CpuTexture t;
+    t.width = width;
+    t.height = height;
+    t.rgba.assign(std::size_t(width) * std::size_t(height) * 4, 0);
+    textures_.push_back(std::move(t));
+    return rhi::TextureId(textures_.size() - 1);
+}
+
+// glReadPixels of the drawing surface's region into the same region of a CPU texture.
+void CpuReadbackDevice::readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type) {
+    CpuTexture& t = textures_[texture];
+    std::vector<std::uint8_t> block(std::size_t(region.area()) * 4);
+    gl_.ReadPixels(region.x, region.y, region.width, region.height, format, type, block.data());
+    for (int row = 0; row < region.height; ++row)
+        std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],
+                    &block[std::size_t(row) * std::size_t(region.width) * 4], std::size_t(region.width) * 4);
+    counters_.pixels_read_back += region.area();
 }
 
 void CpuReadbackDevice::destroyRenderTarget(rhi::RenderTargetId id) {
     if (id == 0 || id >= targets_.size() || !targets_[id].live) return;
     for (rhi::TextureId t : targets_[id].textures) textures_[t] = {};
+    if (targets_[id].depth_texture) textures_[targets_[id].depth_texture] = {};
     targets_[id] = {};
 }
 
@@ -154,14 +171,20 @@ rhi::TextureId CpuReadbackDevice::attachment(rhi::RenderTargetId id, int index) 
     return (index >= 0 && index < int(t.size())) ? t[std::size_t(index)] : 0;
 }
 
+rhi::TextureId CpuReadbackDevice::depthAttachment(rhi::RenderTargetId id) const {
+    if (id == 0 || id >= targets_.size() || !targets_[id].live) return 0;
+    return targets_[id].depth_texture;
+}
+
 void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role) {
     const bool shaded = role == rhi::AttachmentRole::ShadedColor;
+    Lighting lighting = lighting_;
+    if (!pass.fog) lighting.fog_density = 0.0f;
     gl_.MatrixMode(GL_MODELVIEW);
     gl_.LoadIdentity();
     gl_.MatrixMode(GL_PROJECTION);
     gl_.EnableClientState(GL_VERTEX_ARRAY);
     gl_.ShadeModel(GL_SMOOTH);
-    gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     for (const rhi::ObjectDraw& draw : pass.draws) {
         const Object& object = scene_->objects[std::size_t(draw.object)];
         const MeshData& mesh = scene_->meshes[std::size_t(object.mesh)];
@@ -169,13 +192,29 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
         // The very matrix the shader back ends use, with an identity model-view: same coverage.
         gl_.LoadMatrixf(&draw.mvp[0][0]);
         gl_.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-        const bool textured = shaded && material.texture >= 0 && !mesh.uvs.empty();
+        const bool cut_out = material.alpha_cutoff > 0.0f && material.texture >= 0 && !mesh.uvs.empty();
+        const bool textured = (shaded || cut_out) && material.texture >= 0 && !mesh.uvs.empty();
+        // Translucent: blended in the colour pass only; no depth written, as in the shader back ends.
+        const bool translucent = material.alpha < 1.0f;
+        if (translucent && shaded) {
+            gl_.Enable(GL_BLEND);
+            gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        } else {
+            gl_.Disable(GL_BLEND);
+        }
+        gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
+        if (cut_out) {
+            gl_.Enable(GL_ALPHA_TEST);
+            gl_.AlphaFunc(GL_GEQUAL, material.alpha_cutoff);
+        } else {
+            gl_.Disable(GL_ALPHA_TEST);
+        }
         if (shaded) {
             const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
             vertex_colors_.resize(mesh.positions.size() * 4);
             for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
                 const glm::vec3 p = glm::vec3(object.model * glm::vec4(mesh.positions[v], 1.0f));
-                const glm::vec3 c = shadePoint(lighting_, material.color, p, normal_matrix * mesh.normals[v], pass.eye);
+                const glm::vec3 c = shadePoint(lighting, material.color, p, normal_matrix * mesh.normals[v], pass.eye);
                 std::memcpy(&vertex_colors_[v * 4], &c[0], sizeof(float) * 3);
                 vertex_colors_[v * 4 + 3] = material.alpha;
             }
@@ -186,6 +225,14 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
             gl_.Color4ub(GLubyte(draw.id & 0xFF), GLubyte((draw.id >> 8) & 0xFF), GLubyte((draw.id >> 16) & 0xFF), 255);
         }
         if (textured) {
+            // ID passes keep the ID colour and take only the texture's alpha (for the cut-off).
+            gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, shaded ? GL_MODULATE : GL_COMBINE);
+            if (!shaded) {
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_REPLACE);
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_PRIMARY_COLOR);
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+                gl_.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_TEXTURE);
+            }
             gl_.Enable(GL_TEXTURE_2D);
             gl_.BindTexture(GL_TEXTURE_2D, scene_textures_[std::size_t(material.texture)]);
             gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -200,6 +247,9 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
     gl_.DisableClientState(GL_COLOR_ARRAY);
     gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
     gl_.Disable(GL_TEXTURE_2D);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_ALPHA_TEST);
+    gl_.DepthMask(GL_TRUE);
 }
 
 Status CpuReadbackDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
@@ -230,14 +280,10 @@ Status CpuReadbackDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePass
         gl_.ClearDepth(1.0);
         gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         drawObjects(pass, role);
-        CpuTexture& t = textures_[rt.textures[i]];
-        // Read straight into the texture's rows: read the scissor region row-block by row-block.
-        std::vector<std::uint8_t> block(std::size_t(region.area()) * 4);
-        gl_.ReadPixels(region.x, region.y, region.width, region.height, GL_RGBA, GL_UNSIGNED_BYTE, block.data());
-        for (int row = 0; row < region.height; ++row)
-            std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],
-                        &block[std::size_t(row) * std::size_t(region.width) * 4], std::size_t(region.width) * 4);
-        counters_.pixels_read_back += region.area();
+        readRegionInto(rt.textures[i], region, GL_RGBA, GL_UNSIGNED_BYTE);
+        // Every attachment pass leaves the same depths; the first one's are kept.
+        if (rt.depth_texture && i == 0) readRegionInto(rt.depth_texture, region, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
+        counters_.pixels_touched += region.area();
         ++counters_.passes;
     }
     gl_.Disable(GL_SCISSOR_TEST);

@@ -32,6 +32,7 @@ public:
     Result<rhi::RenderTargetId> createRenderTarget(const rhi::RenderTargetDesc& desc) override;
     void destroyRenderTarget(rhi::RenderTargetId target) override;
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
+    rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
@@ -45,18 +46,21 @@ private:
     // Render-target attachments live in CPU memory: that is where this back end compares.
     struct CpuTexture {
         int width = 0, height = 0;
-        std::vector<std::uint8_t> rgba;  // bottom-up rows
+        std::vector<std::uint8_t> rgba;  // bottom-up rows; 4 bytes per pixel (RGBA8, or uint32 depth)
     };
     struct TargetRecord {
         int width = 0, height = 0;
         std::vector<rhi::AttachmentDesc> colors;
         std::vector<rhi::TextureId> textures;
+        rhi::TextureId depth_texture = 0;
         bool depth = false;
         bool live = false;
     };
 
     Status bindSurface(int width, int height);
     void drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role);
+    rhi::TextureId newCpuTexture(int width, int height);
+    void readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type);
     void releaseSurface();
 
     Context& context_;

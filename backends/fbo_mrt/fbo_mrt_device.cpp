@@ -22,6 +22,7 @@ GlFormat glFormatOf(rhi::TextureFormat f) {
         case rhi::TextureFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
         case rhi::TextureFormat::RGBA32UI: return {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT};
         case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F, GL_RGBA, GL_FLOAT};
+        case rhi::TextureFormat::Depth24: return {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT};
     }
     return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
 }
@@ -76,7 +77,7 @@ Status FboMrtDevice::init() {
     scene_uniforms_ = {loc("u_mvp"),        loc("u_model"),      loc("u_normal_matrix"), loc("u_color"),
                        loc("u_has_texture"), loc("u_texture"),   loc("u_ambient"),       loc("u_light_count"),
                        loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),         loc("u_fog_color"),
-                       loc("u_fog_density"), loc("u_id_color")};
+                       loc("u_fog_density"), loc("u_id_color"),   loc("u_alpha_cutoff")};
     // The full-screen triangle: one vertex array for every full-screen pass.
     const GLfloat corners[] = {-1.0f, -1.0f, 3.0f, -1.0f, -1.0f, 3.0f};
     gl_.GenVertexArrays(1, &fullscreen_vertex_array_);
@@ -153,7 +154,12 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
         gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D,
                                  textures_[*texture].name, 0);
     }
-    if (desc.depth) {
+    if (desc.depth && desc.depth_texture) {
+        auto texture = createTexture(desc.width, desc.height, rhi::TextureFormat::Depth24);
+        if (!texture) return texture.error();
+        rt.depth_texture = *texture;
+        gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, textures_[*texture].name, 0);
+    } else if (desc.depth) {
         gl_.GenRenderbuffers(1, &rt.depth);
         gl_.BindRenderbuffer(GL_RENDERBUFFER, rt.depth);
         gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, desc.width, desc.height);
@@ -180,6 +186,10 @@ void FboMrtDevice::destroyRenderTarget(rhi::RenderTargetId id) {
         textures_[t] = {};
     }
     if (rt.depth) gl_.DeleteRenderbuffers(1, &rt.depth);
+    if (rt.depth_texture) {
+        gl_.DeleteTextures(1, &textures_[rt.depth_texture].name);
+        textures_[rt.depth_texture] = {};
+    }
     gl_.DeleteFramebuffers(1, &rt.framebuffer);
     rt = {};
 }
@@ -191,6 +201,11 @@ const FboMrtDevice::TargetRecord* FboMrtDevice::target(rhi::RenderTargetId id) c
 rhi::TextureId FboMrtDevice::attachment(rhi::RenderTargetId id, int index) const {
     const TargetRecord* rt = target(id);
     return (rt && index >= 0 && index < int(rt->textures.size())) ? rt->textures[std::size_t(index)] : 0;
+}
+
+rhi::TextureId FboMrtDevice::depthAttachment(rhi::RenderTargetId id) const {
+    const TargetRecord* rt = target(id);
+    return rt ? rt->depth_texture : 0;
 }
 
 Result<rhi::ProgramId> FboMrtDevice::createProgram(const rhi::ProgramDesc& desc) {
@@ -231,6 +246,7 @@ Status FboMrtDevice::drawFullscreen(rhi::RenderTargetId id, const rhi::Fullscree
     gl_.BindVertexArray(fullscreen_vertex_array_);
     gl_.DrawArrays(GL_TRIANGLES, 0, 3);
     gl_.ActiveTexture(GL_TEXTURE0);
+    counters_.pixels_touched += pass.viewport.area();
     ++counters_.passes;
     ++counters_.draw_calls;
     return checkErrors(pass.label.c_str());
@@ -247,8 +263,10 @@ Status FboMrtDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, s
     if (rect.empty()) return {};
     const GlFormat f = glFormatOf(t.format);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer_);
-    gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.name, 0);
-    gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    const bool depth = t.format == rhi::TextureFormat::Depth24;
+    gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth ? 0 : t.name, 0);
+    gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth ? t.name : 0, 0);
+    gl_.ReadBuffer(depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.ReadPixels(rect.x, rect.y, rect.width, rect.height, f.format, f.type, dst);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -32,6 +32,7 @@ public:
     Result<rhi::RenderTargetId> createRenderTarget(const rhi::RenderTargetDesc& desc) override;
     void destroyRenderTarget(rhi::RenderTargetId target) override;
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
+    rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
@@ -49,7 +50,8 @@ private:
     };
     struct TargetRecord {
         GLuint framebuffer = 0;
-        GLuint depth = 0;
+        GLuint depth = 0;                  // a renderbuffer, or 0 when the depth is a texture
+        rhi::TextureId depth_texture = 0;  // when the depth can be sampled and read back
         int width = 0, height = 0;
         std::vector<rhi::AttachmentDesc> colors;
         std::vector<rhi::TextureId> textures;
@@ -67,7 +69,7 @@ private:
 
     struct SceneUniforms {
         GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light,
-            light_color, eye, fog_color, fog_density, id_color;
+            light_color, eye, fog_color, fog_density, id_color, alpha_cutoff;
     };
 
     Context& context_;

@@ -94,7 +94,7 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     const GLfloat one = 1.0f;
     if (buffers[0] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 0, glm::value_ptr(pass.clear_color));
     if (buffers[1] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 1, zero);
-    if (rt->depth) {
+    if (rt->depth || rt->depth_texture) {
         gl_.ClearBufferfv(GL_DEPTH, 0, &one);
         gl_.Enable(GL_DEPTH_TEST);
         gl_.DepthFunc(GL_LESS);
@@ -110,7 +110,7 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     gl_.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting_.color[0]));
     gl_.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
     gl_.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting_.fog_color));
-    gl_.Uniform1f(u.fog_density, lighting_.fog_density);
+    gl_.Uniform1f(u.fog_density, pass.fog ? lighting_.fog_density : 0.0f);
     gl_.Uniform1i(u.texture, 0);
     gl_.ActiveTexture(GL_TEXTURE0);
     for (const rhi::ObjectDraw& draw : pass.draws) {
@@ -124,6 +124,17 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
         gl_.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
         gl_.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
         gl_.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
+        gl_.Uniform1f(u.alpha_cutoff, material.alpha_cutoff);
+        // Translucent: blended over what is behind in the colour output only (an averaged ID is a
+        // wrong ID), and no depth written, so what lies behind keeps its own depth.
+        const bool translucent = material.alpha < 1.0f;
+        if (translucent) {
+            gl_.Enablei(GL_BLEND, 0);
+            gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        } else {
+            gl_.Disablei(GL_BLEND, 0);
+        }
+        gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
         if (material.texture >= 0) gl_.BindTexture(GL_TEXTURE_2D, scene_textures_[std::size_t(material.texture)]);
         const glm::vec4 id_color = idColor(draw.id);
         gl_.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
@@ -134,6 +145,9 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     }
     gl_.BindVertexArray(0);
     gl_.Disable(GL_SCISSOR_TEST);
+    gl_.Disable(GL_BLEND);
+    gl_.DepthMask(GL_TRUE);
+    counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)rt->width * rt->height;
     ++counters_.passes;
     return checkErrors(pass.label.c_str());
 }

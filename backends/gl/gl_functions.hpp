@@ -28,7 +28,7 @@ namespace synvis::gl {
 // Fixed function (compatibility contexts only)
 #define SYNVIS_GL_FUNCTIONS_FIXED(X)                                                                \
     X(MatrixMode) X(LoadMatrixf) X(LoadIdentity) X(EnableClientState) X(DisableClientState)          \
-    X(VertexPointer) X(ColorPointer) X(TexCoordPointer) X(Color4ub) X(TexEnvi) X(ShadeModel)
+    X(VertexPointer) X(ColorPointer) X(TexCoordPointer) X(Color4ub) X(TexEnvi) X(ShadeModel) X(AlphaFunc)
 
 // GL 1.3 - 2.0
 #define SYNVIS_GL_FUNCTIONS_2_0(X)                                                                  \
@@ -47,7 +47,7 @@ namespace synvis::gl {
     X(CheckFramebufferStatus) X(DeleteFramebuffers) X(GenRenderbuffers) X(BindRenderbuffer)          \
     X(RenderbufferStorage) X(FramebufferRenderbuffer) X(DeleteRenderbuffers) X(GenVertexArrays)      \
     X(BindVertexArray) X(DeleteVertexArrays) X(ClearBufferuiv) X(ClearBufferfv) X(BindFragDataLocation) \
-    X(QueryCounter) X(GetQueryObjectui64v)
+    X(QueryCounter) X(GetQueryObjectui64v) X(Enablei) X(Disablei)
 
 #define SYNVIS_GL_FUNCTIONS(X) \
     SYNVIS_GL_FUNCTIONS_1_1(X) SYNVIS_GL_FUNCTIONS_FIXED(X) SYNVIS_GL_FUNCTIONS_2_0(X) SYNVIS_GL_FUNCTIONS_3_3(X)

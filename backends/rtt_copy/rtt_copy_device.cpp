@@ -22,6 +22,7 @@ GlFormat glFormatOf(rhi::TextureFormat f) {
     switch (f) {
         case rhi::TextureFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
         case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F_ARB, GL_RGBA, GL_FLOAT};
+        case rhi::TextureFormat::Depth24: return {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT};
         case rhi::TextureFormat::RGBA32UI: break;  // refused in createRenderTarget
     }
     return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
@@ -82,7 +83,7 @@ Status RttCopyDevice::init() {
     scene_uniforms_ = {loc("u_mvp"),        loc("u_model"),       loc("u_normal_matrix"), loc("u_color"),
                        loc("u_has_texture"), loc("u_texture"),    loc("u_ambient"),       loc("u_light_count"),
                        loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),          loc("u_fog_color"),
-                       loc("u_fog_density"), loc("u_id_color"),   loc("u_write_id")};
+                       loc("u_fog_density"), loc("u_id_color"),   loc("u_write_id"),      loc("u_alpha_cutoff")};
     if (caps_.core_profile && gl_.GenVertexArrays) {
         gl_.GenVertexArrays(1, &core_vertex_array_);
         gl_.BindVertexArray(core_vertex_array_);
@@ -132,6 +133,26 @@ void RttCopyDevice::copyDrawableInto(rhi::TextureId texture, const rhi::Rect& re
     ++counters_.texture_copies;
 }
 
+Result<rhi::TextureId> RttCopyDevice::createTexture(int width, int height, rhi::TextureFormat format) {
+    const GlFormat f = glFormatOf(format);
+    TextureRecord t{0, format, width, height};
+    gl_.GenTextures(1, &t.name);
+    gl_.BindTexture(GL_TEXTURE_2D, t.name);
+    // NEAREST: every lookup is one exact texel (SV_FETCH at the texel centre).
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.format, f.type, nullptr);
+    if (std::string e = gl::drainErrors(gl_); !e.empty()) {
+        gl_.DeleteTextures(1, &t.name);
+        return glFailure("rtt-copy: creating a " + std::to_string(width) + "x" + std::to_string(height) +
+                         " texture failed: " + e);
+    }
+    textures_.push_back(t);
+    return rhi::TextureId(textures_.size() - 1);
+}
+
 Result<rhi::RenderTargetId> RttCopyDevice::createRenderTarget(const rhi::RenderTargetDesc& desc) {
     SYNVIS_TRY(context_.makeCurrent());
     if (desc.width <= 0 || desc.height <= 0 || desc.width > caps_.maxTargetWidth() ||
@@ -148,17 +169,14 @@ Result<rhi::RenderTargetId> RttCopyDevice::createRenderTarget(const rhi::RenderT
     for (const rhi::AttachmentDesc& a : desc.colors) {
         if (a.format == rhi::TextureFormat::RGBA32UI)
             return unavailable("rtt-copy: integer attachments cannot be copied from an RGBA8 drawable");
-        const GlFormat f = glFormatOf(a.format);
-        TextureRecord t{0, a.format, desc.width, desc.height};
-        gl_.GenTextures(1, &t.name);
-        gl_.BindTexture(GL_TEXTURE_2D, t.name);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        gl_.TexImage2D(GL_TEXTURE_2D, 0, f.internal, desc.width, desc.height, 0, f.format, f.type, nullptr);
-        textures_.push_back(t);
-        rt.textures.push_back(rhi::TextureId(textures_.size() - 1));
+        auto texture = createTexture(desc.width, desc.height, a.format);
+        if (!texture) return texture.error();
+        rt.textures.push_back(*texture);
+    }
+    if (desc.depth && desc.depth_texture) {
+        auto texture = createTexture(desc.width, desc.height, rhi::TextureFormat::Depth24);
+        if (!texture) return texture.error();
+        rt.depth_texture = *texture;
     }
     targets_.push_back(std::move(rt));
     SYNVIS_TRY(checkErrors("rtt-copy: creating a render target's textures"));
@@ -167,7 +185,9 @@ Result<rhi::RenderTargetId> RttCopyDevice::createRenderTarget(const rhi::RenderT
 
 void RttCopyDevice::destroyRenderTarget(rhi::RenderTargetId id) {
     if (id == 0 || id >= targets_.size() || !targets_[id].live) return;
-    for (rhi::TextureId t : targets_[id].textures) {
+    std::vector<rhi::TextureId> owned = targets_[id].textures;
+    if (targets_[id].depth_texture) owned.push_back(targets_[id].depth_texture);
+    for (rhi::TextureId t : owned) {
         gl_.DeleteTextures(1, &textures_[t].name);
         textures_[t] = {};
         if (mirror_.texture == t) mirror_ = {};
@@ -179,6 +199,11 @@ rhi::TextureId RttCopyDevice::attachment(rhi::RenderTargetId id, int index) cons
     if (id == 0 || id >= targets_.size() || !targets_[id].live) return 0;
     const auto& t = targets_[id].textures;
     return (index >= 0 && index < int(t.size())) ? t[std::size_t(index)] : 0;
+}
+
+rhi::TextureId RttCopyDevice::depthAttachment(rhi::RenderTargetId id) const {
+    if (id == 0 || id >= targets_.size() || !targets_[id].live) return 0;
+    return targets_[id].depth_texture;
 }
 
 Result<rhi::ProgramId> RttCopyDevice::createProgram(const rhi::ProgramDesc& desc) {
@@ -235,6 +260,7 @@ Status RttCopyDevice::drawFullscreen(rhi::RenderTargetId id, const rhi::Fullscre
     gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
     gl_.ActiveTexture(GL_TEXTURE0);
     copyDrawableInto(rt.textures[0], pass.viewport);
+    counters_.pixels_touched += pass.viewport.area();
     ++counters_.passes;
     ++counters_.draw_calls;
     return checkErrors(pass.label.c_str());

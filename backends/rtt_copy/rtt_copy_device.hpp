@@ -33,6 +33,7 @@ public:
     Result<rhi::RenderTargetId> createRenderTarget(const rhi::RenderTargetDesc& desc) override;
     void destroyRenderTarget(rhi::RenderTargetId target) override;
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
+    rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
@@ -52,6 +53,7 @@ private:
         int width = 0, height = 0;
         std::vector<rhi::AttachmentDesc> colors;
         std::vector<rhi::TextureId> textures;
+        rhi::TextureId depth_texture = 0;  // GL_DEPTH_COMPONENT24, copied from the drawable's depth
         bool depth = false;
         bool live = false;
     };
@@ -61,7 +63,7 @@ private:
     };
     struct SceneUniforms {
         GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light,
-            light_color, eye, fog_color, fog_density, id_color, write_id;
+            light_color, eye, fog_color, fog_density, id_color, write_id, alpha_cutoff;
     };
     // What the drawable still shows: the last texture copied from it and where, so a read-back
     // of that texture reads the drawable instead (no FBO to read a texture through).
@@ -71,6 +73,7 @@ private:
     };
 
     Status ensureDrawable(int width, int height);
+    Result<rhi::TextureId> createTexture(int width, int height, rhi::TextureFormat format);
     void copyDrawableInto(rhi::TextureId texture, const rhi::Rect& region);
     void drawObjects(const rhi::ScenePassDesc& pass, bool write_id);
     void releaseScene();

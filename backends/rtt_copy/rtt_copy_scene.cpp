@@ -71,7 +71,7 @@ void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
     gl_.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting_.color[0]));
     gl_.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
     gl_.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting_.fog_color));
-    gl_.Uniform1f(u.fog_density, lighting_.fog_density);
+    gl_.Uniform1f(u.fog_density, pass.fog ? lighting_.fog_density : 0.0f);
     gl_.Uniform1i(u.texture, 0);
     gl_.Uniform1i(u.write_id, write_id ? 1 : 0);
     gl_.ActiveTexture(GL_TEXTURE0);
@@ -85,6 +85,16 @@ void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
         gl_.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
         gl_.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
         gl_.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
+        gl_.Uniform1f(u.alpha_cutoff, material.alpha_cutoff);
+        // Translucent: blended in colour passes only (an averaged ID is a wrong ID); no depth written.
+        const bool translucent = material.alpha < 1.0f;
+        if (translucent && !write_id) {
+            gl_.Enable(GL_BLEND);
+            gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        } else {
+            gl_.Disable(GL_BLEND);
+        }
+        gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
         if (material.texture >= 0) gl_.BindTexture(GL_TEXTURE_2D, scene_textures_[std::size_t(material.texture)]);
         const glm::vec4 id_color = idColor(draw.id);
         gl_.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
@@ -102,6 +112,8 @@ void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
     for (GLuint a = 0; a < 3; ++a) gl_.DisableVertexAttribArray(a);
     gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
     gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    gl_.Disable(GL_BLEND);
+    gl_.DepthMask(GL_TRUE);
 }
 
 Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
@@ -116,7 +128,6 @@ Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc
     gl_.Viewport(0, 0, rt.width, rt.height);
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor(region.x, region.y, region.width, region.height);
-    gl_.Disable(GL_BLEND);  // an averaged ID is a wrong ID
     gl_.DepthMask(GL_TRUE);
     gl_.DepthFunc(GL_LESS);
     if (rt.depth)
@@ -132,7 +143,10 @@ Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc
         gl_.ClearDepth(1.0);
         gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         drawObjects(pass, role == rhi::AttachmentRole::ObjectId);
+        // Every attachment pass leaves the same depths: copy them once, after the first.
+        if (rt.depth_texture && i == 0) copyDrawableInto(rt.depth_texture, region);
         copyDrawableInto(rt.textures[i], region);
+        counters_.pixels_touched += region.area();
         ++counters_.passes;
     }
     gl_.Disable(GL_SCISSOR_TEST);
