@@ -2,6 +2,8 @@
 // renderings it prints (toJson, printTable, finaliseCounts) on hand-made results.
 #include <doctest/doctest.h>
 
+#include "core/algorithm.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -407,7 +409,7 @@ TEST_CASE("synvis run --json prints only the schema's array") {
     nlohmann::json results;
     REQUIRE_NOTHROW(results = nlohmann::json::parse(run.out));  // nothing else on stdout
     REQUIRE(results.is_array());
-    CHECK(results.size() == 2);  // --algorithm all: every algorithm, one observer
+    CHECK(results.size() == synvis::allAlgorithms().size());  // --algorithm all: every algorithm, one observer
     std::vector<std::string> algorithms;
     for (const nlohmann::json& result : results) {
         checkResultSchema(result);
@@ -420,7 +422,7 @@ TEST_CASE("synvis run --json prints only the schema's array") {
         CHECK((*figure)["total"].get<std::uint64_t>() > 0);
         if (result["algorithm"] == "false-color") CHECK((*figure)["hazy"] == 0);
     }
-    CHECK(algorithms == std::vector<std::string>{"color", "false-color"});
+    CHECK(algorithms == std::vector<std::string>{"color", "false-color", "hazy"});
 }
 
 TEST_CASE("synvis run passes the chosen reduction, observer and size through") {
@@ -456,7 +458,7 @@ TEST_CASE("synvis run --backend NAME runs that back end") {
         REQUIRE(run.exit_code == 0);
         CHECK(contains(run.err, "back end " + backend));
         const nlohmann::json results = nlohmann::json::parse(run.out);
-        REQUIRE(results.size() == 2);
+        REQUIRE(results.size() == synvis::allAlgorithms().size());
         for (const nlohmann::json& result : results) {
             checkResultSchema(result);
             CHECK(result["backend"] == backend);
@@ -473,7 +475,7 @@ TEST_CASE("synvis run on a scene file, and --dump-images") {
     INFO("stderr: " << run.err);
     REQUIRE(run.exit_code == 0);
     const nlohmann::json results = nlohmann::json::parse(run.out);
-    REQUIRE(results.size() == 2);
+    REQUIRE(results.size() == synvis::allAlgorithms().size());
     for (const nlohmann::json& result : results) {
         checkResultSchema(result);
         CHECK(result["width"] == 64);

@@ -159,13 +159,15 @@ struct ClearColorProbe {
 }  // namespace
 
 TEST_SUITE("contexts") {
-    TEST_CASE("the provider table lists egl-device, egl, osmesa, glfw in auto order") {
+    TEST_CASE("the provider table lists egl-device, egl, osmesa, glfw in auto order, then the pbuffer ones") {
         const auto& providers = synvis::contextProviders();
-        REQUIRE(providers.size() == 4);
+        REQUIRE(providers.size() == 6);
         CHECK(std::string(providers[0].name) == "egl-device");
         CHECK(std::string(providers[1].name) == "egl");
         CHECK(std::string(providers[2].name) == "osmesa");
         CHECK(std::string(providers[3].name) == "glfw");
+        CHECK(std::string(providers[4].name) == "egl-pbuffer");
+        CHECK(std::string(providers[5].name) == "glx");
         for (const auto& provider : providers) CHECK(std::string(provider.summary).size() > 10);
     }
 

@@ -1,6 +1,7 @@
-// The context providers as a creator table (bgfx's s_rendererCreator[]): one row per provider,
-// walked in order by `auto`. Every context handed out is wrapped so that binding it first releases
-// what another synvis context left bound on the thread (see ExclusivelyBoundContext below).
+// The context providers as a creator table (bgfx's s_rendererCreator[]): one row per provider;
+// `auto` walks the rows marked for it, in order. Every context handed out is wrapped so that
+// binding it first releases what another synvis context left bound on the thread (see
+// ExclusivelyBoundContext below).
 #include <GL/gl.h>  // GLubyte, GL_VERSION: entry points still come from getProcAddress
 
 #include <cstdio>
@@ -26,6 +27,13 @@ void releaseCurrentOsmesaContext();
 // glfw_context.cpp
 Result<std::unique_ptr<Context>> createGlfwContext(const ContextOptions& options);
 void releaseCurrentGlfwContext();
+#endif
+// legacy/egl_pbuffer_context.cpp (always built: it needs only EGL); released through EGL
+Result<std::unique_ptr<Context>> createEglPbufferContext(const ContextOptions& options);
+#ifdef SYNVIS_WITH_GLX
+// legacy/glx_pbuffer_context.cpp
+Result<std::unique_ptr<Context>> createGlxPbufferContext(const ContextOptions& options);
+void releaseCurrentGlxPbufferContext();
 #endif
 
 // auto's all-failed message: one line per provider, "name: what it said". Multi-line reasons are
@@ -59,7 +67,7 @@ using CreateFn = Result<std::unique_ptr<Context>> (*)(const ContextOptions& opti
 // current-dispatch of libglapi, but each keeps its own idea of what it made current.
 enum class BindingApi { Egl, Osmesa, Glx };
 
-enum class ProviderId { EglDevice, Egl, Osmesa, Glfw, Count };
+enum class ProviderId { EglDevice, Egl, Osmesa, Glfw, EglPbuffer, Glx, Count };
 
 struct ProviderRow {
     ProviderId id;
@@ -68,6 +76,7 @@ struct ProviderRow {
     BindingApi api;
     CreateFn create;
     void (*release_current)();  // leaves what this API has current on the thread
+    bool tried_by_auto;         // false: only when asked for by name
 };
 
 Result<std::unique_ptr<Context>> createEglDevice(const ContextOptions& options, bool chosen_by_auto) {
@@ -107,6 +116,24 @@ void releaseGlfw() {
 #endif
 }
 
+Result<std::unique_ptr<Context>> createEglPbuffer(const ContextOptions& options, bool) {
+    return context_detail::createEglPbufferContext(options);
+}
+
+Result<std::unique_ptr<Context>> createGlx([[maybe_unused]] const ContextOptions& options, bool) {
+#ifdef SYNVIS_WITH_GLX
+    return context_detail::createGlxPbufferContext(options);
+#else
+    return unavailable("glx: not built in (configure with -DSYNVIS_WITH_GLX=ON)");
+#endif
+}
+
+void releaseGlx() {
+#ifdef SYNVIS_WITH_GLX
+    context_detail::releaseCurrentGlxPbufferContext();
+#endif
+}
+
 #ifdef SYNVIS_WITH_OSMESA
 #define SYNVIS_OSMESA_SUMMARY "OSMesa: Mesa's off-screen renderer into a buffer in main memory"
 #else
@@ -118,17 +145,29 @@ void releaseGlfw() {
 #else
 #define SYNVIS_GLFW_SUMMARY "hidden GLFW window (not built in: configure with -DSYNVIS_WITH_GLFW=ON)"
 #endif
+#ifdef SYNVIS_WITH_GLX
+#define SYNVIS_GLX_SUMMARY "GLX 1.3 pbuffer (needs an X server: DISPLAY, or xvfb-run); for rtt-copy"
+#else
+#define SYNVIS_GLX_SUMMARY "GLX 1.3 pbuffer (not built in: configure with -DSYNVIS_WITH_GLX=ON)"
+#endif
 
-// In `auto` order.
+// First the rows `auto` tries, in its order; then the rows only asked for by name (pbuffer
+// drawables for the rtt-copy back end: auto's contexts already serve every back end, and a GLX
+// pbuffer needs an X server). This is also the order `synvis info` and the valid-names list show.
 constexpr ProviderRow kProviders[] = {
     {ProviderId::EglDevice, "egl-device",
      "EGL device platform (EGL_EXT_platform_device): headless on a real GPU, surfaceless", BindingApi::Egl,
-     createEglDevice, egl::releaseCurrentContext},
+     createEglDevice, egl::releaseCurrentContext, true},
     {ProviderId::Egl, "egl",
      "EGL surfaceless platform (EGL_MESA_platform_surfaceless): headless, Mesa anywhere", BindingApi::Egl,
-     createEgl, egl::releaseCurrentContext},
-    {ProviderId::Osmesa, "osmesa", SYNVIS_OSMESA_SUMMARY, BindingApi::Osmesa, createOsmesa, releaseOsmesa},
-    {ProviderId::Glfw, "glfw", SYNVIS_GLFW_SUMMARY, BindingApi::Glx, createGlfw, releaseGlfw},
+     createEgl, egl::releaseCurrentContext, true},
+    {ProviderId::Osmesa, "osmesa", SYNVIS_OSMESA_SUMMARY, BindingApi::Osmesa, createOsmesa, releaseOsmesa,
+     true},
+    {ProviderId::Glfw, "glfw", SYNVIS_GLFW_SUMMARY, BindingApi::Glx, createGlfw, releaseGlfw, true},
+    {ProviderId::EglPbuffer, "egl-pbuffer",
+     "EGL pbuffer surface (surfaceless platform or default display) as the drawable; for rtt-copy",
+     BindingApi::Egl, createEglPbuffer, egl::releaseCurrentContext, false},
+    {ProviderId::Glx, "glx", SYNVIS_GLX_SUMMARY, BindingApi::Glx, createGlx, releaseGlx, false},
 };
 
 constexpr bool rowsFollowTheEnum() {
@@ -138,6 +177,16 @@ constexpr bool rowsFollowTheEnum() {
     return std::size(kProviders) == static_cast<std::size_t>(ProviderId::Count);
 }
 static_assert(rowsFollowTheEnum(), "kProviders must have one row per ProviderId, in enum order");
+
+constexpr bool autoRowsComeFirst() {
+    bool named_only_seen = false;
+    for (const ProviderRow& row : kProviders) {
+        if (row.tried_by_auto && named_only_seen) return false;
+        named_only_seen = named_only_seen || !row.tried_by_auto;
+    }
+    return true;
+}
+static_assert(autoRowsComeFirst(), "kProviders lists auto's rows first, in auto order, then named-only rows");
 
 // What synvis last bound on this thread. Binding another context releases it first, through its
 // own API: two providers must never be bound at once. Otherwise eglMakeCurrent/glXMakeCurrent
@@ -187,6 +236,7 @@ public:
     Status resizeDefaultFramebuffer(int width, int height) override {
         return inner_->resizeDefaultFramebuffer(width, height);
     }
+    bool drawableBindsToTexture() const override { return inner_->drawableBindsToTexture(); }
 
 private:
     const ProviderRow& row_;
@@ -237,6 +287,7 @@ std::string validNames() {
 Result<std::unique_ptr<Context>> createAuto(const ContextOptions& options) {
     std::vector<std::pair<std::string, std::string>> failures;
     for (const ProviderRow& row : kProviders) {
+        if (!row.tried_by_auto) continue;
         std::string note = std::string("; chosen by auto");
         for (std::size_t i = 0; i < failures.size(); ++i) {
             note += (i == 0 ? " after " : " | ") + failures[i].second;
