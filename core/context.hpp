@@ -1,6 +1,7 @@
 // A GL context obtained from some provider (EGL, OSMesa, GLFW, ...). No GL types here:
 // entry points are handed out as void* and cast by the back ends.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,11 +10,16 @@
 
 namespace synvis {
 
+class Context;
+
 struct ContextOptions {
     int width = 512;   // initial drawable size, for providers that have a drawable
     int height = 512;
     bool core_profile = false;  // false: compatibility profile (fixed function stays usable)
     bool verbose = false;
+    // For `auto`: a context for which this returns a reason is closed and the next provider tried
+    // (e.g. no back end can run on it). Empty: any context that works is taken.
+    std::function<std::string(Context&)> reject_for_auto;
 };
 
 class Context {

@@ -295,7 +295,7 @@ std::string compareText(Algorithm algorithm) {
     target_side.push_back("id");
     if (needs.depth_textures) target_side.push_back("depth");
     const char* classes = needs.classes > 2 ? "covered, visible, hazy, colour difference" : "covered, visible";
-    return std::string("(") + needs.compare_shader + ") scene " + joined(scene_side, " + ") + " vs target " +
+    return std::string("with ") + needs.compare_shader + ": scene " + joined(scene_side, " + ") + " vs target " +
            joined(target_side, " + ") + " -> " + classes;
 }
 

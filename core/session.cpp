@@ -30,6 +30,20 @@ Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) 
     context_options.width = options.width;
     context_options.height = options.height;
     context_options.verbose = options.verbose;
+    // auto walks the providers until one has a back end that can run (say, a drawable for
+    // rtt-copy once FBOs are masked away).
+    context_options.reject_for_auto = [&](Context& candidate) -> std::string {
+        auto caps = queryCaps(candidate, options.disable);
+        if (!caps) return caps.error().message;
+        if (options.backend != "auto") return whyBackendCannotRun(options.backend, *caps);
+        std::string why;
+        for (const BackendInfo& b : backends()) {
+            const std::string missing = whyBackendCannotRun(b.name, *caps);
+            if (missing.empty()) return {};
+            why += (why.empty() ? "" : "; ") + missing;
+        }
+        return "no back end can run: " + why;
+    };
     auto context = createContext(options.context, context_options);
     if (!context) return context.error();
     auto caps = queryCaps(**context, options.disable);

@@ -293,11 +293,14 @@ Result<std::unique_ptr<Context>> createAuto(const ContextOptions& options) {
             note += (i == 0 ? " after " : " | ") + failures[i].second;
         }
         auto context = createWithRow(row, options, /*chosen_by_auto=*/true, note);
-        if (context) {
+        // A context the caller cannot use (no back end runs on it) is passed over like a failed one.
+        std::string rejected;
+        if (context && options.reject_for_auto) rejected = options.reject_for_auto(**context);
+        if (context && rejected.empty()) {
             if (options.verbose) std::fprintf(stderr, "synvis: context auto: using %s\n", row.name);
             return context;
         }
-        failures.emplace_back(row.name, context.error().message);
+        failures.emplace_back(row.name, context ? std::string(row.name) + ": " + rejected : context.error().message);
         if (options.verbose) {
             std::fprintf(stderr, "synvis: context auto: %s\n", context.error().message.c_str());
         }

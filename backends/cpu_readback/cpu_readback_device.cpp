@@ -10,7 +10,8 @@ namespace synvis {
 std::string cpuReadbackMissing(const Caps& c) {
     if (!c.fixed_function)
         return "cpu-readback needs a compatibility context with the fixed-function pipeline; this context has " +
-               c.versionLine();
+               c.versionLine() +
+               (c.core_profile ? " (a core profile)" : " (fixed function removed by the capability mask)");
     if (!c.framebuffer_object && !c.default_framebuffer)
         return "cpu-readback needs framebuffer objects or a context with its own drawable (osmesa, glfw); "
                "this context has neither";
