@@ -98,7 +98,10 @@ void printTable(std::ostream& out, const QueryResult& result) {
         const bool in_view = target.status != "not_in_view";
         rows.push_back({target.name, std::to_string(target.total), std::to_string(target.visible),
                         std::to_string(target.hazy), std::to_string(target.hidden),
-                        in_view ? formatFixed(100.0 * target.visible_fraction, 2) : "-", target.status});
+                        in_view ? formatFixed(100.0 * target.visible_fraction, 2) : "-",
+                        target.not_in_view_reason.empty() || in_view
+                            ? target.status
+                            : target.status + " (" + target.not_in_view_reason + ")"});
     }
 
     std::vector<std::size_t> widths(headers.size());

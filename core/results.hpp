@@ -14,6 +14,7 @@ struct TargetResult {
     std::uint64_t total = 0, visible = 0, hazy = 0, hidden = 0;
     double visible_fraction = 0.0, hazy_fraction = 0.0, mean_color_difference = 0.0;
     std::string status = "ok";  // "ok" | "not_in_view"
+    std::string not_in_view_reason;  // why no pass ran: "outside the view frustum", "behind the eye", ...
     rhi::Rect screen_rect;      // where its passes ran (empty when not in view)
 };
 

@@ -3,6 +3,7 @@
 #include "core/backend.hpp"
 #include "core/context.hpp"
 #include "core/frame_resources.hpp"
+#include "core/pass_plan.hpp"
 #include "core/visibility_query.hpp"
 
 namespace synvis {
@@ -83,6 +84,12 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
     result->context = s.context->provider();
     result->backend_reason = s.reason;
     return result;
+}
+
+std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
+    if (!state_->scene) return "no scene: call Session::setScene first";
+    const PassPlan plan = planPasses(*state_->scene, observer, algorithm, {options.plan});
+    return explainPlan(plan, *state_->scene, observer, algorithm);
 }
 
 const Caps& Session::caps() const { return state_->caps; }

@@ -25,6 +25,7 @@ struct SessionOptions {
 
 struct QueryOptions {
     Reduction reduction;
+    bool plan = true;             // false: the unplanned run (everything drawn), for comparison
     std::string dump_images_dir;  // non-empty: write a PNG of every pass there
 };
 
@@ -37,6 +38,9 @@ public:
     Status setScene(const Scene& scene);
 
     Result<QueryResult> evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {});
+
+    // What evaluate() would run, and what it leaves out and why (`synvis run --explain`).
+    std::string explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {}) const;
 
     const Caps& caps() const;
     std::string backendName() const;

@@ -6,7 +6,7 @@
 #include "core/class_counting.hpp"
 #include "core/count_encoding.hpp"
 #include "core/pass_images.hpp"
-#include "core/screen_rect.hpp"
+#include "core/pass_plan.hpp"
 
 namespace synvis {
 namespace {
@@ -22,20 +22,19 @@ Status checkSize(const Observer& o, const Caps& caps) {
     return {};
 }
 
-// Colour where the algorithm compares colours, IDs where it compares IDs; depth for occlusion.
-rhi::RenderTargetDesc sceneTargetDesc(const AlgorithmNeeds& needs, int w, int h) {
-    rhi::RenderTargetDesc d{"scene", w, h, {}, true, needs.depth_textures};
-    if (needs.scene_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
-    if (needs.scene_id) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
+// The whole scene's attachments, as planned: colour and/or IDs, a depth buffer always (occlusion).
+rhi::RenderTargetDesc sceneTargetDesc(const PassPlan& plan, int w, int h) {
+    rhi::RenderTargetDesc d{"scene", w, h, {}, true, plan.scene_depth_texture};
+    if (plan.scene_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
+    if (plan.scene_id) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
     return d;
 }
 
-// The target alone: its ID (coverage) always, its shaded colour where compared. Depth only
-// matters when colour is kept: a target hiding part of itself shows its front surface.
-rhi::RenderTargetDesc targetOnlyDesc(const AlgorithmNeeds& needs, int w, int h) {
-    rhi::RenderTargetDesc d{"target-only", w, h, {}, needs.target_only_color || needs.depth_textures,
-                            needs.depth_textures};
-    if (needs.target_only_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
+// The target alone: its ID (coverage) always, its shaded colour and depth where planned.
+rhi::RenderTargetDesc targetOnlyDesc(const PassPlan& plan, int w, int h) {
+    rhi::RenderTargetDesc d{"target-only", w, h, {}, plan.target_only_depth || plan.target_only_depth_texture,
+                            plan.target_only_depth_texture};
+    if (plan.target_only_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
     d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
     return d;
 }
@@ -65,20 +64,6 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     return asked;
 }
 
-// Opaque objects first, then translucent ones far to near, so each blends over what is behind it.
-std::vector<int> drawOrder(const Scene& scene, const Observer& observer) {
-    std::vector<int> opaque, translucent;
-    for (int i = 0; i < int(scene.objects.size()); ++i)
-        (scene.materials[std::size_t(scene.objects[std::size_t(i)].material)].alpha < 1.0f ? translucent : opaque)
-            .push_back(i);
-    const auto distance = [&](int i) {
-        return glm::length(glm::vec3(scene.objects[std::size_t(i)].model[3]) - observer.eye);
-    };
-    std::stable_sort(translucent.begin(), translucent.end(), [&](int a, int b) { return distance(a) > distance(b); });
-    opaque.insert(opaque.end(), translucent.begin(), translucent.end());
-    return opaque;
-}
-
 }  // namespace
 
 Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& resources, const Scene& scene,
@@ -101,45 +86,55 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.width = w;
     result.height = h;
 
-    // Whole scene: every object, targets in their own IDs, everything else "other".
+    const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
+
+    // Whole scene, as planned: targets in their own IDs, everything else "other".
     const std::vector<int> targets = scene.targetIndices();
     std::vector<std::uint32_t> id_of(scene.objects.size(), kOtherId);
     for (std::size_t slot = 0; slot < targets.size(); ++slot) id_of[std::size_t(targets[slot])] = targetId(int(slot));
+    std::vector<glm::mat4> mvp_of;
+    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(observer, object.model));
     rhi::ScenePassDesc scene_pass;
     scene_pass.label = "whole scene";
     scene_pass.clear_color = glm::vec4(scene.background, 1.0f);
     scene_pass.eye = observer.eye;
-    std::vector<glm::mat4> mvp_of;
-    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(observer, object.model));
-    for (int i : drawOrder(scene, observer))
-        scene_pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
+    for (int i : plan.scene_draws) scene_pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
 
     const auto t_render = Clock::now();
-    const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(needs, w, h);
+    const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(plan, w, h);
     auto scene_target = resources.target(scene_desc);
     if (!scene_target) return scene_target.error();
     SYNVIS_TRY(device.drawScene(*scene_target, scene_pass));
     device.finish();
     result.timing_ms.render += msSince(t_render);
-    const rhi::TextureId scene_color = attachmentWithRole(device, *scene_target, scene_desc, rhi::AttachmentRole::ShadedColor);
-    const rhi::TextureId scene_id = attachmentWithRole(device, *scene_target, scene_desc, rhi::AttachmentRole::ObjectId);
+    // Only what this algorithm compares goes to the compare (an unplanned run keeps more).
+    const auto sceneInput = [&](bool needed, rhi::AttachmentRole role) -> rhi::TextureId {
+        return needed ? attachmentWithRole(device, *scene_target, scene_desc, role) : 0;
+    };
+    const rhi::TextureId scene_color = sceneInput(needs.scene_color, rhi::AttachmentRole::ShadedColor);
+    const rhi::TextureId scene_id = sceneInput(needs.scene_id, rhi::AttachmentRole::ObjectId);
+    const rhi::TextureId scene_depth = needs.depth_textures ? device.depthAttachment(*scene_target) : 0;
     SYNVIS_TRY(images.writeAttachment(device, scene_color, w, h, "scene", PassImages::Kind::Color));
     SYNVIS_TRY(images.writeAttachment(device, scene_id, w, h, "false-color", PassImages::Kind::Ids));
 
-    const rhi::RenderTargetDesc target_desc = targetOnlyDesc(needs, w, h);
-    auto target_rt = resources.target(target_desc);
-    if (!target_rt) return target_rt.error();
-    for (std::size_t slot = 0; slot < targets.size(); ++slot) {
-        const int object_index = targets[slot];
-        const Object& object = scene.objects[std::size_t(object_index)];
+    const rhi::RenderTargetDesc target_desc = targetOnlyDesc(plan, w, h);
+    rhi::RenderTargetId target_rt = 0;
+    if (plan.target_only_pass) {
+        auto created = resources.target(target_desc);
+        if (!created) return created.error();
+        target_rt = *created;
+    }
+    for (const PlannedTarget& planned : plan.targets) {
+        const Object& object = scene.objects[std::size_t(planned.object)];
         TargetResult& target = result.targets.emplace_back();
         target.name = object.name;
-        const glm::mat4 mvp = mvp_of[std::size_t(object_index)];
-        target.screen_rect = screenRect(scene.meshes[std::size_t(object.mesh)], mvp, w, h);
-        if (target.screen_rect.empty()) {  // off-screen or behind the eye: nothing to draw
+        if (planned.skip != SkipReason::None || planned.rect.empty() || !target_rt) {
+            target.not_in_view_reason = skipReasonText(planned.skip);
             finaliseCounts(target);
             continue;
         }
+        target.screen_rect = planned.rect;
+        const glm::mat4 mvp = mvp_of[std::size_t(planned.object)];
 
         // The target alone, limited to its screen rectangle.
         const auto t_target = Clock::now();
@@ -149,23 +144,25 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         alone.clear_color = scene_pass.clear_color;
         alone.eye = observer.eye;
         alone.fog = false;  // the target as it looks with nothing between it and the eye
-        alone.draws = {{object_index, targetId(int(slot)), mvp}};
-        SYNVIS_TRY(device.drawScene(*target_rt, alone));
+        alone.draws = {{planned.object, targetId(planned.slot), mvp}};
+        SYNVIS_TRY(device.drawScene(target_rt, alone));
         device.finish();
         result.timing_ms.render += msSince(t_target);
 
         CompareInputs in;
         in.algorithm = algorithm;
-        in.target_id = targetId(int(slot));
+        in.target_id = targetId(planned.slot);
         in.rect = target.screen_rect;
         in.width = w;
         in.height = h;
         in.scene_color = scene_color;
         in.scene_id = scene_id;
-        in.target_color = attachmentWithRole(device, *target_rt, target_desc, rhi::AttachmentRole::ShadedColor);
-        in.target_id_texture = attachmentWithRole(device, *target_rt, target_desc, rhi::AttachmentRole::ObjectId);
-        in.scene_depth = device.depthAttachment(*scene_target);
-        in.target_depth = device.depthAttachment(*target_rt);
+        in.scene_depth = scene_depth;
+        in.target_color = needs.target_only_color
+                              ? attachmentWithRole(device, target_rt, target_desc, rhi::AttachmentRole::ShadedColor)
+                              : 0;
+        in.target_id_texture = attachmentWithRole(device, target_rt, target_desc, rhi::AttachmentRole::ObjectId);
+        in.target_depth = needs.depth_textures ? device.depthAttachment(target_rt) : 0;
         CountTimes times;
         ClassImage classes;
         ClassImage* keep = images.enabled() ? &classes : nullptr;

@@ -134,6 +134,11 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
         ->type_name("DIR");
     addDisableOption(run, options.disable);
+    run.add_flag("--explain", options.explain,
+                 "Print the pass plan of each query (to stderr) and everything it leaves out, with why");
+    run.add_flag("--no-plan", options.no_plan,
+                 "Unplanned run, for comparison: draw everything, keep every attachment, every target over "
+                 "the whole view");
     run.add_option("--frames", options.frames,
                    "Evaluate each query N times: the first warms up (shader compiles, allocations), timings "
                    "are the medians of the rest, and every frame must give the same counts")

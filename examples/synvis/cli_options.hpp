@@ -24,6 +24,8 @@ struct RunOptions {
     std::string observer;
     bool json = false;
     std::string dump_images_dir;
+    bool explain = false;  // print the pass plan and what it leaves out
+    bool no_plan = false;  // the unplanned run: everything drawn, every target over the whole view
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     std::string disable;
     bool verbose = false;

@@ -154,6 +154,7 @@ int runCommand(const RunOptions& options) {
     QueryOptions query;
     query.reduction = *parseReduction(options.reduction);  // validated by the option
     query.dump_images_dir = options.dump_images_dir;
+    query.plan = !options.no_plan;
     if (Status prepared = prepareDumpDirectory(options.dump_images_dir); !prepared)
         return reportError(prepared.error());
 
@@ -181,6 +182,7 @@ int runCommand(const RunOptions& options) {
     bool first_table = true;
     for (const Observer& observer : *observers) {
         for (Algorithm algorithm : algorithms) {
+            if (options.explain) std::cerr << session.explain(observer, algorithm, query) << "\n";
             Result<QueryResult> result = evaluateFrames(session, observer, algorithm, query, options.frames);
             if (!result) {
                 Error error = result.error();
