@@ -59,25 +59,38 @@ Status PassImages::writeAttachment(rhi::Device& device, rhi::TextureId texture, 
     return writePngRgba8(path(what), width, height, rgba.data());
 }
 
-Status PassImages::writeVisibleSurface(int width, int height, rhi::Rect rect, const ClassImage& classes,
-                                       const std::string& what) {
-    if (!enabled()) return {};
-    std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4, 0);
-    for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+void PassImages::paint(std::vector<std::uint8_t>& rgba, int width, rhi::Rect rect, const ClassImage& classes) const {
     for (int y = 0; y < rect.height; ++y) {
         for (int x = 0; x < rect.width; ++x) {
             const PixelClass c = classes[std::size_t(y) * std::size_t(rect.width) + std::size_t(x)];
+            if (!c.covered) continue;
             std::uint8_t* p = &rgba[(std::size_t(rect.y + y) * std::size_t(width) + std::size_t(rect.x + x)) * 4];
             if (c.visible) {
-                p[1] = 220;
+                p[0] = 0, p[1] = 220, p[2] = 0;
             } else if (c.hazy) {
-                p[0] = 230, p[1] = 200;
-            } else if (c.covered) {
-                p[0] = 200;
+                p[0] = 230, p[1] = 200, p[2] = 0;
+            } else {
+                p[0] = 200, p[1] = 0, p[2] = 0;
             }
         }
     }
+}
+
+Status PassImages::writeVisibleSurface(int width, int height, rhi::Rect rect, const ClassImage& classes,
+                                       const std::string& what) {
+    if (!enabled()) return {};
+    const std::size_t bytes = std::size_t(width) * std::size_t(height) * 4;
+    std::vector<std::uint8_t> rgba(bytes, 0);
+    for (std::size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+    if (all_visible_.size() != bytes) all_visible_ = rgba;
+    paint(rgba, width, rect, classes);
+    paint(all_visible_, width, rect, classes);
     return writePngRgba8(path(what), width, height, rgba.data());
+}
+
+Status PassImages::writeAllVisible(int width, int height) {
+    if (!enabled() || all_visible_.empty()) return {};
+    return writePngRgba8(path("visible"), width, height, all_visible_.data());
 }
 
 }  // namespace synvis

@@ -1,6 +1,7 @@
 // --dump-images: a PNG of every pass (whole scene, false colour, target alone, visible surface).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/class_counting.hpp"
 #include "core/rhi.hpp"
@@ -20,11 +21,15 @@ public:
     Status writeAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
                            const std::string& what, Kind kind, rhi::Rect region = {});
 
-    // Visible pixels green, hazy yellow, covered-but-hidden red, the rest black.
+    // Visible pixels green, hazy yellow, covered-but-hidden red, the rest black. Each target's
+    // surface is also painted into one picture of every target, written by writeAllVisible().
     Status writeVisibleSurface(int width, int height, rhi::Rect rect, const ClassImage& classes,
                                const std::string& what);
+    Status writeAllVisible(int width, int height);  // <dir>/<observer>-<algorithm>-visible.png
 
 private:
+    void paint(std::vector<std::uint8_t>& rgba, int width, rhi::Rect rect, const ClassImage& classes) const;
+    std::vector<std::uint8_t> all_visible_;
     std::string path(const std::string& what) const;
     std::string dir_, prefix_;
 };

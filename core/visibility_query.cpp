@@ -183,6 +183,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
                                           target.screen_rect));
         SYNVIS_TRY(images.writeVisibleSurface(w, h, target.screen_rect, classes, object.name + "-visible"));
     }
+    SYNVIS_TRY(images.writeAllVisible(w, h));
     result.timing_ms.total = msSince(t_start);
     return result;
 }
