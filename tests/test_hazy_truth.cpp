@@ -1,0 +1,508 @@
+// The hazy algorithm and the effects it sees (a translucent pane, a cut-out net, an opaque wall, dense
+// fog, the open; light fog with a pane; all of them on one target beside a second target), against the
+// independent hazy truth, through every context, back end and reduction; colour-based and
+// false-colour on the same scenes, each checked for its documented behaviour:
+//   hazy:        pane -> hazy, fog -> hazy, wall -> hidden, cut-away texels -> nothing in front
+//   colour:      whatever changes the colour is "not visible": pane and fog count hidden
+//   false-colour: a pane shows its own ID (hidden); fog does not touch IDs (visible)
+// Pixels allowed to differ from the truth: its ambiguous ones (a centre within 0.02 px of an edge, a
+// filtered alpha within 0.03 of the cut-off, depths that tie). From one combination to another: none.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/algorithm.hpp"
+#include "core/reduction.hpp"
+#include "core/results.hpp"
+#include "core/session.hpp"
+#include "tests/truth/analytic_truth.hpp"
+#include "tests/truth/hazy_truth.hpp"
+
+using namespace synvis;
+using namespace synvis::truth;
+
+namespace {
+
+// ---- scenes -------------------------------------------------------------------------------------
+
+Observer frontObserver(int width, int height) {
+    Observer o;
+    o.name = "front";
+    o.eye = {0.0f, 0.0f, 10.0f};
+    o.look_at = {0.0f, 0.0f, 0.0f};
+    o.up = {0.0f, 1.0f, 0.0f};
+    o.fov_y_deg = 60.0f;
+    o.width = width;
+    o.height = height;
+    o.near_plane = 0.1f;
+    o.far_plane = 5000.0f;
+    return o;
+}
+
+HazyShape shapeOf(PlanarShape geometry, glm::dvec3 color, Surface surface = Surface::Opaque,
+                  double alpha = 1.0) {
+    HazyShape s;
+    s.geometry = std::move(geometry);
+    s.surface = surface;
+    s.color = color;
+    s.alpha = alpha;
+    return s;
+}
+
+// The target: a box tilted so that three faces show, in a colour far from every other surface's.
+HazyShape crate(glm::dvec3 centre = {0, 0, 0}, double scale = 1.0) {
+    return shapeOf(box("crate", centre, glm::dvec3(1.2, 0.9, 0.8) * scale, true, {25, 35, 5}),
+                   {0.90, 0.25, 0.05});
+}
+
+// In front of the left-hand half of a target at the origin: its right edge points at the origin.
+PlanarShape leftHalf(const char* name) { return rectangle(name, {-2.5, 0, 5}, {2.5, 4}, false); }
+
+// A net of cords, 32 x 32 texels (about 3 x 5 pixels each where it hangs in front of the crate): cord
+// columns 1, 5, 9, ... all the way up, cord rows 2, 6, 10, 14 in the bottom half only (rows counted
+// from v = 0), opaque; the rest cut away. Not symmetric, and the crate sees only the lower half, so a
+// texture flipped in u or in v changes the counts.
+CutOutTexture netTexture() {
+    const int n = 32;
+    std::vector<std::uint8_t> alpha(std::size_t(n) * std::size_t(n));
+    for (int top_down_row = 0; top_down_row < n; ++top_down_row) {
+        const int row = n - 1 - top_down_row;
+        for (int column = 0; column < n; ++column) {
+            const bool cord = column % 4 == 1 || (row < n / 2 && row % 4 == 2);
+            alpha[std::size_t(top_down_row * n + column)] = cord ? 255 : 0;
+        }
+    }
+    return {alphaTexture(n, n, alpha), 0.5};
+}
+
+HazyScene sceneWith(std::vector<HazyShape> shapes) {
+    HazyScene s;
+    s.shapes = std::move(shapes);
+    s.net = netTexture();
+    s.lights = plainLights();
+    s.observer = frontObserver(160, 120);
+    return s;
+}
+
+const glm::dvec3 kGlass{0.80, 0.90, 1.00};
+const glm::dvec3 kWall{0.20, 0.30, 0.75};
+const glm::dvec3 kCord{0.30, 0.25, 0.20};
+
+struct HazyCase {
+    std::string name;
+    HazyScene hazy;
+    Scene scene;            // toSynvisScene(hazy), what the library sees
+    HazyTruthCounts truth;  // hazyTruth(hazy)
+};
+
+HazyCase makeCase(std::string name, HazyScene hazy) {
+    HazyCase c{std::move(name), std::move(hazy), {}, {}};
+    c.scene = toSynvisScene(c.hazy);
+    c.scene.source = "<hazy: " + c.name + ">";
+    c.truth = hazyTruth(c.hazy);
+    return c;
+}
+
+std::vector<HazyCase> hazyCases() {
+    std::vector<HazyCase> cases;
+    cases.push_back(
+        makeCase("behind a translucent pane",
+                 sceneWith({crate(), shapeOf(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)})));
+    {
+        // Hung high, so that the crate sees the net's lower half (v from 0.24 to 0.39), where the rows are.
+        PlanarShape net = leftHalf("net");
+        net.centre.y = 1.5;
+        cases.push_back(
+            makeCase("behind a cut-out net", sceneWith({crate(), shapeOf(net, kCord, Surface::CutOut)})));
+    }
+    cases.push_back(
+        makeCase("behind an opaque wall", sceneWith({crate(), shapeOf(leftHalf("wall"), kWall)})));
+    {
+        // 30 units away in fog of density 0.3: exp(-9), about 1e-4 of the crate's own colour is left.
+        HazyScene fog = sceneWith({crate({0, 0, -20}, 3.0)});
+        fog.fog.color = {0.6f, 0.7f, 0.8f};
+        fog.fog.density = 0.3f;
+        cases.push_back(makeCase("in dense fog", fog));
+    }
+    cases.push_back(
+        makeCase("in the open",
+                 sceneWith({crate(), shapeOf(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
+    {
+        // Fog thin enough to leave most of the colour (exp(-0.2) at 10 units), still changing it by
+        // 10 levels or more: the crate is hazy all over, through the pane and beside it.
+        HazyScene fog = sceneWith({crate(), shapeOf(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)});
+        fog.fog.color = {0.6f, 0.7f, 0.8f};
+        fog.fog.density = 0.02f;
+        cases.push_back(makeCase("light fog and a pane", fog));
+    }
+    {
+        // Every effect on one banner, side by side at depth 5 (half the banner's depth, so each strip
+        // covers a quarter of it): pane, net (here smaller than a pixel per texel), wall, then the
+        // open, where a second target stands in front of it.
+        HazyShape banner =
+            shapeOf(rectangle("banner", {0, 0, 0}, {3, 1.5}, true, {0, 10, 0}), {0.90, 0.25, 0.05});
+        HazyShape post = shapeOf(box("post", {2.2, -0.3, 2}, {0.2, 2, 0.2}, true), {0.10, 0.85, 0.15});
+        cases.push_back(makeCase(
+            "pane, net, wall and a second target",
+            sceneWith({banner, post,
+                       shapeOf(rectangle("pane", {-1.125, 0, 5}, {0.375, 4}, false), kGlass,
+                               Surface::Translucent, 0.5),
+                       shapeOf(rectangle("net", {-0.375, 0, 5}, {0.375, 4}, false), kCord, Surface::CutOut),
+                       shapeOf(rectangle("wall", {0.375, 0, 5}, {0.375, 4}, false), kWall)})));
+    }
+    return cases;
+}
+
+const HazyTargetTruth& truthOf(const HazyCase& c, const char* target) {
+    const HazyTargetTruth* t = c.truth.find(target);
+    REQUIRE(t != nullptr);
+    return *t;
+}
+
+// Every target against the analytic truth of the same shapes, all opaque: the same coverage; where
+// every surface in the scene is opaque and there is no fog, the same visible pixels.
+void checkGeometryAgainstAnalyticTruth(const HazyCase& c) {
+    const TruthCounts analytic = analyticTruth(geometryOnly(c.hazy));
+    bool all_opaque = c.hazy.fog.density == 0.0f;
+    for (const HazyShape& shape : c.hazy.shapes) all_opaque &= shape.surface == Surface::Opaque;
+    for (const HazyTargetTruth& t : c.truth.targets) {
+        const TargetTruth* a = analytic.find(t.name);
+        REQUIRE(a != nullptr);
+        INFO("target ", t.name, ": hazy truth total ", t.total, " (+-", t.total_ambiguous, "), visible ",
+             t.visible, " (+-", t.visible_ambiguous, "); analytic total ", a->total, " (+-",
+             a->total_ambiguous, "), visible ", a->visible, " (+-", a->visible_ambiguous, ")");
+        CHECK(t.visible + t.hazy + t.hidden == t.total);
+        CHECK(withinAmbiguity(t.total, a->total, t.total_ambiguous + a->total_ambiguous));
+        if (all_opaque)
+            CHECK(withinAmbiguity(t.visible, a->visible, t.visible_ambiguous + a->visible_ambiguous));
+    }
+}
+
+// What each case is meant to show, checked on the truth itself so that a scene that drifted from its
+// intent does not pass vacuously.
+void checkTruthIntent(const HazyCase& c) {
+    INFO("scene: ", c.name);
+    checkGeometryAgainstAnalyticTruth(c);
+    const HazyTargetTruth& t = truthOf(c, c.truth.targets.front().name.c_str());
+    INFO("truth total ", t.total, " (+-", t.total_ambiguous, "), visible ", t.visible, " (+-",
+         t.visible_ambiguous, "), hazy ", t.hazy, " (+-", t.hazy_ambiguous, "), hidden ", t.hidden, " (+-",
+         t.hidden_ambiguous, "), unobstructed ", t.unobstructed, " (+-", t.unobstructed_ambiguous,
+         "), colour difference [", t.min_color_difference, ", ", t.max_color_difference, "]");
+    CHECK(t.total > 300);
+
+    if (c.name == "behind a translucent pane") {
+        CHECK(t.hazy > 0.3 * t.total);
+        CHECK(t.visible > 0.3 * t.total);
+        CHECK(t.hidden == 0);
+        CHECK(t.hidden_ambiguous == 0);
+        CHECK(t.unobstructed == t.visible);  // every hazy pixel is behind the pane
+        CHECK(t.min_color_difference > 0.1);
+    } else if (c.name == "behind a cut-out net") {
+        CHECK(t.hidden > 0.1 * t.total);
+        CHECK(t.hazy == 0);
+        CHECK(t.hazy_ambiguous == 0);
+        // The cut-away texels hide nothing: far more is visible than behind the net made solid.
+        const TargetTruth* solid = analyticTruth(geometryOnly(c.hazy)).find("crate");
+        REQUIRE(solid != nullptr);
+        CHECK(t.visible > solid->visible + solid->visible_ambiguous + 0.25 * t.total);
+    } else if (c.name == "behind an opaque wall") {
+        CHECK(t.visible > 0.3 * t.total);
+        CHECK(t.visible < 0.7 * t.total);
+        CHECK(t.hazy == 0);
+        CHECK(t.hazy_ambiguous == 0);
+    } else if (c.name == "in dense fog") {
+        CHECK(t.visible == 0);
+        CHECK(t.visible_ambiguous == 0);
+        CHECK(t.hidden == 0);
+        CHECK(t.hidden_ambiguous == 0);
+        CHECK(t.hazy == t.total);
+        CHECK(t.unobstructed == t.total);
+        CHECK(t.min_color_difference > 0.1);
+    } else if (c.name == "in the open") {
+        CHECK(t.visible == t.total);
+        CHECK(t.hazy == 0);
+        CHECK(t.hazy_ambiguous == 0);
+        CHECK(t.hidden == 0);
+        CHECK(t.max_color_difference == 0.0);
+    } else if (c.name == "light fog and a pane") {
+        CHECK(t.hazy == t.total);
+        CHECK(t.visible == 0);
+        CHECK(t.visible_ambiguous == 0);
+        CHECK(t.unobstructed > 0.3 * t.total);
+        CHECK(t.unobstructed < 0.7 * t.total);
+    } else if (c.name == "pane, net, wall and a second target") {
+        CHECK(t.visible > 0.15 * t.total);
+        CHECK(t.hazy > 0.15 * t.total);
+        CHECK(t.hidden > 0.3 * t.total);
+        const HazyTargetTruth& post = truthOf(c, "post");
+        CHECK(post.total > 100);
+        CHECK(post.visible == post.total);
+    } else {
+        FAIL("no intent stated for scene ", c.name);
+    }
+}
+
+// ---- running every combination -----------------------------------------------------------------
+
+struct Combination {
+    std::string context, backend, reduction;
+    Algorithm algorithm = Algorithm::Hazy;
+
+    std::string label() const {
+        return context + "/" + backend + "/" + algorithmName(algorithm) + "/" + reduction;
+    }
+};
+
+struct Evaluation {
+    Combination combination;
+    QueryResult result;
+};
+
+std::vector<std::string> contextsUnderTest() {
+#if SYNVIS_WITH_OSMESA
+    return {"egl", "osmesa"};
+#else
+    MESSAGE("osmesa not tested: the library was built without SYNVIS_WITH_OSMESA");
+    return {"egl"};
+#endif
+}
+
+// rtt-copy draws into the context's drawable, which EGL surfaceless has not: osmesa only.
+bool runsOn(const std::string& backend, const std::string& context) {
+    return backend != "rtt-copy" || context == "osmesa";
+}
+
+std::vector<std::string> reductionsFor(const std::string& backend) {
+    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8"};
+    if (backend == "rtt-copy") return {"copy-reduce:1", "cpu", "copy-reduce:8"};
+    return {"cpu"};
+}
+
+const Algorithm kAlgorithms[] = {Algorithm::Hazy, Algorithm::Color, Algorithm::FalseColor};
+const std::vector<std::string> kBackends = {"fbo-mrt", "rtt-copy", "cpu-readback"};
+
+// One session at a time per (context, back end); every case in every algorithm and reduction.
+std::vector<std::vector<Evaluation>> evaluateEverywhere(const std::vector<HazyCase>& cases) {
+    std::vector<std::vector<Evaluation>> out(cases.size());
+    for (const std::string& context : contextsUnderTest()) {
+        for (const std::string& backend : kBackends) {
+            if (!runsOn(backend, context)) continue;
+            SessionOptions options;
+            options.context = context;
+            options.backend = backend;
+            options.width = 160;
+            options.height = 120;
+            Result<std::unique_ptr<Session>> session = Session::create(options);
+            if (!session) {
+                FAIL_CHECK("must work on any machine with Mesa, but Session::create failed: ", context, "/",
+                           backend, ": ", session.error().message);
+                continue;
+            }
+            for (std::size_t i = 0; i < cases.size(); ++i) {
+                const Status uploaded = (*session)->setScene(cases[i].scene);
+                if (!uploaded) {
+                    FAIL_CHECK(context, "/", backend, ": setScene(", cases[i].name,
+                               ") failed: ", uploaded.error().message);
+                    continue;
+                }
+                for (Algorithm algorithm : kAlgorithms) {
+                    for (const std::string& reduction : reductionsFor(backend)) {
+                        const Combination combination{context, backend, reduction, algorithm};
+                        QueryOptions query;
+                        query.reduction = *parseReduction(reduction);
+                        Result<QueryResult> result =
+                            (*session)->evaluate(cases[i].scene.observers.front(), algorithm, query);
+                        if (!result) {
+                            FAIL_CHECK(combination.label(), ": evaluate on ", cases[i].name,
+                                       " failed: ", result.error().message);
+                            continue;
+                        }
+                        out[i].push_back({combination, std::move(*result)});
+                    }
+                }
+            }
+        }
+    }
+    return out;
+}
+
+const TargetResult* findTarget(const QueryResult& result, const std::string& name) {
+    for (const TargetResult& t : result.targets)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+// ---- checks -------------------------------------------------------------------------------------
+
+// One result against the truth, each algorithm by its own rule.
+void checkAgainstTruth(const HazyCase& c, const Evaluation& e) {
+    INFO(e.combination.label());
+    CHECK(e.result.width == c.truth.width);
+    CHECK(e.result.height == c.truth.height);
+    REQUIRE(e.result.targets.size() == c.truth.targets.size());
+    for (const HazyTargetTruth& expected : c.truth.targets) {
+        const TargetResult* got = findTarget(e.result, expected.name);
+        REQUIRE(got != nullptr);
+        INFO("target ", expected.name, ": truth total ", expected.total, " (+-", expected.total_ambiguous,
+             "), visible ", expected.visible, " (+-", expected.visible_ambiguous, "), hazy ", expected.hazy,
+             " (+-", expected.hazy_ambiguous, "), hidden ", expected.hidden, " (+-",
+             expected.hidden_ambiguous, "), unobstructed ", expected.unobstructed, " (+-",
+             expected.unobstructed_ambiguous, ")");
+        INFO("library total ", got->total, ", visible ", got->visible, ", hazy ", got->hazy, ", hidden ",
+             got->hidden, ", mean colour difference ", got->mean_color_difference, ", status ", got->status);
+        CHECK(got->visible + got->hazy + got->hidden == got->total);
+        CHECK(got->status == "ok");
+        CHECK(withinAmbiguity(got->total, expected.total, expected.total_ambiguous));
+        CHECK(got->mean_color_difference >= 0.0);
+        CHECK(got->mean_color_difference <= 1.0);
+        switch (e.combination.algorithm) {
+            case Algorithm::Hazy:
+                CHECK(withinAmbiguity(got->visible, expected.visible, expected.visible_ambiguous));
+                CHECK(withinAmbiguity(got->hazy, expected.hazy, expected.hazy_ambiguous));
+                CHECK(withinAmbiguity(got->hidden, expected.hidden, expected.hidden_ambiguous));
+                if (got->hazy > 0) {
+                    INFO("truth colour difference [", expected.min_color_difference, ", ",
+                         expected.max_color_difference, "]");
+                    CHECK(got->mean_color_difference >= expected.min_color_difference);
+                    CHECK(got->mean_color_difference <= expected.max_color_difference);
+                } else {
+                    CHECK(got->mean_color_difference == 0.0);
+                }
+                break;
+            case Algorithm::Color:  // any change of colour (pane, fog) is "not the target": hidden
+                CHECK(withinAmbiguity(got->visible, expected.visible, expected.visible_ambiguous));
+                CHECK(got->hazy == 0);
+                break;
+            case Algorithm::FalseColor:  // a pane shows its own ID; fog leaves IDs alone
+                CHECK(withinAmbiguity(got->visible, expected.unobstructed, expected.unobstructed_ambiguous));
+                CHECK(got->hazy == 0);
+                break;
+        }
+    }
+}
+
+// What each case promises beyond the truth's margins: exact where the truth has no ambiguity to give.
+void checkCasePromise(const HazyCase& c, const Evaluation& e) {
+    if (e.combination.algorithm != Algorithm::Hazy) return;
+    const TargetResult& got = e.result.targets.front();
+    INFO(e.combination.label(), ": library ", got.name, " total ", got.total, ", visible ", got.visible,
+         ", hazy ", got.hazy, ", hidden ", got.hidden, ", mean colour difference ",
+         got.mean_color_difference);
+    if (c.name == "in dense fog" || c.name == "light fog and a pane") {
+        CHECK(got.visible == 0);
+        CHECK(got.hidden == 0);
+        CHECK(got.hazy == got.total);
+        CHECK(got.mean_color_difference > 0.0);
+    } else if (c.name == "in the open") {
+        CHECK(got.visible == got.total);
+        CHECK(got.hazy == 0);
+        CHECK(got.mean_color_difference == 0.0);
+    } else if (c.name == "behind an opaque wall" || c.name == "behind a cut-out net") {
+        CHECK(got.hazy == 0);
+    } else if (c.name == "behind a translucent pane") {
+        CHECK(got.hidden == 0);
+    } else if (c.name == "pane, net, wall and a second target") {
+        const TargetResult* post = findTarget(e.result, "post");
+        REQUIRE(post != nullptr);
+        CHECK(post->visible == post->total);
+    }
+}
+
+// Same triangles, same matrices, same rasteriser: every combination of one algorithm counts the very
+// same pixels, and (integer sums) the very same mean colour difference; every algorithm the same total.
+void checkIdenticalAcrossCombinations(const std::vector<Evaluation>& evaluations) {
+    for (Algorithm algorithm : kAlgorithms) {
+        const Evaluation* reference = nullptr;
+        for (const Evaluation& e : evaluations) {
+            if (e.combination.algorithm != algorithm) continue;
+            if (!reference) {
+                reference = &e;
+                continue;
+            }
+            INFO(e.combination.label(), " vs ", reference->combination.label());
+            REQUIRE(e.result.targets.size() == reference->result.targets.size());
+            for (std::size_t k = 0; k < e.result.targets.size(); ++k) {
+                const TargetResult& a = e.result.targets[k];
+                const TargetResult& b = reference->result.targets[k];
+                INFO("target ", a.name, ": ", a.total, "/", a.visible, "/", a.hazy, "/", a.hidden, " vs ",
+                     b.total, "/", b.visible, "/", b.hazy, "/", b.hidden,
+                     " (total/visible/hazy/hidden), mean colour difference ", a.mean_color_difference, " vs ",
+                     b.mean_color_difference);
+                CHECK(a.total == b.total);
+                CHECK(a.visible == b.visible);
+                CHECK(a.hazy == b.hazy);
+                CHECK(a.hidden == b.hidden);
+                CHECK(std::abs(a.mean_color_difference - b.mean_color_difference) <=
+                      1e-9 * std::max(std::abs(b.mean_color_difference), 1e-300));
+            }
+        }
+    }
+    for (std::size_t i = 1; i < evaluations.size(); ++i) {
+        INFO(evaluations[i].combination.label(), " vs ", evaluations[0].combination.label());
+        for (std::size_t k = 0;
+             k < evaluations[i].result.targets.size() && k < evaluations[0].result.targets.size(); ++k)
+            CHECK(evaluations[i].result.targets[k].total == evaluations[0].result.targets[k].total);
+    }
+}
+
+}  // namespace
+
+TEST_SUITE("hazy") {
+    TEST_CASE("hazy truth: each scene shows what it is meant to, and agrees with the analytic truth") {
+        const std::vector<HazyCase> cases = hazyCases();
+        for (const HazyCase& c : cases) checkTruthIntent(c);
+        // The pane and the wall have the same geometry: what one makes hazy the other hides.
+        const HazyTargetTruth& pane = truthOf(cases[0], "crate");
+        const HazyTargetTruth& wall = truthOf(cases[2], "crate");
+        REQUIRE(cases[0].name == "behind a translucent pane");
+        REQUIRE(cases[2].name == "behind an opaque wall");
+        CHECK(pane.visible == wall.visible);
+        CHECK(pane.hazy == wall.hidden);
+    }
+
+    TEST_CASE("hazy truth: cut-away texels hide nothing, cords hide what is behind them") {
+        // A target filling the view behind a net filling the view: hidden exactly where the cords are.
+        HazyScene s =
+            sceneWith({shapeOf(rectangle("backdrop", {0, 0, 0}, {100, 100}, true), {0.9, 0.25, 0.05}),
+                       shapeOf(rectangle("net", {0, 0, 5}, {2.5, 4}, false), kCord, Surface::CutOut)});
+        const HazyTruthCounts truth = hazyTruth(s);
+        const HazyTargetTruth& t = truth.targets.at(0);
+        INFO("total ", t.total, ", visible ", t.visible, " (+-", t.visible_ambiguous, "), hidden ", t.hidden,
+             " (+-", t.hidden_ambiguous, ")");
+        CHECK(t.total == 160u * 120u);
+        // In the bottom half cords are 1 column in 4 and 1 row in 4: 7 texels of each 4 x 4, and bilinear
+        // filtering keeps, besides, the corner of each hole texel next to a crossing where
+        // (1 - fx)(1 - fy) <= 1/2, an area of ln 2 / 2 - 1/4 texels: (6 + 2 ln 2) / 16 in all. In the top
+        // half only the columns: 1/4. The view sees as much of either half. The net covers x in
+        // [-2.5, 2.5] of the 7.70 units the view spans at depth 5, and more than the view's height; 2% of
+        // the view allows for the rows the view cuts through.
+        const double kept = ((6.0 + 2.0 * std::log(2.0)) / 16.0 + 0.25) / 2.0;
+        const double net_fraction = 5.0 / (2.0 * 5.0 * std::tan(glm::radians(30.0)) * 160.0 / 120.0);
+        const double expected_hidden = kept * net_fraction * double(t.total);
+        INFO("expected hidden about ", expected_hidden);
+        CHECK(std::abs(double(t.hidden) - expected_hidden) < 0.02 * double(t.total));
+        CHECK(t.hazy == 0);
+    }
+
+    TEST_CASE(
+        "hazy, colour and false-colour on panes, nets, walls and fog: every combination matches the truth") {
+        const std::vector<HazyCase> cases = hazyCases();
+        const std::vector<std::vector<Evaluation>> evaluations = evaluateEverywhere(cases);
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            INFO("scene: ", cases[i].name);
+            REQUIRE_FALSE(evaluations[i].empty());
+            for (const Evaluation& e : evaluations[i]) {
+                checkAgainstTruth(cases[i], e);
+                checkCasePromise(cases[i], e);
+            }
+            checkIdenticalAcrossCombinations(evaluations[i]);
+        }
+    }
+
+}  // TEST_SUITE("hazy")
