@@ -29,6 +29,7 @@ struct QueryResult {
     int width = 0, height = 0;
     std::vector<TargetResult> targets;
     TimingMs timing_ms;
+    std::vector<std::string> warnings;  // what the scene asked for that this query could not honour
 };
 
 // Fills hidden and the fractions from total/visible/hazy, and the status.

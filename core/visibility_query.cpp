@@ -87,6 +87,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.height = h;
 
     const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
+    if (plan.shadows)
+        result.warnings.push_back("a directional light has \"shadows\": true, but shadow maps are not implemented "
+                                  "yet: the scene is rendered without shadows");
 
     // Whole scene, as planned: targets in their own IDs, everything else "other".
     const std::vector<int> targets = scene.targetIndices();

@@ -190,6 +190,8 @@ int runCommand(const RunOptions& options) {
                     "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
                 return reportError(error);
             }
+            for (const std::string& warning : result->warnings)
+                printMessage("warning: observer " + observer.name + ", " + algorithmName(algorithm) + ": " + warning);
             if (options.json) {
                 results.push_back(std::move(*result));
                 continue;
