@@ -12,6 +12,14 @@ std::size_t bytesPerPixel(TextureFormat format) {
     return 0;
 }
 
+Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const Caps& caps) {
+    if (desc.width > 0 && desc.height > 0 && desc.width <= caps.maxTargetWidth() && desc.height <= caps.maxTargetHeight())
+        return {};
+    return badInput(std::string(device) + ": render target '" + desc.label + "' of " + std::to_string(desc.width) +
+                    "x" + std::to_string(desc.height) + " is outside 1.." + std::to_string(caps.maxTargetWidth()) +
+                    " x 1.." + std::to_string(caps.maxTargetHeight()));
+}
+
 Uniform Uniform::ints(std::string name, int a, int b, int c, int d, int n) {
     Uniform u;
     u.name = std::move(name);

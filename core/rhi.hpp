@@ -123,6 +123,9 @@ struct Counters {
     long long pixels_touched = 0;  // area of every pass's viewport or scissor
 };
 
+// Bad input (with the limits) when the target is empty or larger than the context allows.
+Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const Caps& caps);
+
 class Device {
 public:
     virtual ~Device() = default;

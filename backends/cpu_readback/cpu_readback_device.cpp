@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "backends/gl/scene_shader.hpp"
 #include "core/scene.hpp"
 
 namespace synvis {
@@ -100,29 +101,14 @@ Status CpuReadbackDevice::uploadScene(const Scene& scene) {
     SYNVIS_TRY(context_.makeCurrent());
     if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
     scene_textures_.clear();
-    for (const Image& image : scene.images) {
-        GLuint t = 0;
-        gl_.GenTextures(1, &t);
-        gl_.BindTexture(GL_TEXTURE_2D, t);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        const std::vector<std::uint8_t> rows = image.bottomUpRows();
-        gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                       rows.data());
-        scene_textures_.push_back(t);
-    }
+    scene_textures_ = gl::uploadSceneTextures(gl_, scene);
     scene_ = &scene;
     lighting_ = lightingOf(scene);
     return checkErrors("cpu-readback: uploading the scene's textures");
 }
 
 Result<rhi::RenderTargetId> CpuReadbackDevice::createRenderTarget(const rhi::RenderTargetDesc& desc) {
-    if (desc.width <= 0 || desc.height <= 0 || desc.width > caps_.maxTargetWidth() ||
-        desc.height > caps_.maxTargetHeight())
-        return badInput("cpu-readback: render target '" + desc.label + "' of " + std::to_string(desc.width) + "x" +
-                        std::to_string(desc.height) + " is outside 1.." + std::to_string(caps_.maxTargetWidth()) +
-                        " x 1.." + std::to_string(caps_.maxTargetHeight()));
+    SYNVIS_TRY(checkRenderTargetSize("cpu-readback", desc, caps_));
     TargetRecord rt;
     rt.width = desc.width;
     rt.height = desc.height;

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "backends/gl/gl_formats.hpp"
 #include "backends/gl/gl_program.hpp"
 #include "backends/gl/glsl_dialect.hpp"
 #include "core/shader_sources.hpp"
@@ -9,23 +10,10 @@
 namespace synvis {
 namespace {
 
+using gl::GlFormat;
+using gl::glFormatOf;
 using gl::GlslDialect;
 using gl::ShaderStage;
-
-struct GlFormat {
-    GLint internal;
-    GLenum format, type;
-};
-
-GlFormat glFormatOf(rhi::TextureFormat f) {
-    switch (f) {
-        case rhi::TextureFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
-        case rhi::TextureFormat::RGBA32UI: return {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT};
-        case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F, GL_RGBA, GL_FLOAT};
-        case rhi::TextureFormat::Depth24: return {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT};
-    }
-    return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
-}
 
 const char* framebufferStatusName(GLenum status) {
     switch (status) {
@@ -73,11 +61,7 @@ Status FboMrtDevice::init() {
     auto program = gl::buildProgram(gl_, scene);
     if (!program) return program.error();
     scene_program_ = *program;
-    const auto loc = [&](const char* n) { return gl_.GetUniformLocation(scene_program_, n); };
-    scene_uniforms_ = {loc("u_mvp"),        loc("u_model"),      loc("u_normal_matrix"), loc("u_color"),
-                       loc("u_has_texture"), loc("u_texture"),   loc("u_ambient"),       loc("u_light_count"),
-                       loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),         loc("u_fog_color"),
-                       loc("u_fog_density"), loc("u_id_color"),   loc("u_alpha_cutoff")};
+    scene_uniforms_ = gl::SceneShaderUniforms::lookUp(gl_, scene_program_);
     // The full-screen triangle: one vertex array for every full-screen pass.
     const GLfloat corners[] = {-1.0f, -1.0f, 3.0f, -1.0f, -1.0f, 3.0f};
     gl_.GenVertexArrays(1, &fullscreen_vertex_array_);
@@ -133,11 +117,7 @@ Result<rhi::TextureId> FboMrtDevice::createTexture(int width, int height, rhi::T
 
 Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTargetDesc& desc) {
     SYNVIS_TRY(context_.makeCurrent());
-    if (desc.width <= 0 || desc.height <= 0 || desc.width > caps_.maxTargetWidth() ||
-        desc.height > caps_.maxTargetHeight())
-        return badInput("fbo-mrt: render target '" + desc.label + "' of " + std::to_string(desc.width) + "x" +
-                        std::to_string(desc.height) + " is outside 1.." + std::to_string(caps_.maxTargetWidth()) +
-                        " x 1.." + std::to_string(caps_.maxTargetHeight()));
+    SYNVIS_TRY(checkRenderTargetSize("fbo-mrt", desc, caps_));
     if (int(desc.colors.size()) > caps_.max_color_attachments || int(desc.colors.size()) > caps_.max_draw_buffers)
         return unavailable("fbo-mrt: render target '" + desc.label + "' needs " + std::to_string(desc.colors.size()) +
                            " colour attachments; this context has " + std::to_string(caps_.max_draw_buffers));

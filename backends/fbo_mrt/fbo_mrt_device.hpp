@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
+#include "backends/gl/scene_shader.hpp"
 #include "core/context.hpp"
 #include "core/lighting.hpp"
 #include "core/rhi.hpp"
@@ -67,16 +68,12 @@ private:
     void releaseScene();
     const TargetRecord* target(rhi::RenderTargetId id) const;
 
-    struct SceneUniforms {
-        GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light,
-            light_color, eye, fog_color, fog_density, id_color, alpha_cutoff;
-    };
 
     Context& context_;
     Caps caps_;
     gl::Functions gl_;
     GLuint scene_program_ = 0;
-    SceneUniforms scene_uniforms_{};
+    gl::SceneShaderUniforms scene_uniforms_{};
     GLuint fullscreen_vertex_array_ = 0, fullscreen_buffer_ = 0;
     GLuint read_framebuffer_ = 0;
     std::vector<TextureRecord> textures_{1};  // index 0 is "none"

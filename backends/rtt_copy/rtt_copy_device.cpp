@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "backends/gl/gl_formats.hpp"
 #include "backends/gl/gl_program.hpp"
 #include "backends/gl/glsl_dialect.hpp"
 #include "core/shader_sources.hpp"
@@ -10,23 +11,10 @@
 namespace synvis {
 namespace {
 
+using gl::GlFormat;
+using gl::glFormatOf;
 using gl::GlslDialect;
 using gl::ShaderStage;
-
-struct GlFormat {
-    GLint internal;
-    GLenum format, type;
-};
-
-GlFormat glFormatOf(rhi::TextureFormat f) {
-    switch (f) {
-        case rhi::TextureFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
-        case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F_ARB, GL_RGBA, GL_FLOAT};
-        case rhi::TextureFormat::Depth24: return {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT};
-        case rhi::TextureFormat::RGBA32UI: break;  // refused in createRenderTarget
-    }
-    return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
-}
 
 bool contains(const rhi::Rect& outer, const rhi::Rect& inner) {
     return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
@@ -79,11 +67,7 @@ Status RttCopyDevice::init() {
     auto program = gl::buildProgram(gl_, scene);
     if (!program) return program.error();
     scene_program_ = *program;
-    const auto loc = [&](const char* n) { return gl_.GetUniformLocation(scene_program_, n); };
-    scene_uniforms_ = {loc("u_mvp"),        loc("u_model"),       loc("u_normal_matrix"), loc("u_color"),
-                       loc("u_has_texture"), loc("u_texture"),    loc("u_ambient"),       loc("u_light_count"),
-                       loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),          loc("u_fog_color"),
-                       loc("u_fog_density"), loc("u_id_color"),   loc("u_write_id"),      loc("u_alpha_cutoff")};
+    scene_uniforms_ = gl::SceneShaderUniforms::lookUp(gl_, scene_program_);
     if (caps_.core_profile && gl_.GenVertexArrays) {
         gl_.GenVertexArrays(1, &core_vertex_array_);
         gl_.BindVertexArray(core_vertex_array_);
@@ -155,11 +139,7 @@ Result<rhi::TextureId> RttCopyDevice::createTexture(int width, int height, rhi::
 
 Result<rhi::RenderTargetId> RttCopyDevice::createRenderTarget(const rhi::RenderTargetDesc& desc) {
     SYNVIS_TRY(context_.makeCurrent());
-    if (desc.width <= 0 || desc.height <= 0 || desc.width > caps_.maxTargetWidth() ||
-        desc.height > caps_.maxTargetHeight())
-        return badInput("rtt-copy: render target '" + desc.label + "' of " + std::to_string(desc.width) + "x" +
-                        std::to_string(desc.height) + " is outside 1.." + std::to_string(caps_.maxTargetWidth()) +
-                        " x 1.." + std::to_string(caps_.maxTargetHeight()));
+    SYNVIS_TRY(checkRenderTargetSize("rtt-copy", desc, caps_));
     TargetRecord rt;
     rt.width = desc.width;
     rt.height = desc.height;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
+#include "backends/gl/scene_shader.hpp"
 #include "core/context.hpp"
 #include "core/lighting.hpp"
 #include "core/rhi.hpp"
@@ -61,10 +62,6 @@ private:
         GLuint buffers[4] = {0, 0, 0, 0};  // positions, normals, uvs, indices
         GLsizei index_count = 0;
     };
-    struct SceneUniforms {
-        GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light,
-            light_color, eye, fog_color, fog_density, id_color, write_id, alpha_cutoff;
-    };
     // What the drawable still shows: the last texture copied from it and where, so a read-back
     // of that texture reads the drawable instead (no FBO to read a texture through).
     struct DrawableMirror {
@@ -82,7 +79,7 @@ private:
     Caps caps_;
     gl::Functions gl_;
     GLuint scene_program_ = 0;
-    SceneUniforms scene_uniforms_{};
+    gl::SceneShaderUniforms scene_uniforms_{};
     GLuint fullscreen_buffer_ = 0;
     GLuint core_vertex_array_ = 0;  // only on core-profile contexts, which demand one
     int drawable_width_ = 0, drawable_height_ = 0;

@@ -2,22 +2,13 @@
 // into the drawable once per attachment, each copied into its texture.
 #include <glm/gtc/type_ptr.hpp>
 
+#include "backends/gl/scene_shader.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
 #include "core/scene.hpp"
 
 namespace synvis {
-namespace {
 
-template <class T>
-GLuint uploadBuffer(const gl::Functions& gl, GLenum target, const std::vector<T>& data) {
-    GLuint buffer = 0;
-    gl.GenBuffers(1, &buffer);
-    gl.BindBuffer(target, buffer);
-    gl.BufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
-    return buffer;
-}
-
-}  // namespace
+using gl::uploadBuffer;
 
 void RttCopyDevice::releaseScene() {
     for (MeshRecord& m : meshes_) gl_.DeleteBuffers(4, m.buffers);
@@ -32,8 +23,7 @@ Status RttCopyDevice::uploadScene(const Scene& scene) {
     releaseScene();
     for (const MeshData& mesh : scene.meshes) {
         MeshRecord m;
-        const std::vector<glm::vec2> uvs =
-            mesh.uvs.size() == mesh.positions.size() ? mesh.uvs : std::vector<glm::vec2>(mesh.positions.size());
+        const std::vector<glm::vec2> uvs = gl::uvsOrZeros(mesh);
         m.buffers[0] = uploadBuffer(gl_, GL_ARRAY_BUFFER, mesh.positions);
         m.buffers[1] = uploadBuffer(gl_, GL_ARRAY_BUFFER, mesh.normals);
         m.buffers[2] = uploadBuffer(gl_, GL_ARRAY_BUFFER, uvs);
@@ -43,49 +33,21 @@ Status RttCopyDevice::uploadScene(const Scene& scene) {
     }
     gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
     gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    for (const Image& image : scene.images) {
-        GLuint t = 0;
-        gl_.GenTextures(1, &t);
-        gl_.BindTexture(GL_TEXTURE_2D, t);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        const std::vector<std::uint8_t> rows = image.bottomUpRows();
-        gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                       rows.data());
-        scene_textures_.push_back(t);
-    }
+    scene_textures_ = gl::uploadSceneTextures(gl_, scene);
     scene_ = &scene;
     lighting_ = lightingOf(scene);
     return checkErrors("rtt-copy: uploading the scene");
 }
 
 void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
-    const SceneUniforms& u = scene_uniforms_;
     gl_.UseProgram(scene_program_);
-    gl_.Uniform3fv(u.ambient, 1, glm::value_ptr(lighting_.ambient));
-    gl_.Uniform1i(u.light_count, lighting_.directional_count);
-    gl_.Uniform3fv(u.to_light, kMaxDirectionalLights, glm::value_ptr(lighting_.to_light[0]));
-    gl_.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting_.color[0]));
-    gl_.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
-    gl_.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting_.fog_color));
-    gl_.Uniform1f(u.fog_density, pass.fog ? lighting_.fog_density : 0.0f);
-    gl_.Uniform1i(u.texture, 0);
-    gl_.Uniform1i(u.write_id, write_id ? 1 : 0);
-    gl_.ActiveTexture(GL_TEXTURE0);
+    gl::setPassUniforms(gl_, scene_uniforms_, lighting_, pass);
+    gl_.Uniform1i(scene_uniforms_.write_id, write_id ? 1 : 0);
     for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
     for (const rhi::ObjectDraw& draw : pass.draws) {
         const Object& object = scene_->objects[std::size_t(draw.object)];
         const Material& material = scene_->materials[std::size_t(object.material)];
-        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
-        gl_.UniformMatrix4fv(u.mvp, 1, GL_FALSE, glm::value_ptr(draw.mvp));
-        gl_.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(object.model));
-        gl_.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-        gl_.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
-        gl_.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
-        gl_.Uniform1f(u.alpha_cutoff, material.alpha_cutoff);
+        gl::setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_);
         // Translucent: blended in colour passes only (an averaged ID is a wrong ID); no depth written.
         const bool translucent = material.alpha < 1.0f;
         if (translucent && !write_id) {
@@ -95,9 +57,6 @@ void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
             gl_.Disable(GL_BLEND);
         }
         gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
-        if (material.texture >= 0) gl_.BindTexture(GL_TEXTURE_2D, scene_textures_[std::size_t(material.texture)]);
-        const glm::vec4 id_color = idColor(draw.id);
-        gl_.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
         const MeshRecord& mesh = meshes_[std::size_t(object.mesh)];
         gl_.BindBuffer(GL_ARRAY_BUFFER, mesh.buffers[0]);
         gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);

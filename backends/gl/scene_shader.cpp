@@ -1,0 +1,67 @@
+#include "backends/gl/scene_shader.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace synvis::gl {
+
+SceneShaderUniforms SceneShaderUniforms::lookUp(const Functions& gl, GLuint program) {
+    const auto loc = [&](const char* n) { return gl.GetUniformLocation(program, n); };
+    return {loc("u_mvp"),         loc("u_model"),       loc("u_normal_matrix"), loc("u_color"),
+            loc("u_has_texture"), loc("u_texture"),     loc("u_ambient"),       loc("u_light_count"),
+            loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),           loc("u_fog_color"),
+            loc("u_fog_density"), loc("u_id_color"),    loc("u_alpha_cutoff"),  loc("u_write_id")};
+}
+
+void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Lighting& lighting,
+                     const rhi::ScenePassDesc& pass) {
+    gl.Uniform3fv(u.ambient, 1, glm::value_ptr(lighting.ambient));
+    gl.Uniform1i(u.light_count, lighting.directional_count);
+    gl.Uniform3fv(u.to_light, kMaxDirectionalLights, glm::value_ptr(lighting.to_light[0]));
+    gl.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting.color[0]));
+    gl.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
+    gl.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting.fog_color));
+    gl.Uniform1f(u.fog_density, pass.fog ? lighting.fog_density : 0.0f);
+    gl.Uniform1i(u.texture, 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+}
+
+void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const Scene& scene,
+                       const rhi::ObjectDraw& draw, const std::vector<GLuint>& scene_textures) {
+    const Object& object = scene.objects[std::size_t(draw.object)];
+    const Material& material = scene.materials[std::size_t(object.material)];
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
+    gl.UniformMatrix4fv(u.mvp, 1, GL_FALSE, glm::value_ptr(draw.mvp));
+    gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(object.model));
+    gl.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    gl.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
+    gl.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
+    gl.Uniform1f(u.alpha_cutoff, material.alpha_cutoff);
+    if (material.texture >= 0) gl.BindTexture(GL_TEXTURE_2D, scene_textures[std::size_t(material.texture)]);
+    const glm::vec4 id_color = idColor(draw.id);
+    gl.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
+}
+
+std::vector<GLuint> uploadSceneTextures(const Functions& gl, const Scene& scene) {
+    std::vector<GLuint> textures;
+    for (const Image& image : scene.images) {
+        GLuint t = 0;
+        gl.GenTextures(1, &t);
+        gl.BindTexture(GL_TEXTURE_2D, t);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        const std::vector<std::uint8_t> rows = image.bottomUpRows();
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      rows.data());
+        textures.push_back(t);
+    }
+    return textures;
+}
+
+std::vector<glm::vec2> uvsOrZeros(const MeshData& mesh) {
+    return mesh.uvs.size() == mesh.positions.size() ? mesh.uvs : std::vector<glm::vec2>(mesh.positions.size());
+}
+
+}  // namespace synvis::gl

@@ -1,0 +1,43 @@
+// What the shader back ends share about drawing a scene with shaders/scene_*.glsl: its uniforms,
+// set per pass and per object, and the scene's textures and vertex buffers.
+#pragma once
+#include <vector>
+
+#include "backends/gl/gl_functions.hpp"
+#include "core/lighting.hpp"
+#include "core/rhi.hpp"
+#include "core/scene.hpp"
+
+namespace synvis::gl {
+
+struct SceneShaderUniforms {
+    GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light, light_color,
+        eye, fog_color, fog_density, id_color, alpha_cutoff, write_id;
+
+    static SceneShaderUniforms lookUp(const Functions& gl, GLuint program);
+};
+
+// Lights, eye and fog (none for a target alone); the material texture goes to unit 0.
+void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Lighting& lighting,
+                     const rhi::ScenePassDesc& pass);
+
+// Matrices, material and ID of one draw; binds the material's texture.
+void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const Scene& scene,
+                       const rhi::ObjectDraw& draw, const std::vector<GLuint>& scene_textures);
+
+// The scene's images as RGBA8 textures (linear, repeating, rows bottom-up as OBJ's v expects).
+std::vector<GLuint> uploadSceneTextures(const Functions& gl, const Scene& scene);
+
+template <class T>
+GLuint uploadBuffer(const Functions& gl, GLenum target, const std::vector<T>& data) {
+    GLuint buffer = 0;
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(target, buffer);
+    gl.BufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+    return buffer;
+}
+
+// A mesh's texture coordinates, or zeros where it has none, so one vertex layout serves all.
+std::vector<glm::vec2> uvsOrZeros(const MeshData& mesh);
+
+}  // namespace synvis::gl
