@@ -126,7 +126,9 @@ void printTable(std::ostream& out, const QueryResult& result) {
 
     const TimingMs& t = result.timing_ms;
     out << "  timing: render " << formatFixed(t.render, 3) << " ms, compare " << formatFixed(t.compare, 3)
-        << " ms, reduce " << formatFixed(t.reduce, 3) << " ms, total " << formatFixed(t.total, 3) << " ms\n";
+        << " ms, reduce " << formatFixed(t.reduce, 3) << " ms, total " << formatFixed(t.total, 3) << " ms";
+    if (t.gpu >= 0.0) out << " (GPU timer: " << formatFixed(t.gpu, 3) << " ms)";
+    out << "\n";
 }
 
 }  // namespace synvis

@@ -19,7 +19,8 @@ struct TargetResult {
 };
 
 struct TimingMs {
-    double render = 0, compare = 0, reduce = 0, total = 0;
+    double render = 0, compare = 0, reduce = 0, total = 0;  // CPU wall clock, with finish() at each boundary
+    double gpu = -1;  // GPU time of the whole query from a timer query; -1 where there is none
 };
 
 struct QueryResult {

@@ -159,6 +159,12 @@ public:
     virtual Status readTexture(TextureId texture, Rect rect, void* dst, std::size_t dst_bytes) = 0;
 
     virtual void finish() = 0;
+
+    // GPU time of the work between the two calls (GL_TIME_ELAPSED), where caps().timer_query;
+    // endGpuTimer waits for the result and returns milliseconds, or -1 where there is no timer.
+    // Timers do not nest.
+    virtual void beginGpuTimer() {}
+    virtual double endGpuTimer() { return -1.0; }
     // GL errors are checked at pass boundaries; this reports and clears any pending one.
     virtual Status checkErrors(const char* where) = 0;
 

@@ -64,6 +64,23 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     return asked;
 }
 
+// Ends the device's GPU timer on every way out of a query, errors included.
+class GpuTimerScope {
+public:
+    explicit GpuTimerScope(rhi::Device& device) : device_(device) { device_.beginGpuTimer(); }
+    ~GpuTimerScope() {
+        if (!stopped_) device_.endGpuTimer();
+    }
+    double stop() {
+        stopped_ = true;
+        return device_.endGpuTimer();
+    }
+
+private:
+    rhi::Device& device_;
+    bool stopped_ = false;
+};
+
 }  // namespace
 
 Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& resources, const Scene& scene,
@@ -87,6 +104,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.height = h;
 
     const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
+    GpuTimerScope gpu_timer(device);
     if (plan.shadows)
         result.warnings.push_back("a directional light has \"shadows\": true, but shadow maps are not implemented "
                                   "yet: the scene is rendered without shadows");
@@ -186,6 +204,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
                                           target.screen_rect));
         SYNVIS_TRY(images.writeVisibleSurface(w, h, target.screen_rect, classes, object.name + "-visible"));
     }
+    result.timing_ms.gpu = gpu_timer.stop();
     SYNVIS_TRY(images.writeAllVisible(w, h));
     result.timing_ms.total = msSince(t_start);
     return result;

@@ -163,6 +163,8 @@ std::string versionName(const VersionRequest& version) {
     return std::to_string(version.major) + "." + std::to_string(version.minor);
 }
 
+}  // namespace
+
 Result<EGLContext> createGlContext(const InitializedDisplay& display, EGLConfig config, bool core_profile,
                                    const char* provider) {
     const bool versioned_contexts =
@@ -205,6 +207,8 @@ Result<EGLContext> createGlContext(const InitializedDisplay& display, EGLConfig 
     return unavailable(std::string(provider) + ": eglCreateContext failed (" + tried +
                        "; unversioned: " + lastError() + ")");
 }
+
+namespace {
 
 class SurfacelessContext final : public Context {
 public:

@@ -54,6 +54,12 @@ Result<std::unique_ptr<Context>> createSurfacelessContext(const char* provider,
                                                           const ContextOptions& options,
                                                           const std::string& where);
 
+// An OpenGL context on an acquired display (not made current): the highest version EGL gives, asked
+// for from 4.6 down (to 3.3 for the core profile, 3.0 for compatibility), then, for the compatibility
+// profile only, an unversioned one. Errors are Unavailable, "`provider`: ..." naming what was tried.
+Result<EGLContext> createGlContext(const InitializedDisplay& display, EGLConfig config, bool core_profile,
+                                   const char* provider);
+
 // Releases whatever OpenGL context EGL has current on this thread (no-op when none).
 void releaseCurrentContext();
 

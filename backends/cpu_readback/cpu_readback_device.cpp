@@ -45,6 +45,7 @@ Status CpuReadbackDevice::init() {
 CpuReadbackDevice::~CpuReadbackDevice() {
     if (!context_.makeCurrent()) return;
     releaseSurface();
+    timer_.release(gl_);
     if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
 }
 

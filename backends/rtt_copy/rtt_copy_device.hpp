@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
+#include "backends/gl/gpu_timer.hpp"
 #include "backends/gl/scene_shader.hpp"
 #include "core/context.hpp"
 #include "core/lighting.hpp"
@@ -40,6 +41,8 @@ public:
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
     Status readTexture(rhi::TextureId texture, rhi::Rect rect, void* dst, std::size_t dst_bytes) override;
     void finish() override;
+    void beginGpuTimer() override { timer_.begin(gl_, caps_.timer_query); }
+    double endGpuTimer() override { return timer_.end(gl_); }
     Status checkErrors(const char* where) override;
     const rhi::Counters& counters() const override { return counters_; }
     void resetCounters() override { counters_ = {}; }
@@ -92,6 +95,7 @@ private:
     const Scene* scene_ = nullptr;
     Lighting lighting_;
     rhi::Counters counters_;
+    gl::GpuTimer timer_;
 };
 
 }  // namespace synvis

@@ -133,7 +133,7 @@ Result<QueryResult> evaluateFrames(Session& session, const Observer& observer, A
             return median(v);
         };
         last.timing_ms = {pick(&TimingMs::render), pick(&TimingMs::compare), pick(&TimingMs::reduce),
-                          pick(&TimingMs::total)};
+                          pick(&TimingMs::total), pick(&TimingMs::gpu)};
     }
     return last;
 }
