@@ -6,7 +6,6 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <utility>
@@ -128,57 +127,6 @@ Result<PbufferConfig> choosePbufferConfig(EGLDisplay display) {
     return unavailable(std::string(kProvider) +
                        ": eglChooseConfig found no OpenGL pbuffer config with RGBA8 and depth 24 (" +
                        last_error + "); use osmesa, or egl with framebuffer objects");
-}
-
-struct VersionRequest {
-    int major;
-    int minor;
-};
-
-// Highest first: a request above what the implementation has fails, one below may be answered
-// with exactly that version, so walking down finds the highest it gives.
-const VersionRequest kCompatibilityVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1},
-                                                 {4, 0}, {3, 3}, {3, 2}, {3, 1}, {3, 0}};
-const VersionRequest kCoreVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};
-
-std::string versionName(const VersionRequest& version) {
-    return std::to_string(version.major) + "." + std::to_string(version.minor);
-}
-
-Result<EGLContext> createGlContext(const egl::InitializedDisplay& display, EGLConfig config,
-                                   bool core_profile) {
-    const bool versioned_contexts =
-        display.major > 1 || display.minor >= 5 ||
-        egl::hasExtension(eglQueryString(display.display, EGL_EXTENSIONS), "EGL_KHR_create_context");
-    const auto* begin = core_profile ? std::begin(kCoreVersions) : std::begin(kCompatibilityVersions);
-    const auto* end = core_profile ? std::end(kCoreVersions) : std::end(kCompatibilityVersions);
-    std::string tried = "versioned contexts: no EGL 1.5 or EGL_KHR_create_context";
-    if (versioned_contexts) {
-        const EGLint profile =
-            core_profile ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
-        for (const auto* version = begin; version != end; ++version) {
-            std::vector<EGLint> attributes = {EGL_CONTEXT_MAJOR_VERSION, version->major,
-                                              EGL_CONTEXT_MINOR_VERSION, version->minor};
-            // Profiles exist from 3.2; below that the version alone says it.
-            if (version->major * 10 + version->minor >= 32) {
-                attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK, profile});
-            }
-            attributes.push_back(EGL_NONE);
-            EGLContext context = eglCreateContext(display.display, config, EGL_NO_CONTEXT, attributes.data());
-            if (context != EGL_NO_CONTEXT) return context;
-            tried = "OpenGL " + versionName(*begin) + ".." + versionName(*version) + " " +
-                    (core_profile ? "core" : "compatibility") + ": " + egl::lastError();
-        }
-    }
-    if (core_profile) {
-        return unavailable(std::string(kProvider) +
-                           ": eglCreateContext gave no OpenGL 3.3+ core profile context (" + tried +
-                           "); ask for the compatibility profile instead");
-    }
-    EGLContext context = eglCreateContext(display.display, config, EGL_NO_CONTEXT, nullptr);
-    if (context != EGL_NO_CONTEXT) return context;
-    return unavailable(std::string(kProvider) + ": eglCreateContext failed (" + tried +
-                       "; unversioned: " + egl::lastError() + ")");
 }
 
 // A pbuffer of exactly width x height; with `texture`, one that eglBindTexImage may bind as a
@@ -491,7 +439,7 @@ Result<std::unique_ptr<Context>> createEglPbufferContext(const ContextOptions& o
                         " pbuffer is larger than this EGL allows (" +
                         sizeText(config->max_width, config->max_height) + ", EGL_MAX_PBUFFER_WIDTH/HEIGHT)");
     }
-    auto gl_context = createGlContext(*initialized, config->config, options.core_profile);
+    auto gl_context = egl::createGlContext(*initialized, config->config, options.core_profile, kProvider);
     if (!gl_context) return gl_context.error();
 
     const char* extensions = eglQueryString(initialized->display, EGL_EXTENSIONS);

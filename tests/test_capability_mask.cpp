@@ -10,9 +10,6 @@
 // "capability-mask-env" sets the variable and passes --no-skip.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +23,7 @@
 #include "core/default_scene.hpp"
 #include "core/session.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
@@ -33,7 +31,7 @@
 
 using namespace synvis;
 using namespace synvis::truth;
-using synvis::testing::Evaluation;
+using namespace synvis::testing;
 
 namespace {
 
@@ -46,27 +44,10 @@ struct TruthScene {
     TruthCounts truth;
 };
 
-Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.width = width;
-    o.height = height;
-    return o;
-}
-
 TruthScene planar(const std::string& name, const PlanarScene& p) {
-    TruthScene t{toSynvisScene(p), analyticTruth(p)};
-    t.scene.source = "<planar: " + name + ">";
-    return t;
+    PlanarCase c = makePlanarCase(name, p);
+    return {std::move(c.scene), std::move(c.truth)};
 }
-
-PlanarShape tiltedCrate(const char* name, glm::dvec3 centre, bool target) {
-    return box(name, centre, {1.2, 0.9, 0.8}, target, {25, 35, 5});
-}
-
-PlanarShape rightHalfWall() { return rectangle("wall", {2.5, 0, 5}, {2.5, 4}, false); }
 
 // Planar scenes (odd and non-square sizes among them), then the default scene where Embree is built in.
 std::vector<TruthScene> truthScenes() {
@@ -83,8 +64,7 @@ std::vector<TruthScene> truthScenes() {
     scenes.push_back(planar("odd size 97x61", {{tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()},
                                                frontObserver(97, 61)}));
 #if SYNVIS_WITH_EMBREE
-    TruthScene half_hidden{defaultScene(5.0f), {}};
-    half_hidden.scene.source = "<default scene, eye_x 5>";
+    TruthScene half_hidden{defaultSceneAt(5.0f), {}};
     Result<TruthCounts> rays = embreeTruth(half_hidden.scene, half_hidden.scene.observers.front());
     REQUIRE_MESSAGE(rays.ok(), rays.error().message);
     half_hidden.truth = *rays;
@@ -147,41 +127,20 @@ void checkAll(const std::vector<TruthScene>& scenes, const std::vector<std::vect
     }
 }
 
-bool hasContextProvider(const std::string& name) {
-    for (const ContextProviderInfo& row : contextProviders())
-        if (name == row.name) return true;
-    return false;
-}
-
 // `synvis run --eye-x 5 --context osmesa --backend fbo-mrt --json` with SYNVIS_DISABLE removed from
 // its environment: the unmasked reference for the environment form of the mask.
 std::vector<TargetResult> unmaskedCliCounts(Algorithm algorithm) {
-    const std::string command = std::string("env -u SYNVIS_DISABLE '") + SYNVIS_CLI_PATH +
-                                "' run --eye-x 5 --context osmesa --backend fbo-mrt --algorithm " +
-                                algorithmName(algorithm) + " --json 2>/dev/null";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    INFO(command, " printed: ", out);
-    REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
-    const nlohmann::json results = nlohmann::json::parse(out, nullptr, false);
+    const std::string args = std::string("run --eye-x 5 --context osmesa --backend fbo-mrt --algorithm ") +
+                             algorithmName(algorithm) + " --json";
+    const CliRun run = runCli(args, "env -u SYNVIS_DISABLE ");
+    INFO("synvis ", args, " printed: ", run.out, "; stderr: ", run.err);
+    REQUIRE(run.exit_code == 0);
+    const nlohmann::json results = nlohmann::json::parse(run.out, nullptr, false);
     REQUIRE((results.is_array() && results.size() == 1));
     CHECK(results[0]["backend"] == "fbo-mrt");
     CHECK(results[0]["count_encoding"] == "uint32");
     std::vector<TargetResult> targets;
-    for (const nlohmann::json& t : results[0]["targets"]) {
-        TargetResult target;
-        target.name = t["name"].get<std::string>();
-        target.total = t["total"].get<std::uint64_t>();
-        target.visible = t["visible"].get<std::uint64_t>();
-        target.hazy = t["hazy"].get<std::uint64_t>();
-        target.hidden = t["hidden"].get<std::uint64_t>();
-        targets.push_back(target);
-    }
+    for (const nlohmann::json& t : results[0]["targets"]) targets.push_back(targetFromJson(t));
     return targets;
 }
 
@@ -239,42 +198,13 @@ TEST_CASE("an unknown capability name is BadInput naming it") {
 
 TEST_CASE("rtt-copy asked for by name runs on each context with a drawable") {
     const std::vector<TruthScene> scenes = truthScenes();
-    std::vector<std::string> contexts;
-#if SYNVIS_WITH_OSMESA
-    contexts.push_back("osmesa");
-#else
-    MESSAGE("osmesa not tested: the library was built without SYNVIS_WITH_OSMESA");
-#endif
-    if (hasContextProvider("egl-pbuffer"))
-        contexts.push_back("egl-pbuffer");
-    else
-        MESSAGE("egl-pbuffer not tested: this build has no 'egl-pbuffer' context provider");
-    // glx last: an X protocol error ends the process, and must not take the others' results with it.
-    for (const std::string& windowed : std::vector<std::string>{"glfw", "glx"}) {
-        if (!hasContextProvider(windowed))
-            MESSAGE(windowed, " not tested: this build has no '", windowed, "' context provider");
-        else if (!std::getenv("DISPLAY"))
-            MESSAGE(windowed, " not tested: DISPLAY is not set (run under xvfb-run to cover it)");
-        else
-            contexts.push_back(windowed);
-    }
+    const std::vector<std::string> contexts = drawableContextsUnderTest();  // glx last
 
     // Each context is checked as soon as it is done, together with the first context's results.
     std::vector<std::vector<Evaluation>> first(scenes.size());
     for (const std::string& context : contexts) {
-        ContextOptions probe;
-        Result<std::unique_ptr<Context>> made = createContext(context, probe);
-        if (!made) {
-            if (context == "osmesa")
-                FAIL_CHECK("osmesa must work on any machine with Mesa: ", made.error().message);
-            else if (made.error().kind == ErrorKind::Unavailable)
-                MESSAGE(context, " not tested, unavailable here: ", made.error().message);
-            else
-                FAIL_CHECK(context, ": createContext failed with an error other than Unavailable: ",
-                           made.error().message);
-            continue;
-        }
-        made.value().reset();  // one context at a time: the session makes its own
+        // Probed and closed again (one context at a time: the session makes its own).
+        if (!contextCanBeMade(context)) continue;
         MESSAGE("rtt-copy on ", context);
         std::vector<std::vector<Evaluation>> evaluations = first;
         evaluatePath({context, "rtt-copy", "", {"copy-reduce:1", "cpu"}, "rtt-copy", "rgba8-digits"}, scenes,

@@ -4,8 +4,6 @@
 
 #include "core/algorithm.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,69 +15,21 @@
 #include <nlohmann/json.hpp>
 
 #include "core/results.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string shellQuoted(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-// A folder of this process's scratch files, removed at exit.
-const fs::path& scratchDir() {
-    struct Dir {
-        fs::path path;
-        Dir() {
-            path = fs::temp_directory_path() / ("synvis-cli-test-" + std::to_string(::getpid()));
-            fs::create_directories(path);
-        }
-        ~Dir() {
-            std::error_code ignored;
-            fs::remove_all(path, ignored);
-        }
-    };
-    static const Dir dir;
-    return dir.path;
-}
-
-std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using synvis::testing::CliRun;
+using synvis::testing::readFile;
+using synvis::testing::runCli;  // the built CLI with `args` (already shell-quoted where needed)
+using synvis::testing::scratchDir;
+using synvis::testing::shellQuoted;
 
 fs::path writeFile(const std::string& name, const std::string& text) {
     const fs::path path = scratchDir() / name;
     std::ofstream(path, std::ios::binary) << text;
     return path;
-}
-
-// Runs the built CLI with `args` (already shell-quoted where needed).
-CliRun runCli(const std::string& args) {
-    static int call = 0;
-    const fs::path err_path = scratchDir() / ("stderr-" + std::to_string(++call) + ".txt");
-    const std::string command =
-        shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
-    CliRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE_MESSAGE(pipe != nullptr, "cannot run " << command);
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.exit_code =
-        WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    run.err = readFile(err_path);
-    return run;
 }
 
 // Whether `synvis info` finds a working context; GL-dependent cases say so when it does not.

@@ -7,6 +7,7 @@
 
 #include "core/default_scene.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/embree_truth.hpp"
 
 using namespace synvis;
@@ -15,15 +16,10 @@ using synvis::testing::Evaluation;
 TEST_SUITE("backends") {
 
 TEST_CASE("default scene: the figure's counts match ray-cast truth at eye_x 0, 5 and 20") {
-    const float eye_positions[] = {0.0f, 5.0f, 20.0f};
-    std::vector<Scene> scenes;
-    for (float eye_x : eye_positions) {
-        scenes.push_back(defaultScene(eye_x));
-        scenes.back().source = "<default scene, eye_x " + std::to_string(int(eye_x)) + ">";
-    }
-    std::vector<const Scene*> pointers;
-    for (const Scene& s : scenes) pointers.push_back(&s);
-    const std::vector<std::vector<Evaluation>> evaluations = synvis::testing::evaluateEveryCombination(pointers);
+    const std::vector<float> eye_positions = {0.0f, 5.0f, 20.0f};
+    const std::vector<Scene> scenes = synvis::testing::defaultScenesAt(eye_positions);
+    const std::vector<std::vector<Evaluation>> evaluations =
+        synvis::testing::evaluateEveryCombination(synvis::testing::scenePointers(scenes));
 
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         const float eye_x = eye_positions[i];

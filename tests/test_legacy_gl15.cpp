@@ -15,6 +15,7 @@
 #include "core/default_scene.hpp"
 #include "core/session.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
@@ -22,24 +23,19 @@
 
 using namespace synvis;
 using namespace synvis::truth;
-using synvis::testing::Evaluation;
+using namespace synvis::testing;
 
 namespace {
 
 void requireGl15Overrides() {
-    const char* version = std::getenv("MESA_GL_VERSION_OVERRIDE");
-    REQUIRE_MESSAGE((version != nullptr && std::string(version) == "1.5"),
-                    "legacy-gl15 runs under MESA_GL_VERSION_OVERRIDE=1.5 with the GLSL and FBO extensions "
-                    "removed (ctest -R legacy-gl15 sets them)");
+    requireMesaGlVersionOverride("1.5",
+                                 "legacy-gl15 runs under MESA_GL_VERSION_OVERRIDE=1.5 with the GLSL and FBO "
+                                 "extensions removed (ctest -R legacy-gl15 sets them)");
 }
 
 std::unique_ptr<Session> openOsmesa(const std::string& backend, int width, int height) {
-    SessionOptions options;
-    options.context = "osmesa";
-    options.backend = backend;
-    options.width = width;
-    options.height = height;
-    Result<std::unique_ptr<Session>> session = Session::create(options);
+    Result<std::unique_ptr<Session>> session =
+        Session::create(synvis::testing::sessionOptions("osmesa", backend, width, height));
     REQUIRE_MESSAGE(session.ok(), "osmesa/", backend,
                     " must work on any machine with Mesa: ", session.error().message);
     const Caps& caps = (*session)->caps();
@@ -76,20 +72,6 @@ std::vector<std::vector<Evaluation>> evaluateOnCpuReadback(const std::vector<con
         }
     }
     return out;
-}
-
-Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.width = width;
-    o.height = height;
-    return o;
-}
-
-PlanarShape tiltedCrate(const char* name, glm::dvec3 centre, bool target) {
-    return box(name, centre, {1.2, 0.9, 0.8}, target, {25, 35, 5});
 }
 
 }  // namespace
@@ -131,33 +113,24 @@ TEST_CASE("GL 1.5 without shaders: auto falls back to cpu-readback; rtt-copy and
 TEST_CASE("GL 1.5: cpu-readback counts what the analytic truth counts on planar scenes") {
     requireGl15Overrides();
     const Observer small = frontObserver(128, 96);
-    struct Case {
-        std::string name;
-        PlanarScene planar;
+    const std::vector<PlanarCase> cases = {
+        makePlanarCase("in the open", {{tiltedCrate("crate", {0, 0, 0}, true),
+                                        box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false)},
+                                       small}),
+        makePlanarCase("half behind a wall", {{tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, small}),
+        makePlanarCase("two targets overlapping", {{tiltedCrate("crate", {0.8, 0.3, 2}, true),
+                                                    rectangle("sign", {-0.5, -0.2, 0}, {2, 1.5}, true, {0, 20, 0}),
+                                                    box("post", {-2.5, 0, 3}, {0.2, 3, 0.2}, false)},
+                                                   small}),
+        makePlanarCase("odd size 97x61",
+                       {{tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, frontObserver(97, 61)}),
     };
-    const PlanarShape wall = rectangle("wall", {2.5, 0, 5}, {2.5, 4}, false);  // hides the right half
-    const std::vector<Case> cases = {
-        {"in the open",
-         {{tiltedCrate("crate", {0, 0, 0}, true), box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false)}, small}},
-        {"half behind a wall", {{tiltedCrate("crate", {0, 0, 0}, true), wall}, small}},
-        {"two targets overlapping", {{tiltedCrate("crate", {0.8, 0.3, 2}, true),
-                                      rectangle("sign", {-0.5, -0.2, 0}, {2, 1.5}, true, {0, 20, 0}),
-                                      box("post", {-2.5, 0, 3}, {0.2, 3, 0.2}, false)},
-                                     small}},
-        {"odd size 97x61", {{tiltedCrate("crate", {0, 0, 0}, true), wall}, frontObserver(97, 61)}},
-    };
-    std::vector<Scene> scenes;
-    for (const Case& c : cases) {
-        scenes.push_back(toSynvisScene(c.planar));
-        scenes.back().source = "<planar: " + c.name + ">";
-    }
     std::vector<const Scene*> pointers;
-    for (const Scene& s : scenes) pointers.push_back(&s);
+    for (const PlanarCase& c : cases) pointers.push_back(&c.scene);
     const std::vector<std::vector<Evaluation>> evaluations = evaluateOnCpuReadback(pointers);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         INFO("scene: ", cases[i].name);
-        const TruthCounts truth = analyticTruth(cases[i].planar);
-        synvis::testing::checkAgainstTruth(evaluations[i], truth);
+        synvis::testing::checkAgainstTruth(evaluations[i], cases[i].truth);
         synvis::testing::checkIdenticalAcrossCombinations(evaluations[i]);
     }
 }
@@ -165,15 +138,9 @@ TEST_CASE("GL 1.5: cpu-readback counts what the analytic truth counts on planar 
 TEST_CASE("GL 1.5: cpu-readback counts what Embree counts on the default scene at eye_x 0, 5, 20") {
     requireGl15Overrides();
 #if SYNVIS_WITH_EMBREE
-    const float eye_positions[] = {0.0f, 5.0f, 20.0f};
-    std::vector<Scene> scenes;
-    for (float eye_x : eye_positions) {
-        scenes.push_back(defaultScene(eye_x));
-        scenes.back().source = "<default scene, eye_x " + std::to_string(int(eye_x)) + ">";
-    }
-    std::vector<const Scene*> pointers;
-    for (const Scene& s : scenes) pointers.push_back(&s);
-    const std::vector<std::vector<Evaluation>> evaluations = evaluateOnCpuReadback(pointers);
+    const std::vector<float> eye_positions = {0.0f, 5.0f, 20.0f};
+    const std::vector<Scene> scenes = defaultScenesAt(eye_positions);
+    const std::vector<std::vector<Evaluation>> evaluations = evaluateOnCpuReadback(scenePointers(scenes));
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         INFO("default scene at eye_x ", eye_positions[i]);
         Result<TruthCounts> rays = embreeTruth(scenes[i], scenes[i].observers.front());

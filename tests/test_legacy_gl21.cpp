@@ -9,8 +9,6 @@
 // The suite is skipped in a plain `synvis_tests` run; its ctest entry runs it with --no-skip.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -32,6 +30,7 @@
 #include "core/scene_json.hpp"
 #include "core/session.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 #if SYNVIS_WITH_EMBREE
@@ -40,7 +39,7 @@
 
 using namespace synvis;
 using namespace synvis::truth;
-using synvis::testing::Evaluation;
+using namespace synvis::testing;
 
 namespace {
 
@@ -51,11 +50,10 @@ using json = nlohmann::ordered_json;
 
 // On an unmodified context the suite would test nothing it means to: say how to run it instead.
 void requireGl21Overrides() {
-    const char* version = std::getenv("MESA_GL_VERSION_OVERRIDE");
-    REQUIRE_MESSAGE((version != nullptr && std::string(version) == "2.1"),
-                    "legacy-gl21 runs under MESA_GL_VERSION_OVERRIDE=2.1 MESA_GLSL_VERSION_OVERRIDE=110 "
-                    "MESA_EXTENSION_OVERRIDE=\"-GL_ARB_framebuffer_object -GL_ARB_texture_float\" "
-                    "(ctest -R '^legacy-gl21$' sets them)");
+    requireMesaGlVersionOverride("2.1",
+                                 "legacy-gl21 runs under MESA_GL_VERSION_OVERRIDE=2.1 MESA_GLSL_VERSION_OVERRIDE=110 "
+                                 "MESA_EXTENSION_OVERRIDE=\"-GL_ARB_framebuffer_object -GL_ARB_texture_float\" "
+                                 "(ctest -R '^legacy-gl21$' sets them)");
 }
 
 void checkPretendsGl21(const Session& session) {
@@ -69,63 +67,10 @@ void checkPretendsGl21(const Session& session) {
     CHECK_FALSE(caps.texture_float);
 }
 
-bool hasContextProvider(const std::string& name) {
-    for (const ContextProviderInfo& row : contextProviders())
-        if (name == row.name) return true;
-    return false;
-}
-
-// The providers whose contexts have a drawable rtt-copy draws into. osmesa must work on any machine
-// with Mesa; the others are tested where they exist and say so where they do not.
-std::vector<std::string> drawableContextsUnderTest() {
-    std::vector<std::string> names;
-#if SYNVIS_WITH_OSMESA
-    names.push_back("osmesa");
-#else
-    MESSAGE("osmesa not tested: the library was built without SYNVIS_WITH_OSMESA");
-#endif
-    if (hasContextProvider("egl-pbuffer"))
-        names.push_back("egl-pbuffer");
-    else
-        MESSAGE("egl-pbuffer not tested: this build has no 'egl-pbuffer' context provider");
-    const bool display = std::getenv("DISPLAY") != nullptr;
-    for (const std::string& windowed : std::vector<std::string>{"glfw", "glx"}) {
-        if (!hasContextProvider(windowed))
-            MESSAGE(windowed, " not tested: this build has no '", windowed, "' context provider");
-        else if (!display)
-            MESSAGE(windowed, " not tested: DISPLAY is not set (run under xvfb-run to cover it)");
-        else
-            names.push_back(windowed);
-    }
-    return names;
-}
-
-// Whether `context` can be made here at all, apart from any back end: a context that cannot be made
-// is reported by name (a failure for osmesa), one that can must then run rtt-copy.
-bool contextCanBeMade(const std::string& context, int width, int height) {
-    ContextOptions options;
-    options.width = width;
-    options.height = height;
-    Result<std::unique_ptr<Context>> made = createContext(context, options);
-    if (made) return true;
-    const Error& e = made.error();
-    if (context == "osmesa")
-        FAIL_CHECK("osmesa must work on any machine with Mesa, but createContext failed: ", e.message);
-    else if (e.kind == ErrorKind::Unavailable)
-        MESSAGE(context, " not tested, unavailable here: ", e.message);
-    else
-        FAIL_CHECK(context, ": createContext failed with an error other than Unavailable: ", e.message);
-    return false;
-}
-
 std::unique_ptr<Session> openSession(const std::string& context, const std::string& backend, int width,
                                      int height) {
-    SessionOptions options;
-    options.context = context;
-    options.backend = backend;
-    options.width = width;
-    options.height = height;
-    Result<std::unique_ptr<Session>> session = Session::create(options);
+    Result<std::unique_ptr<Session>> session =
+        Session::create(synvis::testing::sessionOptions(context, backend, width, height));
     if (!session) {
         FAIL_CHECK(context, "/", backend, ": Session::create failed: ", session.error().message);
         return nullptr;
@@ -183,54 +128,10 @@ void evaluateOnAutoSession(const std::string& context, const std::vector<const S
 
 // ---- the same scene through the CLI on an unmodified context ------------------------------------
 
-const fs::path& scratchDir() {
-    struct Dir {
-        fs::path path;
-        Dir() {
-            path = fs::temp_directory_path() / ("synvis-legacy-gl21-" + std::to_string(::getpid()));
-            fs::create_directories(path);
-        }
-        ~Dir() {
-            std::error_code ignored;
-            fs::remove_all(path, ignored);
-        }
-    };
-    static const Dir dir;
-    return dir.path;
-}
-
-std::string shellQuoted(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-struct CliRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
 // The CLI with this process's Mesa overrides and capability mask removed: a GL 4.5 context.
 CliRun runCliOnUnmodifiedGl(const std::string& args) {
-    static int call = 0;
-    const fs::path err_path = scratchDir() / ("stderr-" + std::to_string(++call) + ".txt");
-    const std::string command =
-        "env -u MESA_GL_VERSION_OVERRIDE -u MESA_GLSL_VERSION_OVERRIDE -u MESA_EXTENSION_OVERRIDE "
-        "-u SYNVIS_DISABLE " +
-        shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
-    CliRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE_MESSAGE(pipe != nullptr, "cannot run ", command);
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    std::ifstream err(err_path);
-    std::ostringstream text;
-    text << err.rdbuf();
-    run.err = text.str();
-    return run;
+    return runCli(args, "env -u MESA_GL_VERSION_OVERRIDE -u MESA_GLSL_VERSION_OVERRIDE -u MESA_EXTENSION_OVERRIDE "
+                        "-u SYNVIS_DISABLE ");
 }
 
 // `synvis run ARGS --backend fbo-mrt --algorithm all --json` as one Evaluation per algorithm, after
@@ -253,32 +154,13 @@ std::vector<Evaluation> fboMrtReference(const std::string& args) {
         e.result.backend = r["backend"].get<std::string>();
         e.result.width = r["width"].get<int>();
         e.result.height = r["height"].get<int>();
-        for (const json& t : r["targets"]) {
-            TargetResult target;
-            target.name = t["name"].get<std::string>();
-            target.total = t["total"].get<std::uint64_t>();
-            target.visible = t["visible"].get<std::uint64_t>();
-            target.hazy = t["hazy"].get<std::uint64_t>();
-            target.hidden = t["hidden"].get<std::uint64_t>();
-            target.status = t["status"].get<std::string>();
-            e.result.targets.push_back(target);
-        }
+        for (const json& t : r["targets"]) e.result.targets.push_back(targetFromJson(t));
         out.push_back(std::move(e));
     }
     return out;
 }
 
 // ---- planar scenes, written as scene files so that both processes draw the very same matrices ----
-
-Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.width = width;
-    o.height = height;
-    return o;
-}
 
 json vec3(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
 
@@ -324,7 +206,7 @@ std::string sceneFileText(const PlanarScene& planar) {
     return file.dump(2);
 }
 
-struct PlanarCase {
+struct PlanarFileCase {
     std::string name;
     PlanarScene planar;
     fs::path file;
@@ -332,8 +214,8 @@ struct PlanarCase {
     TruthCounts truth;
 };
 
-PlanarCase makeCase(const std::string& name, PlanarScene planar) {
-    PlanarCase c{name, std::move(planar), {}, {}, {}};
+PlanarFileCase makeCase(const std::string& name, PlanarScene planar) {
+    PlanarFileCase c{name, std::move(planar), {}, {}, {}};
     std::string file_name = name;
     for (char& ch : file_name)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '-';
@@ -346,16 +228,9 @@ PlanarCase makeCase(const std::string& name, PlanarScene planar) {
     return c;
 }
 
-PlanarShape tiltedCrate(const char* name, glm::dvec3 centre, bool target) {
-    return box(name, centre, {1.2, 0.9, 0.8}, target, {25, 35, 5});
-}
-
-// Nearer the eye, its left edge on the line from the eye through the origin: hides the right half.
-PlanarShape rightHalfWall() { return rectangle("wall", {2.5, 0, 5}, {2.5, 4}, false); }
-
-std::vector<PlanarCase> planarCases() {
+std::vector<PlanarFileCase> planarCases() {
     const Observer small = frontObserver(128, 96);
-    std::vector<PlanarCase> cases;
+    std::vector<PlanarFileCase> cases;
     cases.push_back(makeCase("in the open", {{tiltedCrate("crate", {0, 0, 0}, true),
                                               box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false)},
                                              small}));
@@ -417,13 +292,13 @@ void checkContexts(const std::vector<std::string>& contexts, const std::vector<c
 
 // Scenes with what they must count, made once per process: the CLI references cost a child process each.
 struct ScenesToCheck {
-    std::vector<PlanarCase> planar;  // the planar ones keep their scene here...
+    std::vector<PlanarFileCase> planar;  // the planar ones keep their scene here...
     std::vector<Scene> meshes;       // ...the others here
     std::vector<Expected> expected;  // one per scene, in the order above
 
     std::vector<const Scene*> scenes() const {
         std::vector<const Scene*> out;
-        for (const PlanarCase& c : planar) out.push_back(&c.scene);
+        for (const PlanarFileCase& c : planar) out.push_back(&c.scene);
         for (const Scene& scene : meshes) out.push_back(&scene);
         return out;
     }
@@ -433,7 +308,7 @@ const ScenesToCheck& planarScenes() {
     static const ScenesToCheck set = [] {
         ScenesToCheck made;
         made.planar = planarCases();
-        for (const PlanarCase& c : made.planar) {
+        for (const PlanarFileCase& c : made.planar) {
             const std::string name = c.name + " (" + std::to_string(c.planar.observer.width) + "x" +
                                      std::to_string(c.planar.observer.height) + ")";
             INFO("scene: ", name);
@@ -464,8 +339,7 @@ const ScenesToCheck& defaultScenes() {
         for (int eye_x : {0, 5, 20}) {
             const std::string name = "default scene, eye_x " + std::to_string(eye_x);
             INFO(name);
-            made.meshes.push_back(defaultScene(float(eye_x)));
-            made.meshes.back().source = "<" + name + ">";
+            made.meshes.push_back(defaultSceneAt(float(eye_x)));
             made.expected.push_back({name, fboMrtReference("--eye-x " + std::to_string(eye_x)), std::nullopt});
             const TargetResult& fbo_mrt = made.expected.back().fbo_mrt.front().result.targets.front();
 #if SYNVIS_WITH_EMBREE

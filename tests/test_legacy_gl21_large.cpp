@@ -14,45 +14,25 @@
 
 #include "core/session.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 
 using namespace synvis;
 using namespace synvis::truth;
-using synvis::testing::Evaluation;
+using namespace synvis::testing;
 
 namespace {
 
 constexpr int kSide = 4096;
 constexpr std::uint64_t kAllPixels = std::uint64_t(kSide) * kSide;  // 16777216 = 2^24
 
-Observer frontObserver(int side = kSide) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.width = side;
-    o.height = side;
-    return o;
-}
-
-struct LargeCase {
-    std::string name;
-    PlanarScene planar;
-    Scene scene;
-    TruthCounts truth;
-};
-
-LargeCase makeCase(std::string name, PlanarScene planar) {
-    LargeCase c{std::move(name), std::move(planar), {}, {}};
-    c.scene = toSynvisScene(c.planar);
-    c.scene.source = "<planar 4096x4096: " + c.name + ">";
-    c.truth = analyticTruth(c.planar);
-    return c;
+PlanarCase makeCase(std::string name, PlanarScene planar) {
+    return makePlanarCase(std::move(name), std::move(planar), "planar 4096x4096");
 }
 
 // Evaluates `c` in `algorithms` with the whole reduction on the GPU, checking the path taken.
 std::vector<Evaluation> evaluateFullGpuReduction(
-    Session& session, const LargeCase& c,
+    Session& session, const PlanarCase& c,
     const std::vector<Algorithm>& algorithms = {Algorithm::FalseColor, Algorithm::Color}) {
     REQUIRE(session.setScene(c.scene).ok());
     std::vector<Evaluation> out;
@@ -83,15 +63,10 @@ std::vector<Evaluation> evaluateFullGpuReduction(
 TEST_SUITE("legacy-gl21-large" * doctest::skip()) {
 
 TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
-    const char* version = std::getenv("MESA_GL_VERSION_OVERRIDE");
-    REQUIRE_MESSAGE((version != nullptr && std::string(version) == "2.1"),
-                    "legacy-gl21-large runs under the GL 2.1 Mesa overrides "
-                    "(ctest -R legacy-gl21-large sets them)");
-    SessionOptions options;
-    options.context = "osmesa";
-    options.width = kSide;
-    options.height = kSide;
-    Result<std::unique_ptr<Session>> session = Session::create(options);
+    requireMesaGlVersionOverride("2.1", "legacy-gl21-large runs under the GL 2.1 Mesa overrides "
+                                        "(ctest -R legacy-gl21-large sets them)");
+    Result<std::unique_ptr<Session>> session =
+        Session::create(synvis::testing::sessionOptions("osmesa", "auto", kSide, kSide));
     REQUIRE_MESSAGE(session.ok(), "osmesa must work on any machine with Mesa: ", session.error().message);
     REQUIRE_MESSAGE((*session)->backendName() == "rtt-copy", "auto chose ", (*session)->backendName(), ": ",
                     (*session)->selectionReason());
@@ -100,8 +75,8 @@ TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
     REQUIRE((*session)->caps().maxTargetHeight() > kSide);
 
     SUBCASE("a target filling the whole view counts every pixel: 16777216") {
-        const LargeCase c = makeCase("filling the whole view",
-                                     {{rectangle("hangar", {0, 0, 0}, {100, 100}, true)}, frontObserver()});
+        const PlanarCase c = makeCase("filling the whole view",
+                                     {{rectangle("hangar", {0, 0, 0}, {100, 100}, true)}, frontObserver(kSide, kSide)});
         REQUIRE(c.truth.targets.front().total == kAllPixels);
         REQUIRE(c.truth.targets.front().total_ambiguous == 0);
         const std::vector<Evaluation> evaluations = evaluateFullGpuReduction(**session, c);
@@ -119,7 +94,7 @@ TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
         // 2^24 itself is a float, and so is every power-of-four partial sum of a full view: only an odd
         // total past 2^24 tells an exact count from an fp32 one.
         const PlanarShape hangar = rectangle("hangar", {0, 0, 0}, {100, 100}, true);
-        const LargeCase c = makeCase("filling a 4097x4097 view", {{hangar}, frontObserver(kSide + 1)});
+        const PlanarCase c = makeCase("filling a 4097x4097 view", {{hangar}, frontObserver(kSide + 1, kSide + 1)});
         const std::uint64_t all_pixels = std::uint64_t(kSide + 1) * (kSide + 1);
         REQUIRE(all_pixels == 16785409);
         REQUIRE(std::uint64_t(float(all_pixels)) != all_pixels);  // no fp32 holds it
@@ -132,10 +107,9 @@ TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
 
     SUBCASE("a target half behind a wall counts what the analytic truth counts") {
         // The wall's left edge lies on the line from the eye through the crate's centre.
-        const LargeCase c = makeCase("half behind a wall",
-                                     {{box("crate", {0, 0, 0}, {1.2, 0.9, 0.8}, true, {25, 35, 5}),
-                                       rectangle("wall", {2.5, 0, 5}, {2.5, 4}, false)},
-                                      frontObserver()});
+        const PlanarCase c = makeCase("half behind a wall",
+                                     {{tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()},
+                                      frontObserver(kSide, kSide)});
         const TargetTruth& crate = c.truth.targets.front();
         CHECK(crate.visible > 0.3 * crate.total);
         CHECK(crate.visible < 0.7 * crate.total);

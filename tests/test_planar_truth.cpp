@@ -9,52 +9,19 @@
 #include <vector>
 
 #include "tests/support/every_combination.hpp"
+#include "tests/support/legacy_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 
 using namespace synvis;
 using namespace synvis::truth;
-using synvis::testing::Evaluation;
+using namespace synvis::testing;
 
 namespace {
 
-Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.up = {0.0f, 1.0f, 0.0f};
-    o.fov_y_deg = 60.0f;
-    o.width = width;
-    o.height = height;
-    o.near_plane = 0.1f;
-    o.far_plane = 5000.0f;
-    return o;
-}
-
-struct PlanarCase {
-    std::string name;
-    PlanarScene planar;
-    Scene scene;        // toSynvisScene(planar), what the library sees
-    TruthCounts truth;  // analyticTruth(planar)
-};
-
 PlanarCase makeCase(std::string name, PlanarScene planar) {
-    PlanarCase c{std::move(name), std::move(planar), {}, {}};
-    c.scene = toSynvisScene(c.planar);
-    c.scene.source = "<planar: " + c.name + ">";
-    c.truth = analyticTruth(c.planar);
-    return c;
+    return makePlanarCase(std::move(name), std::move(planar));
 }
-
-// A box tilted so that three faces show: a target in the open.
-PlanarShape tiltedCrate(const char* name, glm::dvec3 centre, bool target) {
-    return box(name, centre, {1.2, 0.9, 0.8}, target, {25, 35, 5});
-}
-
-// A wall nearer the eye that hides the right-hand half of a target at the origin: its left edge
-// points at the origin from the eye.
-PlanarShape rightHalfWall() { return rectangle("wall", {2.5, 0, 5}, {2.5, 4}, false); }
 
 std::vector<PlanarCase> planarCases() {
     std::vector<PlanarCase> cases;

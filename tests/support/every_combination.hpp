@@ -67,6 +67,23 @@ inline std::vector<std::string> reductionsFor(const std::string& backend) {
     return {"cpu"};
 }
 
+inline SessionOptions sessionOptions(const std::string& context, const std::string& backend, int width,
+                                     int height) {
+    SessionOptions options;
+    options.context = context;
+    options.backend = backend;
+    options.width = width;
+    options.height = height;
+    return options;
+}
+
+// Pointers to `scenes`, in order, for evaluateEveryCombination and the like.
+inline std::vector<const Scene*> scenePointers(const std::vector<Scene>& scenes) {
+    std::vector<const Scene*> pointers;
+    for (const Scene& s : scenes) pointers.push_back(&s);
+    return pointers;
+}
+
 // One session per (context, back end), one at a time (contexts of different providers are never
 // current in turn within one session's life); each scene through its first observer, in every
 // algorithm and reduction. Results: one list per scene, in the order of `scenes`.
@@ -80,12 +97,8 @@ inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(const std::
     }
     for (const std::string& context : contextsUnderTest()) {
         for (const std::string& backend : backendsUnderTest()) {
-            SessionOptions options;
-            options.context = context;
-            options.backend = backend;
-            options.width = width;
-            options.height = height;
-            Result<std::unique_ptr<Session>> session = Session::create(options);
+            Result<std::unique_ptr<Session>> session =
+                Session::create(sessionOptions(context, backend, width, height));
             if (!session) {
                 const Error& e = session.error();
                 const std::string what = context + "/" + backend + ": " + e.message;
