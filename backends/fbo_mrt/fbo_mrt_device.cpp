@@ -97,22 +97,9 @@ std::string FboMrtDevice::choices() const {
 }
 
 Result<rhi::TextureId> FboMrtDevice::createTexture(int width, int height, rhi::TextureFormat format) {
-    const GlFormat f = glFormatOf(format);
-    TextureRecord t{0, format, width, height};
-    gl_.GenTextures(1, &t.name);
-    gl_.BindTexture(GL_TEXTURE_2D, t.name);
-    // NEAREST and no mipmaps: every read is texelFetch of one exact texel.
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.format, f.type, nullptr);
-    if (std::string e = gl::drainErrors(gl_); !e.empty()) {
-        gl_.DeleteTextures(1, &t.name);
-        return glFailure("fbo-mrt: creating a " + std::to_string(width) + "x" + std::to_string(height) +
-                         " texture failed: " + e + " (too large for this driver's memory?)");
-    }
-    textures_.push_back(t);
+    auto name = gl::createExactTexture(gl_, width, height, format, "fbo-mrt");
+    if (!name) return name.error();
+    textures_.push_back({*name, format, width, height});
     return rhi::TextureId(textures_.size() - 1);
 }
 

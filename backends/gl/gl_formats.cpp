@@ -12,4 +12,23 @@ GlFormat glFormatOf(rhi::TextureFormat f) {
     return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
 }
 
+Result<GLuint> createExactTexture(const Functions& gl, int width, int height, rhi::TextureFormat format,
+                                  const char* device) {
+    const GlFormat f = glFormatOf(format);
+    GLuint name = 0;
+    gl.GenTextures(1, &name);
+    gl.BindTexture(GL_TEXTURE_2D, name);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.format, f.type, nullptr);
+    if (std::string e = drainErrors(gl); !e.empty()) {
+        gl.DeleteTextures(1, &name);
+        return glFailure(std::string(device) + ": creating a " + std::to_string(width) + "x" +
+                         std::to_string(height) + " texture failed: " + e + " (too large for this driver's memory?)");
+    }
+    return name;
+}
+
 }  // namespace synvis::gl

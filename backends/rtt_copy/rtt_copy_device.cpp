@@ -119,22 +119,9 @@ void RttCopyDevice::copyDrawableInto(rhi::TextureId texture, const rhi::Rect& re
 }
 
 Result<rhi::TextureId> RttCopyDevice::createTexture(int width, int height, rhi::TextureFormat format) {
-    const GlFormat f = glFormatOf(format);
-    TextureRecord t{0, format, width, height};
-    gl_.GenTextures(1, &t.name);
-    gl_.BindTexture(GL_TEXTURE_2D, t.name);
-    // NEAREST: every lookup is one exact texel (SV_FETCH at the texel centre).
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, f.internal, width, height, 0, f.format, f.type, nullptr);
-    if (std::string e = gl::drainErrors(gl_); !e.empty()) {
-        gl_.DeleteTextures(1, &t.name);
-        return glFailure("rtt-copy: creating a " + std::to_string(width) + "x" + std::to_string(height) +
-                         " texture failed: " + e);
-    }
-    textures_.push_back(t);
+    auto name = gl::createExactTexture(gl_, width, height, format, "rtt-copy");
+    if (!name) return name.error();
+    textures_.push_back({*name, format, width, height});
     return rhi::TextureId(textures_.size() - 1);
 }
 
