@@ -46,9 +46,11 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
     // One pass gives every class, except with digits: there one pass per class.
     const int passes = encoding == CountEncoding::Rgba8Digits ? needs.classes : 1;
     std::uint64_t by_class[4] = {0, 0, 0, 0};
-    // The colour-difference channel adds up to 255 per pixel: after 12 quarter-area steps a texel
-    // holds at most 255 * 4^12 < 2^32, so the GPU stops there and the CPU adds the rest.
-    const int max_steps = needs.classes > 3 ? std::min(12, maxReductionSteps(encoding)) : maxReductionSteps(encoding);
+    // The colour-difference channel adds up to 255 per pixel: after L quarter-area steps a texel
+    // holds up to 255 * 4^L, below 2^32 for L <= 12 and exact in fp32 (2^24) for L <= 8; the GPU
+    // stops there and the CPU adds the rest in 64 bits.
+    int max_steps = maxReductionSteps(encoding);
+    if (needs.classes > 3) max_steps = std::min(max_steps, encoding == CountEncoding::Float32 ? 8 : 12);
     for (int pass_class = 0; pass_class < passes; ++pass_class) {
         // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
         const auto t_compare = Clock::now();
