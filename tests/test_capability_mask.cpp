@@ -66,7 +66,7 @@ std::vector<TruthScene> truthScenes() {
 #if SYNVIS_WITH_EMBREE
     TruthScene half_hidden{defaultSceneAt(5.0f), {}};
     Result<TruthCounts> rays = embreeTruth(half_hidden.scene, half_hidden.scene.observers.front());
-    REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+    REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? std::string() : rays.error().message));
     half_hidden.truth = *rays;
     scenes.push_back(std::move(half_hidden));
 #else
@@ -97,7 +97,7 @@ void evaluatePath(const Path& path, const std::vector<TruthScene>& scenes,
     options.width = 512;
     options.height = 512;
     Result<std::unique_ptr<Session>> session = Session::create(options);
-    REQUIRE_MESSAGE(session.ok(), "Session::create failed: ", session.error().message);
+    REQUIRE_MESSAGE(session.ok(), "Session::create failed: ", (session.ok() ? std::string() : session.error().message));
     INFO("selection: ", (*session)->selectionReason());
     CHECK((*session)->backendName() == path.expect_backend);
     for (std::size_t s = 0; s < scenes.size(); ++s) {
@@ -110,7 +110,7 @@ void evaluatePath(const Path& path, const std::vector<TruthScene>& scenes,
                 query.reduction = *parseReduction(reduction);
                 Result<QueryResult> result =
                     (*session)->evaluate(scenes[s].scene.observers.front(), algorithm, query);
-                REQUIRE_MESSAGE(result.ok(), result.error().message);
+                REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
                 CHECK(result->backend == path.expect_backend);
                 CHECK(result->count_encoding == path.expect_encoding);
                 out[s].push_back({combination, std::move(*result)});
@@ -162,7 +162,7 @@ TEST_CASE("disable framebuffer_object,texture_float: auto picks rtt-copy with RG
     options.context = "osmesa";
     options.disable = kLegacyMask;
     Result<std::unique_ptr<Session>> session = Session::create(options);
-    REQUIRE_MESSAGE(session.ok(), session.error().message);
+    REQUIRE_MESSAGE(session.ok(), (session.ok() ? std::string() : session.error().message));
     const Caps& caps = (*session)->caps();
     CHECK(caps.gl_major >= 4);  // the unmodified context: only the mask makes it look old
     CHECK_FALSE(caps.framebuffer_object);
@@ -229,7 +229,7 @@ TEST_CASE("SYNVIS_DISABLE in the environment masks as SessionOptions::disable do
     SessionOptions options;
     options.context = "osmesa";
     Result<std::unique_ptr<Session>> session = Session::create(options);
-    REQUIRE_MESSAGE(session.ok(), session.error().message);
+    REQUIRE_MESSAGE(session.ok(), (session.ok() ? std::string() : session.error().message));
     const Caps& caps = (*session)->caps();
     CHECK(std::count(caps.disabled.begin(), caps.disabled.end(), "framebuffer_object") == 1);
     CHECK(std::count(caps.disabled.begin(), caps.disabled.end(), "texture_float") == 1);

@@ -25,7 +25,7 @@ TEST_CASE("default scene: the figure's counts match ray-cast truth at eye_x 0, 5
         const float eye_x = eye_positions[i];
         INFO("default scene at eye_x = ", eye_x);
         Result<truth::TruthCounts> rays = truth::embreeTruth(scenes[i], scenes[i].observers.front());
-        REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+        REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? std::string() : rays.error().message));
         const truth::TargetTruth* figure = rays->find("figure");
         REQUIRE(figure != nullptr);
         REQUIRE_FALSE(evaluations[i].empty());

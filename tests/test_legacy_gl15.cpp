@@ -64,7 +64,7 @@ std::vector<std::vector<Evaluation>> evaluateOnCpuReadback(const std::vector<con
             const synvis::testing::Combination combination{"osmesa", "auto", algorithm, "auto"};
             INFO(combination.label(), " on ", scenes[s]->source);
             Result<QueryResult> result = session->evaluate(scenes[s]->observers.front(), algorithm);
-            REQUIRE_MESSAGE(result.ok(), result.error().message);
+            REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
             CHECK(result->backend == "cpu-readback");
             CHECK(result->count_encoding == "cpu");
             CHECK(result->reduction == "cpu");
@@ -144,7 +144,7 @@ TEST_CASE("GL 1.5: cpu-readback counts what Embree counts on the default scene a
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         INFO("default scene at eye_x ", eye_positions[i]);
         Result<TruthCounts> rays = embreeTruth(scenes[i], scenes[i].observers.front());
-        REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+        REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? std::string() : rays.error().message));
         synvis::testing::checkAgainstTruth(evaluations[i], *rays);
         synvis::testing::checkIdenticalAcrossCombinations(evaluations[i]);
     }

@@ -222,7 +222,7 @@ PlanarFileCase makeCase(const std::string& name, PlanarScene planar) {
     c.file = scratchDir() / (file_name + ".json");
     std::ofstream(c.file) << sceneFileText(c.planar);
     Result<Scene> loaded = loadSceneFile(c.file.string());
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error().message);
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().message));
     c.scene = std::move(*loaded);
     c.truth = analyticTruth(c.planar);
     return c;
@@ -344,7 +344,7 @@ const ScenesToCheck& defaultScenes() {
             const TargetResult& fbo_mrt = made.expected.back().fbo_mrt.front().result.targets.front();
 #if SYNVIS_WITH_EMBREE
             Result<TruthCounts> rays = embreeTruth(made.meshes.back(), made.meshes.back().observers.front());
-            REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+            REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? std::string() : rays.error().message));
             const TargetTruth* figure = rays->find("figure");
             REQUIRE(figure != nullptr);
             MESSAGE(name, ": Embree figure total ", figure->total, " (+-", figure->total_ambiguous, ") visible ",

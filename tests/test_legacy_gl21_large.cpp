@@ -42,7 +42,7 @@ std::vector<Evaluation> evaluateFullGpuReduction(
         QueryOptions query;
         query.reduction = *parseReduction(combination.reduction);
         Result<QueryResult> result = session.evaluate(c.scene.observers.front(), algorithm, query);
-        REQUIRE_MESSAGE(result.ok(), result.error().message);
+        REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
         CHECK(result->backend == "rtt-copy");
         CHECK(result->count_encoding == "rgba8-digits");
         CHECK(result->reduction == "copy-reduce:1");
@@ -67,7 +67,7 @@ TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
                                         "(ctest -R legacy-gl21-large sets them)");
     Result<std::unique_ptr<Session>> session =
         Session::create(synvis::testing::sessionOptions("osmesa", "auto", kSide, kSide));
-    REQUIRE_MESSAGE(session.ok(), "osmesa must work on any machine with Mesa: ", session.error().message);
+    REQUIRE_MESSAGE(session.ok(), "osmesa must work on any machine with Mesa: ", (session.ok() ? std::string() : session.error().message));
     REQUIRE_MESSAGE((*session)->backendName() == "rtt-copy", "auto chose ", (*session)->backendName(), ": ",
                     (*session)->selectionReason());
     INFO("context: ", (*session)->contextDescription());

@@ -126,9 +126,9 @@ TEST_CASE("real meshes partly behind obstacles match ray-cast truth in every com
         return;
     }
     Result<Scene> bunny = bunnyScene();
-    REQUIRE_MESSAGE(bunny.ok(), bunny.error().message);
+    REQUIRE_MESSAGE(bunny.ok(), (bunny.ok() ? std::string() : bunny.error().message));
     Result<Scene> spot = spotScene();
-    REQUIRE_MESSAGE(spot.ok(), spot.error().message);
+    REQUIRE_MESSAGE(spot.ok(), (spot.ok() ? std::string() : spot.error().message));
 
     const std::vector<const Scene*> scenes = {&*bunny, &*spot};
     const std::vector<std::vector<Evaluation>> evaluations = synvis::testing::evaluateEveryCombination(scenes);
@@ -136,7 +136,7 @@ TEST_CASE("real meshes partly behind obstacles match ray-cast truth in every com
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         INFO("scene: ", scenes[i]->source);
         Result<truth::TruthCounts> rays = truth::embreeTruth(*scenes[i], scenes[i]->observers.front());
-        REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+        REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? std::string() : rays.error().message));
         const truth::TargetTruth* t = rays->find(target_names[i]);
         REQUIRE(t != nullptr);
         REQUIRE_FALSE(evaluations[i].empty());

@@ -276,7 +276,7 @@ TEST_CASE("a full scene file loads with every field") {
     const std::string file = dir.write("full.json", j.dump(2));
 
     const Result<Scene> loaded = loadSceneFile(file);
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error().message);
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().message));
     const Scene& scene = *loaded;
     CHECK(scene.source == file);
 
@@ -352,7 +352,7 @@ TEST_CASE("a full scene file loads with every field") {
 TEST_CASE("optional keys take their documented defaults") {
     const Result<Scene> loaded =
         parseSceneJson(R"({"synvis_scene": 1, )" + minimalObservers() + "}", "", "minimal.json");
-    REQUIRE_MESSAGE(loaded.ok(), loaded.error().message);
+    REQUIRE_MESSAGE(loaded.ok(), (loaded.ok() ? std::string() : loaded.error().message));
     const Scene& scene = *loaded;
     CHECK(scene.source == "minimal.json");
     CHECK(scene.objects.empty());
@@ -378,7 +378,7 @@ TEST_CASE("optional keys take their documented defaults") {
             "objects": [{"name": "o", "mesh": "b", "material": "m"}], )" +
             minimalObservers() + "}",
         "", "unlit.json");
-    REQUIRE_MESSAGE(unlit.ok(), unlit.error().message);
+    REQUIRE_MESSAGE(unlit.ok(), (unlit.ok() ? std::string() : unlit.error().message));
     CHECK(unlit->lights.empty());
     CHECK(unlit->objects[0].model == glm::mat4(1.0f));
     CHECK_FALSE(unlit->objects[0].target);
@@ -395,19 +395,19 @@ TEST_CASE("shared models: spot with its texture, the Stanford bunny") {
         return;
     }
     const Result<MeshData> spot = loadObjMesh((models / "spot.obj").string());
-    REQUIRE_MESSAGE(spot.ok(), spot.error().message);
+    REQUIRE_MESSAGE(spot.ok(), (spot.ok() ? std::string() : spot.error().message));
     checkIndexedMesh(*spot);
     CHECK(spot->triangleCount() == 5856);
     CHECK(spot->uvs.size() == spot->positions.size());
 
     const Result<MeshData> bunny = loadObjMesh((models / "stanford-bunny.obj").string());
-    REQUIRE_MESSAGE(bunny.ok(), bunny.error().message);
+    REQUIRE_MESSAGE(bunny.ok(), (bunny.ok() ? std::string() : bunny.error().message));
     checkIndexedMesh(*bunny);
     CHECK(bunny->triangleCount() == 69451);
     CHECK(bunny->uvs.empty());
 
     const Result<Image> texture = loadImageRgba8((models / "spot_texture.png").string());
-    REQUIRE_MESSAGE(texture.ok(), texture.error().message);
+    REQUIRE_MESSAGE(texture.ok(), (texture.ok() ? std::string() : texture.error().message));
     CHECK(texture->width > 0);
     CHECK(texture->rgba.size() == std::size_t(texture->width) * std::size_t(texture->height) * 4);
 
@@ -418,7 +418,7 @@ TEST_CASE("shared models: spot with its texture, the Stanford bunny") {
     j["materials"]["camo"] = {{"texture", fs::relative(models / "spot_texture.png", dir.path).string()}};
     j["objects"].push_back({{"name", "cow"}, {"mesh", "spot"}, {"material", "camo"}, {"target", true}});
     const Result<Scene> scene = loadSceneFile(dir.write("spot_scene.json", j.dump()));
-    REQUIRE_MESSAGE(scene.ok(), scene.error().message);
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? std::string() : scene.error().message));
     CHECK(scene->images.size() == 1);
     CHECK(scene->targetIndices().size() == 2);
 }
@@ -431,7 +431,7 @@ TEST_CASE("loadObjMesh: file normals, polygons triangulated, errors name the fil
                                                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\n"
                                                "vn 0 0 2\nf 1//1 2//1 3//1 4//1 5//1\n");
     const Result<MeshData> pentagon = loadObjMesh(with_normals);
-    REQUIRE_MESSAGE(pentagon.ok(), pentagon.error().message);
+    REQUIRE_MESSAGE(pentagon.ok(), (pentagon.ok() ? std::string() : pentagon.error().message));
     checkIndexedMesh(*pentagon);
     CHECK(pentagon->triangleCount() == 3);
     CHECK(pentagon->uvs.empty());
@@ -460,7 +460,7 @@ TEST_CASE("PNG round trip: bottom-up rows come out upright") {
     const std::string file = (dir.path / "upright.png").string();
     REQUIRE(writePngRgba8(file, 2, 3, bottom_up.data()).ok());
     const Result<Image> image = loadImageRgba8(file);
-    REQUIRE_MESSAGE(image.ok(), image.error().message);
+    REQUIRE_MESSAGE(image.ok(), (image.ok() ? std::string() : image.error().message));
     CHECK(image->width == 2);
     CHECK(image->height == 3);
     CHECK(image->path == file);
@@ -795,7 +795,7 @@ TEST_CASE("a scene without targets is valid") {
     json j = baseScene();
     j["objects"][2]["target"] = false;
     const Result<Scene> scene = parseSceneJson(j.dump(), "", "no_targets.json");
-    REQUIRE_MESSAGE(scene.ok(), scene.error().message);
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? std::string() : scene.error().message));
     CHECK(scene->targetIndices().empty());
 }
 

@@ -42,7 +42,7 @@ PlanarShape facingRectangle(const char* name, double x0, double x1, double y0, d
 TruthCounts embreeOf(const PlanarScene& planar) {
     const Scene scene = toSynvisScene(planar);
     Result<TruthCounts> counts = embreeTruth(scene, planar.observer);
-    REQUIRE_MESSAGE(counts.ok(), counts.error().message);
+    REQUIRE_MESSAGE(counts.ok(), (counts.ok() ? std::string() : counts.error().message));
     return *counts;
 }
 #endif
