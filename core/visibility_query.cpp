@@ -1,6 +1,5 @@
 #include "core/visibility_query.hpp"
 
-#include <algorithm>
 #include <chrono>
 
 #include "core/class_counting.hpp"

@@ -138,7 +138,8 @@ rhi::TextureId CpuReadbackDevice::newCpuTexture(int width, int height) {
 // glReadPixels of the drawing surface's region into the same region of a CPU texture.
 void CpuReadbackDevice::readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type) {
     CpuTexture& t = textures_[texture];
-    std::vector<std::uint8_t> block(std::size_t(region.area()) * 4);
+    std::vector<std::uint8_t>& block = read_scratch_;  // kept between passes: no allocation per frame
+    block.resize(std::size_t(region.area()) * 4);
     gl_.ReadPixels(region.x, region.y, region.width, region.height, format, type, block.data());
     for (int row = 0; row < region.height; ++row)
         std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],

@@ -75,7 +75,8 @@ private:
     std::vector<CpuTexture> textures_{1};
     std::vector<TargetRecord> targets_{1};
     std::vector<GLuint> scene_textures_;
-    std::vector<float> vertex_colors_;  // scratch, reused per draw
+    std::vector<float> vertex_colors_;         // scratch, reused per draw
+    std::vector<std::uint8_t> read_scratch_;   // scratch, reused per read-back
     const Scene* scene_ = nullptr;
     Lighting lighting_;
     rhi::Counters counters_;
