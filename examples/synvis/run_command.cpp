@@ -1,6 +1,7 @@
 #include "examples/synvis/run_command.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -118,7 +119,14 @@ Result<QueryResult> evaluateFrames(Session& session, const Observer& observer, A
     QueryOptions quiet = query;
     quiet.dump_images_dir.clear();
     std::vector<QueryResult> runs;
+    // Long runs say how far they are, every few seconds, on stderr.
+    auto last_progress = std::chrono::steady_clock::now();
     for (int frame = 0; frame < frames; ++frame) {
+        if (std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(3)) {
+            printMessage("observer " + observer.name + ", " + algorithmName(algorithm) + ": frame " +
+                         std::to_string(frame + 1) + " of " + std::to_string(frames));
+            last_progress = std::chrono::steady_clock::now();
+        }
         Result<QueryResult> result = session.evaluate(observer, algorithm, frame + 1 == frames ? query : quiet);
         if (!result) return result.error();
         if (!runs.empty() && !sameCounts(runs.front(), *result))
