@@ -204,6 +204,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         SYNVIS_TRY(images.writeVisibleSurface(w, h, target.screen_rect, classes, object.name + "-visible"));
     }
     result.timing_ms.gpu = gpu_timer.stop();
+    // The GPU's interval lies inside the CPU's (the query ends after finish()), so a longer one is
+    // a broken timer: llvmpipe answers a context's first real query with a timestamp (hours).
+    if (result.timing_ms.gpu > msSince(t_start) + 1.0) result.timing_ms.gpu = -1.0;
     SYNVIS_TRY(images.writeAllVisible(w, h));
     result.timing_ms.total = msSince(t_start);
     return result;

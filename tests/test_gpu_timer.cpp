@@ -18,18 +18,24 @@ TEST_SUITE("backends") {
             auto session = Session::create(options);
             REQUIRE_MESSAGE(session, (session ? "" : session.error().message));
             REQUIRE((*session)->setScene(scene));
-            auto result = (*session)->evaluate(scene.observers[0], Algorithm::FalseColor);
-            REQUIRE(result);
+            // The first query may have no trustworthy GPU time (llvmpipe's first timer query of a
+            // context reads a timestamp); it must then say -1, never an impossible figure.
+            auto first = (*session)->evaluate(scene.observers[0], Algorithm::FalseColor);
+            REQUIRE(first);
+            CHECK(first->timing_ms.gpu <= first->timing_ms.total + 1.0);
             const bool timed = (*session)->device().caps().timer_query;
-            if (timed) {
-                CHECK(result->timing_ms.gpu >= 0.0);
-            } else {
-                CHECK(result->timing_ms.gpu == -1.0);
+            for (Algorithm algorithm : {Algorithm::Hazy, Algorithm::Color}) {
+                // Later queries find the timer free again (timers do not nest) and report a time
+                // inside the query's own wall-clock time.
+                auto again = (*session)->evaluate(scene.observers[0], algorithm);
+                REQUIRE(again);
+                if (timed) {
+                    CHECK(again->timing_ms.gpu >= 0.0);
+                    CHECK(again->timing_ms.gpu <= again->timing_ms.total + 1.0);
+                } else {
+                    CHECK(again->timing_ms.gpu == -1.0);
+                }
             }
-            // A second query must find the timer free again (timers do not nest).
-            auto again = (*session)->evaluate(scene.observers[0], Algorithm::Hazy);
-            REQUIRE(again);
-            CHECK((again->timing_ms.gpu >= 0.0) == timed);
         }
     }
 }
