@@ -127,6 +127,49 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
     return ClassCounts{by_class[0], by_class[1], by_class[2], needs.classes > 3 ? by_class[3] : 0};
 }
 
+Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
+                                              CountTimes& times) {
+    const AlgorithmNeeds needs = needsOf(in.algorithm);
+    auto compare = resources.program({"encode_samples", needs.compare_shader}, {{"vec4", "o_counts"}});
+    if (!compare) return compare.error();
+    // The colour written does not matter, only which fragments survive: RGBA8 serves every back end.
+    auto target = resources.target(countTarget("occlusion", in.width, in.height, rhi::TextureFormat::RGBA8));
+    if (!target) return target.error();
+    const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
+                                   float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
+    // covered, visible, hazy, then (hazy only) the 8 bits of the colour difference.
+    const int passes = needs.classes > 3 ? 3 + 8 : needs.classes;
+    ClassCounts counts;
+    const auto t0 = Clock::now();
+    for (int pass_class = 0; pass_class < passes; ++pass_class) {
+        rhi::FullscreenPassDesc pass;
+        pass.label = std::string(algorithmName(in.algorithm)) + " compare (occlusion query " +
+                     std::to_string(pass_class) + ")";
+        pass.program = *compare;
+        pass.viewport = {0, 0, in.rect.width, in.rect.height};
+        if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
+        if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
+        if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
+        if (in.scene_depth) pass.textures.push_back({"u_scene_depth", in.scene_depth});
+        if (in.target_depth) pass.textures.push_back({"u_target_depth", in.target_depth});
+        pass.textures.push_back({"u_target_id", in.target_id_texture});
+        pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
+                         rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
+                         rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
+                         rhi::Uniform::floats("u_depth_tolerance", float(kDepthToleranceUnits)),
+                         rhi::Uniform::ints("u_class", pass_class)};
+        auto samples = device.countSamples(*target, pass);
+        if (!samples) return samples.error();
+        if (pass_class == 0) counts.covered = *samples;
+        else if (pass_class == 1) counts.visible = *samples;
+        else if (pass_class == 2) counts.hazy = *samples;
+        else counts.difference_sum += *samples << (pass_class - 3);
+    }
+    // The compare and its count are one pass here: all of it is booked as compare.
+    times.compare_ms += msSince(t0);
+    return counts;
+}
+
 Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes) {
     const auto t0 = Clock::now();
     const std::size_t n = std::size_t(in.rect.area());

@@ -38,6 +38,11 @@ using ClassImage = std::vector<PixelClass>;
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes);
 
+// Occlusion queries: one compare pass per class that discards what is not counted; the samples
+// that pass are the count. No pixel is read back.
+Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
+                                              CountTimes& times);
+
 // The CPU way, for devices without shaders: read the renders back and classify each pixel.
 Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes);
 

@@ -9,6 +9,7 @@ std::string Reduction::name() const {
     switch (kind) {
         case Kind::Auto: return "auto";
         case Kind::Cpu: return "cpu";
+        case Kind::Occlusion: return "occlusion";
         case Kind::PingPong: return "pingpong:" + std::to_string(stop_size);
         case Kind::CopyReduce: return "copy-reduce:" + std::to_string(stop_size);
     }
@@ -20,6 +21,10 @@ std::optional<Reduction> parseReduction(const std::string& text) {
     if (text == "auto") return r;
     if (text == "cpu") {
         r.kind = Reduction::Kind::Cpu;
+        return r;
+    }
+    if (text == "occlusion") {
+        r.kind = Reduction::Kind::Occlusion;
         return r;
     }
     std::string prefix;

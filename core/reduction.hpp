@@ -10,7 +10,8 @@ struct Reduction {
         Auto,      // the device's best
         PingPong,    // quarter-area GPU passes between FBO textures down to k x k, the CPU adds the rest
         CopyReduce,  // the same steps drawn into the drawable and copied back (glCopyTexSubImage2D)
-        Cpu          // read the class buffer back and count on the CPU
+        Cpu,         // read the class buffer back and count on the CPU
+        Occlusion    // the compare discards what is not counted; GL_SAMPLES_PASSED counts the rest
     };
     Kind kind = Kind::Auto;
     int stop_size = 1;  // k, for PingPong and CopyReduce
@@ -18,7 +19,7 @@ struct Reduction {
     std::string name() const;  // "auto", "pingpong:1", "copy-reduce:16", "cpu"
 };
 
-// "auto", "cpu", "pingpong" / "copy-reduce" (k = 1) or "pingpong:K" / "copy-reduce:K".
+// "auto", "cpu", "occlusion", "pingpong" / "copy-reduce" (k = 1) or "pingpong:K" / "copy-reduce:K".
 std::optional<Reduction> parseReduction(const std::string& text);
 
 }  // namespace synvis

@@ -154,6 +154,13 @@ public:
     virtual Result<ProgramId> createProgram(const ProgramDesc& desc) = 0;
     virtual Status drawFullscreen(RenderTargetId target, const FullscreenPassDesc& pass) = 0;
 
+    // The full-screen pass inside a GL_SAMPLES_PASSED query: how many fragments survived (were
+    // not discarded). Needs caps().occlusion_query. Waits for the answer.
+    virtual Result<std::uint64_t> countSamples(RenderTargetId target, const FullscreenPassDesc& pass) {
+        (void)target;
+        return unavailable(std::string(name()) + " has no occlusion queries (pass '" + pass.label + "')");
+    }
+
     // Reads `rect` of a texture into dst: rows bottom-up (y = 0 first), tightly packed,
     // bytesPerPixel(format) per pixel. Synchronous: the data is in dst when this returns.
     virtual Status readTexture(TextureId texture, Rect rect, void* dst, std::size_t dst_bytes) = 0;

@@ -48,7 +48,7 @@ rhi::TextureId attachmentWithRole(rhi::Device& device, rhi::RenderTargetId targe
 Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     using Kind = Reduction::Kind;
     if (!caps.shaders) {
-        if (asked.kind == Kind::PingPong || asked.kind == Kind::CopyReduce)
+        if (asked.kind != Kind::Auto && asked.kind != Kind::Cpu)
             return unavailable("reduction " + asked.name() +
                                " needs shaders; this back end compares and counts on the CPU (use --reduction cpu)");
         return Reduction{Kind::Cpu, 1};
@@ -56,6 +56,9 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     // The GPU steps render into textures: through FBOs (pingpong) or through the drawable (copy-reduce).
     const Kind gpu_steps = caps.framebuffer_object ? Kind::PingPong : Kind::CopyReduce;
     if (asked.kind == Kind::Auto) return Reduction{gpu_steps, 1};
+    if (asked.kind == Kind::Occlusion && !caps.occlusion_query)
+        return unavailable("reduction occlusion needs occlusion queries (GL 1.5 / ARB_occlusion_query)");
+    if (asked.kind == Kind::Occlusion) return asked;
     if (asked.kind != Kind::Cpu && asked.kind != gpu_steps)
         return unavailable("reduction " + asked.name() + " does not exist on this back end: it renders into textures " +
                            (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"
@@ -98,7 +101,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.algorithm = algorithmName(algorithm);
     result.backend = device.name();
     result.reduction = reduction->name();
-    result.count_encoding = on_gpu ? countEncodingName(chooseCountEncoding(device.caps())) : "cpu";
+    result.count_encoding = !on_gpu ? "cpu"
+                            : reduction->kind == Reduction::Kind::Occlusion ? "samples-passed"
+                                                                            : countEncodingName(chooseCountEncoding(device.caps()));
     result.width = w;
     result.height = h;
 
@@ -186,8 +191,10 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         CountTimes times;
         ClassImage classes;
         ClassImage* keep = images.enabled() ? &classes : nullptr;
-        auto counts = on_gpu ? countOnGpu(device, resources, in, *reduction, times, keep)
-                             : countOnCpu(device, in, times, keep);
+        auto counts = !on_gpu ? countOnCpu(device, in, times, keep)
+                      : reduction->kind == Reduction::Kind::Occlusion
+                          ? countWithOcclusionQueries(device, resources, in, times)
+                          : countOnGpu(device, resources, in, *reduction, times, keep);
         if (!counts) return counts.error();
         result.timing_ms.compare += times.compare_ms;
         result.timing_ms.reduce += times.reduce_ms;

@@ -27,6 +27,7 @@ TEST_CASE("reductions parse and print") {
     CHECK(parseReduction("pingpong:64")->stop_size == 64);
     CHECK(parseReduction("copy-reduce:16")->name() == "copy-reduce:16");
     CHECK(parseReduction("copy-reduce")->kind == Reduction::Kind::CopyReduce);
+    CHECK(parseReduction("occlusion")->name() == "occlusion");
     for (const char* bad : {"", "ping", "pingpong:", "pingpong:0", "pingpong:-3", "pingpong:2x", "copy-reduce:1e3",
                             "pingpong:9999999", "cpu:4"})
         CHECK_MESSAGE(!parseReduction(bad), bad);

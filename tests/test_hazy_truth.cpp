@@ -279,8 +279,8 @@ bool runsOn(const std::string& backend, const std::string& context) {
 }
 
 std::vector<std::string> reductionsFor(const std::string& backend) {
-    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8"};
-    if (backend == "rtt-copy") return {"copy-reduce:1", "cpu", "copy-reduce:8"};
+    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8", "occlusion"};
+    if (backend == "rtt-copy") return {"copy-reduce:1", "cpu", "copy-reduce:8", "occlusion"};
     return {"cpu"};
 }
 

@@ -86,6 +86,7 @@ FboMrtDevice::~FboMrtDevice() {
         if (p) gl_.DeleteProgram(p);
     if (scene_program_) gl_.DeleteProgram(scene_program_);
     timer_.release(gl_);
+    sample_counter_.release(gl_);
     gl_.DeleteVertexArrays(1, &fullscreen_vertex_array_);
     gl_.DeleteBuffers(1, &fullscreen_buffer_);
     gl_.DeleteFramebuffers(1, &read_framebuffer_);

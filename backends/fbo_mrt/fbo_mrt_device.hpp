@@ -7,6 +7,7 @@
 
 #include "backends/gl/gl_functions.hpp"
 #include "backends/gl/gpu_timer.hpp"
+#include "backends/gl/sample_counter.hpp"
 #include "backends/gl/scene_shader.hpp"
 #include "core/context.hpp"
 #include "core/lighting.hpp"
@@ -38,6 +39,9 @@ public:
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
+    Result<std::uint64_t> countSamples(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override {
+        return sample_counter_.count(gl_, caps_.occlusion_query, name(), [&] { return drawFullscreen(target, pass); });
+    }
     Status readTexture(rhi::TextureId texture, rhi::Rect rect, void* dst, std::size_t dst_bytes) override;
     void finish() override;
     void beginGpuTimer() override { timer_.begin(gl_, caps_.timer_query); }
@@ -88,6 +92,7 @@ private:
     Lighting lighting_;
     rhi::Counters counters_;
     gl::GpuTimer timer_;
+    gl::SampleCounter sample_counter_;
 };
 
 }  // namespace synvis

@@ -89,6 +89,7 @@ RttCopyDevice::~RttCopyDevice() {
         if (p) gl_.DeleteProgram(p);
     if (scene_program_) gl_.DeleteProgram(scene_program_);
     timer_.release(gl_);
+    sample_counter_.release(gl_);
     gl_.DeleteBuffers(1, &fullscreen_buffer_);
     if (core_vertex_array_) gl_.DeleteVertexArrays(1, &core_vertex_array_);
 }

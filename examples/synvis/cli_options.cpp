@@ -56,9 +56,9 @@ CLI::Validator reductionValidator() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             if (parseReduction(text)) return {};
-            return "'" + text + "' is not a reduction; expected auto, cpu, pingpong[:K] or copy-reduce[:K]";
+            return "'" + text + "' is not a reduction; expected auto, cpu, occlusion, pingpong[:K] or copy-reduce[:K]";
         },
-        "auto|cpu|pingpong[:K]|copy-reduce[:K]");
+        "auto|cpu|occlusion|pingpong[:K]|copy-reduce[:K]");
 }
 
 // Checked with the library's own mask parser on empty caps, so the CLI accepts exactly what
@@ -121,7 +121,8 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->capture_default_str();
     run.add_option("--reduction", options.reduction,
                    "How class buffers become counts: pingpong:K (FBO back ends) or copy-reduce:K (rtt-copy) "
-                   "reduce on the GPU to KxK, then the CPU adds the rest; cpu counts it all on the CPU")
+                   "reduce on the GPU to KxK, then the CPU adds the rest; occlusion counts with GL_SAMPLES_PASSED; "
+                   "cpu counts it all on the CPU")
         ->type_name("REDUCTION")
         ->check(reductionValidator())
         ->capture_default_str();

@@ -1,0 +1,22 @@
+// GL_SAMPLES_PASSED occlusion queries (GL 1.5 / ARB_occlusion_query) around one pass.
+#pragma once
+#include <cstdint>
+#include <functional>
+
+#include "backends/gl/gl_functions.hpp"
+#include "core/status.hpp"
+
+namespace synvis::gl {
+
+class SampleCounter {
+public:
+    // Runs `draw` inside the query and waits for its answer.
+    Result<std::uint64_t> count(const Functions& gl, bool available, const char* device,
+                                const std::function<Status()>& draw);
+    void release(const Functions& gl);
+
+private:
+    GLuint query_ = 0;
+};
+
+}  // namespace synvis::gl
