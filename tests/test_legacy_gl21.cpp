@@ -80,7 +80,7 @@ std::unique_ptr<Session> openSession(const std::string& context, const std::stri
 
 // ---- running scenes in process ------------------------------------------------------------------
 
-const char* const kReductions[] = {"copy-reduce:1", "copy-reduce:16", "copy-reduce:64", "cpu"};
+const char* const kReductions[] = {"copy-reduce:1", "copy-reduce:16", "copy-reduce:64", "cpu", "occlusion"};
 
 // Every scene in every algorithm and reduction on one auto-chosen session, results appended per scene;
 // checks the path each result reports.
@@ -115,9 +115,10 @@ void evaluateOnAutoSession(const std::string& context, const std::vector<const S
                     FAIL_CHECK("evaluate failed: ", result.error().message);
                     continue;
                 }
-                // The path taken, as the result reports it: the drawable's RGBA8 held the counts.
+                // The path taken, as the result reports it: the drawable's RGBA8 held the counts (or
+                // GL_SAMPLES_PASSED did, with no count in any pixel).
                 CHECK(result->backend == "rtt-copy");
-                CHECK(result->count_encoding == "rgba8-digits");
+                CHECK(result->count_encoding == (std::string(reduction) == "occlusion" ? "samples-passed" : "rgba8-digits"));
                 CHECK(result->reduction == reduction);
                 CHECK(result->context == context);
                 out[s].push_back({combination, std::move(*result)});

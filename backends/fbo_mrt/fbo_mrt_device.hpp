@@ -40,7 +40,8 @@ public:
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
     Result<std::uint64_t> countSamples(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override {
-        return sample_counter_.count(gl_, caps_.occlusion_query, name(), [&] { return drawFullscreen(target, pass); });
+        return sample_counter_.count(gl_, caps_.occlusion_query, caps_.timer_query, name(),
+                                     [&] { return drawFullscreen(target, pass); });
     }
     Status readTexture(rhi::TextureId texture, rhi::Rect rect, void* dst, std::size_t dst_bytes) override;
     void finish() override;

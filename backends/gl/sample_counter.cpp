@@ -4,8 +4,8 @@
 
 namespace synvis::gl {
 
-Result<std::uint64_t> SampleCounter::count(const Functions& gl, bool available, const char* device,
-                                           const std::function<Status()>& draw) {
+Result<std::uint64_t> SampleCounter::count(const Functions& gl, bool available, bool results_64bit,
+                                           const char* device, const std::function<Status()>& draw) {
     if (!available || !gl.BeginQuery)
         return unavailable(std::string(device) + ": occlusion queries (GL 1.5 / ARB_occlusion_query) are missing");
     if (!query_) gl.GenQueries(1, &query_);
@@ -13,7 +13,7 @@ Result<std::uint64_t> SampleCounter::count(const Functions& gl, bool available, 
     const Status drawn = draw();
     gl.EndQuery(GL_SAMPLES_PASSED);
     if (!drawn) return drawn.error();
-    if (gl.GetQueryObjectui64v) {  // 64 bits where GL 3.3 has them: counts past 2^32 stay exact
+    if (results_64bit && gl.GetQueryObjectui64v) {  // counts past 2^32 stay exact
         GLuint64 samples = 0;
         gl.GetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
         return std::uint64_t(samples);

@@ -10,8 +10,9 @@ namespace synvis::gl {
 
 class SampleCounter {
 public:
-    // Runs `draw` inside the query and waits for its answer.
-    Result<std::uint64_t> count(const Functions& gl, bool available, const char* device,
+    // Runs `draw` inside the query and waits for its answer; 64-bit results need
+    // glGetQueryObjectui64v (GL 3.3 / ARB_timer_query), else 32 bits are read.
+    Result<std::uint64_t> count(const Functions& gl, bool available, bool results_64bit, const char* device,
                                 const std::function<Status()>& draw);
     void release(const Functions& gl);
 
