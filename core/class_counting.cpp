@@ -16,6 +16,30 @@ rhi::RenderTargetDesc countTarget(const char* label, int w, int h, rhi::TextureF
     return {label, w, h, {{format, rhi::AttachmentRole::ShaderOutput}}, false};
 }
 
+// The compare pass for one target: output texel (0,0) holds the class of the rectangle's
+// lower-left pixel; `pass_class` picks the class where an encoding counts one class per pass.
+rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId program, int pass_class,
+                                    const std::string& label) {
+    rhi::FullscreenPassDesc pass;
+    pass.label = label;
+    pass.program = program;
+    pass.viewport = {0, 0, in.rect.width, in.rect.height};
+    if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
+    if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
+    if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
+    if (in.scene_depth) pass.textures.push_back({"u_scene_depth", in.scene_depth});
+    if (in.target_depth) pass.textures.push_back({"u_target_depth", in.target_depth});
+    pass.textures.push_back({"u_target_id", in.target_id_texture});
+    const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
+                                   float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
+    pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
+                     rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
+                     rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
+                     rhi::Uniform::floats("u_depth_tolerance", float(kDepthToleranceUnits)),
+                     rhi::Uniform::ints("u_class", pass_class)};
+    return pass;
+}
+
 }  // namespace
 
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
@@ -38,8 +62,6 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
         if (!t) return t.error();
         ping[i] = *t;
     }
-    const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
-                                   float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
     const std::size_t texel_bytes = rhi::bytesPerPixel(format);
     if (classes) classes->assign(std::size_t(in.rect.area()), PixelClass{});
 
@@ -52,23 +74,9 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
     int max_steps = maxReductionSteps(encoding);
     if (needs.classes > 3) max_steps = std::min(max_steps, encoding == CountEncoding::Float32 ? 8 : 12);
     for (int pass_class = 0; pass_class < passes; ++pass_class) {
-        // Output texel (0,0) holds the class of the rectangle's lower-left pixel.
         const auto t_compare = Clock::now();
-        rhi::FullscreenPassDesc pass;
-        pass.label = std::string(algorithmName(in.algorithm)) + " compare";
-        pass.program = *compare;
-        pass.viewport = {0, 0, in.rect.width, in.rect.height};
-        if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
-        if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
-        if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
-        if (in.scene_depth) pass.textures.push_back({"u_scene_depth", in.scene_depth});
-        if (in.target_depth) pass.textures.push_back({"u_target_depth", in.target_depth});
-        pass.textures.push_back({"u_target_id", in.target_id_texture});
-        pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
-                         rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
-                         rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
-                         rhi::Uniform::floats("u_depth_tolerance", float(kDepthToleranceUnits)),
-                         rhi::Uniform::ints("u_class", pass_class)};
+        const rhi::FullscreenPassDesc pass =
+            comparePass(in, *compare, pass_class, std::string(algorithmName(in.algorithm)) + " compare");
         SYNVIS_TRY(device.drawFullscreen(*class_target, pass));
         device.finish();
         times.compare_ms += msSince(t_compare);
@@ -135,29 +143,15 @@ Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResource
     // The colour written does not matter, only which fragments survive: RGBA8 serves every back end.
     auto target = resources.target(countTarget("occlusion", in.width, in.height, rhi::TextureFormat::RGBA8));
     if (!target) return target.error();
-    const glm::vec4 id = glm::vec4(float(in.target_id & 0xFF), float((in.target_id >> 8) & 0xFF),
-                                   float((in.target_id >> 16) & 0xFF), 255.0f) / 255.0f;
     // covered, visible, hazy, then (hazy only) the 8 bits of the colour difference.
     const int passes = needs.classes > 3 ? 3 + 8 : needs.classes;
     ClassCounts counts;
     const auto t0 = Clock::now();
     for (int pass_class = 0; pass_class < passes; ++pass_class) {
-        rhi::FullscreenPassDesc pass;
-        pass.label = std::string(algorithmName(in.algorithm)) + " compare (occlusion query " +
-                     std::to_string(pass_class) + ")";
-        pass.program = *compare;
-        pass.viewport = {0, 0, in.rect.width, in.rect.height};
-        if (in.scene_color) pass.textures.push_back({"u_scene_color", in.scene_color});
-        if (in.scene_id) pass.textures.push_back({"u_scene_id", in.scene_id});
-        if (in.target_color) pass.textures.push_back({"u_target_color", in.target_color});
-        if (in.scene_depth) pass.textures.push_back({"u_scene_depth", in.scene_depth});
-        if (in.target_depth) pass.textures.push_back({"u_target_depth", in.target_depth});
-        pass.textures.push_back({"u_target_id", in.target_id_texture});
-        pass.uniforms = {rhi::Uniform::ivec2("u_offset", in.rect.x, in.rect.y),
-                         rhi::Uniform::floats("u_id_color", id.r, id.g, id.b, id.a, 4),
-                         rhi::Uniform::floats("u_tolerance", float(kColorToleranceLevels)),
-                         rhi::Uniform::floats("u_depth_tolerance", float(kDepthToleranceUnits)),
-                         rhi::Uniform::ints("u_class", pass_class)};
+        const rhi::FullscreenPassDesc pass =
+            comparePass(in, *compare, pass_class,
+                        std::string(algorithmName(in.algorithm)) + " compare (occlusion query " +
+                            std::to_string(pass_class) + ")");
         auto samples = device.countSamples(*target, pass);
         if (!samples) return samples.error();
         if (pass_class == 0) counts.covered = *samples;
