@@ -20,6 +20,14 @@ Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, c
                     " x 1.." + std::to_string(caps.maxTargetHeight()));
 }
 
+Status checkReadBack(const char* device, Rect rect, int width, int height, std::size_t bytes_per_pixel,
+                     std::size_t dst_bytes) {
+    if (rect.x >= 0 && rect.y >= 0 && rect.width >= 0 && rect.height >= 0 && rect.x + rect.width <= width &&
+        rect.y + rect.height <= height && dst_bytes >= std::size_t(rect.area()) * bytes_per_pixel)
+        return {};
+    return internalError(std::string(device) + ": read-back rectangle outside the texture or buffer too small");
+}
+
 Uniform Uniform::ints(std::string name, int a, int b, int c, int d, int n) {
     Uniform u;
     u.name = std::move(name);

@@ -126,6 +126,10 @@ struct Counters {
 // Bad input (with the limits) when the target is empty or larger than the context allows.
 Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const Caps& caps);
 
+// Misuse (an internal error) when `rect` leaves a width x height texture or dst is too small.
+Status checkReadBack(const char* device, Rect rect, int width, int height, std::size_t bytes_per_pixel,
+                     std::size_t dst_bytes);
+
 class Device {
 public:
     virtual ~Device() = default;

@@ -291,9 +291,7 @@ Status CpuReadbackDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* d
     if (id == 0 || id >= textures_.size() || textures_[id].rgba.empty())
         return internalError("cpu-readback: read-back of a dead texture");
     const CpuTexture& t = textures_[id];
-    if (rect.x < 0 || rect.y < 0 || rect.x + rect.width > t.width || rect.y + rect.height > t.height ||
-        dst_bytes < std::size_t(rect.area()) * 4)
-        return internalError("cpu-readback: read-back rectangle outside the texture or buffer too small");
+    SYNVIS_TRY(checkReadBack("cpu-readback", rect, t.width, t.height, 4, dst_bytes));
     auto* out = static_cast<std::uint8_t*>(dst);
     for (int row = 0; row < rect.height; ++row)
         std::memcpy(out + std::size_t(row) * std::size_t(rect.width) * 4,
@@ -304,10 +302,6 @@ Status CpuReadbackDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* d
 
 void CpuReadbackDevice::finish() { gl_.Finish(); }
 
-Status CpuReadbackDevice::checkErrors(const char* where) {
-    const std::string e = gl::drainErrors(gl_);
-    if (e.empty()) return {};
-    return glFailure(std::string(where) + ": " + e);
-}
+Status CpuReadbackDevice::checkErrors(const char* where) { return gl::errorStatus(gl_, where); }
 
 }  // namespace synvis

@@ -225,10 +225,7 @@ Status FboMrtDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, s
     if (id == 0 || id >= textures_.size() || !textures_[id].name)
         return internalError("fbo-mrt: read-back of a dead texture");
     const TextureRecord& t = textures_[id];
-    const std::size_t need = std::size_t(rect.area()) * rhi::bytesPerPixel(t.format);
-    if (rect.x < 0 || rect.y < 0 || rect.x + rect.width > t.width || rect.y + rect.height > t.height ||
-        dst_bytes < need)
-        return internalError("fbo-mrt: read-back rectangle outside the texture or buffer too small");
+    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, t.width, t.height, rhi::bytesPerPixel(t.format), dst_bytes));
     if (rect.empty()) return {};
     const GlFormat f = glFormatOf(t.format);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer_);
@@ -245,10 +242,6 @@ Status FboMrtDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, s
 
 void FboMrtDevice::finish() { gl_.Finish(); }
 
-Status FboMrtDevice::checkErrors(const char* where) {
-    const std::string e = gl::drainErrors(gl_);
-    if (e.empty()) return {};
-    return glFailure(std::string(where) + ": " + e);
-}
+Status FboMrtDevice::checkErrors(const char* where) { return gl::errorStatus(gl_, where); }
 
 }  // namespace synvis

@@ -45,4 +45,10 @@ std::string drainErrors(const Functions& gl) {
     return errors;
 }
 
+Status errorStatus(const Functions& gl, const char* where) {
+    const std::string e = drainErrors(gl);
+    if (e.empty()) return {};
+    return glFailure(std::string(where) + ": " + e);
+}
+
 }  // namespace synvis::gl

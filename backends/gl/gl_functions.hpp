@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/status.hpp"
+
 namespace synvis {
 class Context;
 }
@@ -69,5 +71,8 @@ const char* errorName(GLenum error);
 
 // Reads and clears every pending GL error; empty when there was none.
 std::string drainErrors(const Functions& gl);
+
+// The pending GL errors as a GlFailure naming `where`; success when there were none.
+Status errorStatus(const Functions& gl, const char* where);
 
 }  // namespace synvis::gl

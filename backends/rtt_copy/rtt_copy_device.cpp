@@ -240,9 +240,7 @@ Status RttCopyDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, 
         return internalError("rtt-copy: read-back of a dead texture");
     const TextureRecord& t = textures_[id];
     const std::size_t texel = rhi::bytesPerPixel(t.format);
-    if (rect.x < 0 || rect.y < 0 || rect.x + rect.width > t.width || rect.y + rect.height > t.height ||
-        dst_bytes < std::size_t(rect.area()) * texel)
-        return internalError("rtt-copy: read-back rectangle outside the texture or buffer too small");
+    SYNVIS_TRY(checkReadBack("rtt-copy", rect, t.width, t.height, texel, dst_bytes));
     if (rect.empty()) return {};
     const GlFormat f = glFormatOf(t.format);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -267,10 +265,6 @@ Status RttCopyDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, 
 
 void RttCopyDevice::finish() { gl_.Finish(); }
 
-Status RttCopyDevice::checkErrors(const char* where) {
-    const std::string e = gl::drainErrors(gl_);
-    if (e.empty()) return {};
-    return glFailure(std::string(where) + ": " + e);
-}
+Status RttCopyDevice::checkErrors(const char* where) { return gl::errorStatus(gl_, where); }
 
 }  // namespace synvis
