@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "backends/context/gl_version_requests.hpp"
 #include "core/context.hpp"
 
 // Xlib last, and its `#define Status int` undone: it would turn synvis::Status into int.
@@ -140,20 +141,9 @@ Result<PbufferConfig> choosePbufferConfig(Display* display, int screen) {
                        "; run Xvfb with a 24-bit screen (-screen 0 1280x1024x24)");
 }
 
-struct VersionRequest {
-    int major;
-    int minor;
-};
-
-// Highest first: a request above what the implementation has fails (GLXBadFBConfig or BadMatch),
-// one below may be answered with exactly that version, so walking down finds the highest.
-const VersionRequest kCompatibilityVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1},
-                                                 {4, 0}, {3, 3}, {3, 2}, {3, 1}, {3, 0}};
-const VersionRequest kCoreVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};
-
-std::string versionName(const VersionRequest& version) {
-    return std::to_string(version.major) + "." + std::to_string(version.minor);
-}
+using context_versions::kCompatibilityVersions;
+using context_versions::kCoreVersions;
+using context_versions::versionName;
 
 bool hasExtension(const char* extensions, const std::string& name) {
     if (extensions == nullptr) return false;

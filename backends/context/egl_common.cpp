@@ -1,3 +1,4 @@
+#include "backends/context/gl_version_requests.hpp"
 #include "backends/context/egl_common.hpp"
 
 #include <dlfcn.h>
@@ -148,20 +149,9 @@ Result<EGLConfig> chooseConfig(EGLDisplay display, const char* provider) {
                        last_error + "); this EGL cannot render desktop OpenGL");
 }
 
-struct VersionRequest {
-    int major;
-    int minor;
-};
-
-// Versions to ask for, highest first: asking for more than the implementation has fails, and a
-// lower request may be answered with exactly that, so walking down finds the highest it gives.
-const VersionRequest kCompatibilityVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1},
-                                                 {4, 0}, {3, 3}, {3, 2}, {3, 1}, {3, 0}};
-const VersionRequest kCoreVersions[] = {{4, 6}, {4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};
-
-std::string versionName(const VersionRequest& version) {
-    return std::to_string(version.major) + "." + std::to_string(version.minor);
-}
+using context_versions::kCompatibilityVersions;
+using context_versions::kCoreVersions;
+using context_versions::versionName;
 
 }  // namespace
 
