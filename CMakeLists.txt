@@ -68,15 +68,22 @@ if(SYNVIS_WITH_GLX)
   list(APPEND SYNVIS_CONTEXT_SOURCES legacy/glx_pbuffer_context.cpp)
 endif()
 
+# The ray-casting peer (Embree): line-of-sight rays and rays per pixel, beside synthetic vision.
+set(SYNVIS_RAYCAST_SOURCES "")
+if(SYNVIS_WITH_EMBREE)
+  file(GLOB SYNVIS_RAYCAST_SOURCES CONFIGURE_DEPENDS raycast/*.cpp)
+endif()
+
 add_library(synvis STATIC
   ${SYNVIS_CORE_SOURCES} ${SYNVIS_GL_SOURCES} ${SYNVIS_BACKEND_SOURCES} ${SYNVIS_CONTEXT_SOURCES}
-  ${SYNVIS_SHADER_CPP})
+  ${SYNVIS_RAYCAST_SOURCES} ${SYNVIS_SHADER_CPP})
 target_include_directories(synvis PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(synvis PRIVATE ${SYNVIS_WARNINGS})
 target_compile_definitions(synvis PUBLIC
   $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
   $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
   $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>
+  $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>
   GLM_FORCE_CTOR_INIT)
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
 target_link_libraries(synvis PUBLIC glm::glm PRIVATE PkgConfig::EGL nlohmann_json::nlohmann_json
@@ -86,6 +93,9 @@ if(SYNVIS_WITH_OSMESA)
 endif()
 if(SYNVIS_WITH_GLFW)
   target_link_libraries(synvis PRIVATE glfw)
+endif()
+if(SYNVIS_WITH_EMBREE)
+  target_link_libraries(synvis PRIVATE embree)
 endif()
 if(SYNVIS_WITH_GLX)
   # libGLX (glvnd) and libX11 only: GLX entry points, not libGL's gl* symbols.
@@ -110,8 +120,7 @@ if(SYNVIS_BUILD_TESTS)
   target_link_libraries(synvis_tests PRIVATE synvis doctest::doctest nlohmann_json::nlohmann_json)
   target_compile_definitions(synvis_tests PRIVATE
     SYNVIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SYNVIS_CLI_PATH="$<TARGET_FILE:synvis_cli>"
-    $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>)
+    SYNVIS_CLI_PATH="$<TARGET_FILE:synvis_cli>")
   if(SYNVIS_WITH_EMBREE)
     target_link_libraries(synvis_tests PRIVATE embree)
   endif()
@@ -119,6 +128,9 @@ if(SYNVIS_BUILD_TESTS)
   include(${CMAKE_SOURCE_DIR}/cmake/test_registration.cmake)
   include(${CMAKE_SOURCE_DIR}/cmake/planner_tests.cmake)
   include(${CMAKE_SOURCE_DIR}/cmake/hazy_tests.cmake)
+  include(${CMAKE_SOURCE_DIR}/cmake/reduction_tests.cmake)
+  include(${CMAKE_SOURCE_DIR}/cmake/bench_tests.cmake)
+  include(${CMAKE_SOURCE_DIR}/cmake/raycast_tests.cmake)
   add_test(NAME core COMMAND synvis_tests --test-suite=core --no-intro)
 endif()
 

@@ -10,6 +10,8 @@ std::string Reduction::name() const {
         case Kind::Auto: return "auto";
         case Kind::Cpu: return "cpu";
         case Kind::Occlusion: return "occlusion";
+        case Kind::Compute: return "compute";
+        case Kind::Mipmap: return "mipmap";
         case Kind::PingPong: return "pingpong:" + std::to_string(stop_size);
         case Kind::CopyReduce: return "copy-reduce:" + std::to_string(stop_size);
     }
@@ -23,10 +25,13 @@ std::optional<Reduction> parseReduction(const std::string& text) {
         r.kind = Reduction::Kind::Cpu;
         return r;
     }
-    if (text == "occlusion") {
-        r.kind = Reduction::Kind::Occlusion;
-        return r;
-    }
+    for (const auto& [name, kind] : {std::pair<std::string, Reduction::Kind>{"occlusion", Reduction::Kind::Occlusion},
+                                     {"compute", Reduction::Kind::Compute},
+                                     {"mipmap", Reduction::Kind::Mipmap}})
+        if (text == name) {
+            r.kind = kind;
+            return r;
+        }
     std::string prefix;
     for (const auto& [name, kind] : {std::pair<std::string, Reduction::Kind>{"pingpong", Reduction::Kind::PingPong},
                                      {"copy-reduce", Reduction::Kind::CopyReduce}})

@@ -59,6 +59,8 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     if (asked.kind == Kind::Occlusion && !caps.occlusion_query)
         return unavailable("reduction occlusion needs occlusion queries (GL 1.5 / ARB_occlusion_query)");
     if (asked.kind == Kind::Occlusion) return asked;
+    if (asked.kind == Kind::Compute || asked.kind == Kind::Mipmap)
+        return unavailable("reduction " + asked.name() + " is not built yet");
     if (asked.kind != Kind::Cpu && asked.kind != gpu_steps)
         return unavailable("reduction " + asked.name() + " does not exist on this back end: it renders into textures " +
                            (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"

@@ -56,9 +56,9 @@ CLI::Validator reductionValidator() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
             if (parseReduction(text)) return {};
-            return "'" + text + "' is not a reduction; expected auto, cpu, occlusion, pingpong[:K] or copy-reduce[:K]";
+            return "'" + text + "' is not a reduction; expected auto, cpu, occlusion, compute, mipmap, pingpong[:K] or copy-reduce[:K]";
         },
-        "auto|cpu|occlusion|pingpong[:K]|copy-reduce[:K]");
+        "auto|cpu|occlusion|compute|mipmap|pingpong[:K]|copy-reduce[:K]");
 }
 
 // Checked with the library's own mask parser on empty caps, so the CLI accepts exactly what

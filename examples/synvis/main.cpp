@@ -1,10 +1,12 @@
-// The `synvis` command line: subcommands `run` and `info`, and exit codes as DESIGN.md says.
+// The `synvis` command line: subcommands `run`, `info`, `bench` and `calibrate`, and exit codes as
+// DESIGN.md says.
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_report.hpp"
 #include "examples/synvis/cli_version.hpp"
@@ -35,17 +37,35 @@ int runCli(int argc, char** argv) {
         "info", "List the context providers and back ends, whether they work here, and limits");
     addInfoOptions(*info, info_options);
 
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Benchmarks: reduction crossover, error against run time, performance bars");
+    bench->require_subcommand(1);
+    CrossoverOptions* crossover_options = nullptr;
+    AccuracyOptions* accuracy_options = nullptr;
+    BarsOptions* bars_options = nullptr;
+    CLI::App* crossover = addCrossoverCommand(*bench, crossover_options);
+    CLI::App* accuracy = addAccuracyCommand(*bench, accuracy_options);
+    CLI::App* bars = addBarsCommand(*bench, bars_options);
+    CalibrateOptions* calibrate_options = nullptr;
+    CLI::App* calibrate = addCalibrateCommand(app, calibrate_options);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
         if (error.get_exit_code() == 0) return app.exit(error);  // --help, --version: printed on stdout
-        const char* help = run->parsed()    ? "synvis run --help"
-                           : info->parsed() ? "synvis info --help"
-                                            : "synvis --help";
+        const char* help = run->parsed()         ? "synvis run --help"
+                           : info->parsed()      ? "synvis info --help"
+                           : crossover->parsed() ? "synvis bench crossover --help"
+                           : accuracy->parsed()  ? "synvis bench accuracy --help"
+                           : bars->parsed()      ? "synvis bench bars --help"
+                           : bench->parsed()     ? "synvis bench --help"
+                           : calibrate->parsed() ? "synvis calibrate --help"
+                                                 : "synvis --help";
         // CLI11 reports a mistyped subcommand as a missing one; say what was typed instead.
-        const bool unknown_subcommand = !run->parsed() && !info->parsed() && argc > 1 && argv[1][0] != '-';
+        const bool unknown_subcommand = !run->parsed() && !info->parsed() && !bench->parsed() &&
+                                        !calibrate->parsed() && argc > 1 && argv[1][0] != '-';
         if (unknown_subcommand)
-            printMessage(std::string("'") + argv[1] + "' is not a subcommand; expected run or info");
+            printMessage(std::string("'") + argv[1] + "' is not a subcommand; expected run, info, bench or calibrate");
         else
             printMessage(error.what());
         printMessage(std::string("run '") + help + "'");
@@ -53,6 +73,10 @@ int runCli(int argc, char** argv) {
     }
 
     if (run->parsed()) return runCommand(run_options);
+    if (crossover->parsed()) return crossoverCommand(*crossover_options);
+    if (accuracy->parsed()) return accuracyCommand(*accuracy_options);
+    if (bars->parsed()) return barsCommand(*bars_options);
+    if (calibrate->parsed()) return calibrateCommand(*calibrate_options);
     return infoCommand(info_options);
 }
 

@@ -1,0 +1,1 @@
+# ctest entries for the bench tests (filled in with them).

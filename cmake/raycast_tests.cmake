@@ -1,0 +1,1 @@
+# ctest entries for the raycast tests (filled in with them).

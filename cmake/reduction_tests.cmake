@@ -1,0 +1,1 @@
+# ctest entries for the reduction tests (filled in with them).
