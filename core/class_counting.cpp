@@ -16,8 +16,8 @@ rhi::RenderTargetDesc countTarget(const char* label, int w, int h, rhi::TextureF
     return {label, w, h, {{format, rhi::AttachmentRole::ShaderOutput}}, false};
 }
 
-// The compare pass for one target: output texel (0,0) holds the class of the rectangle's
-// lower-left pixel; `pass_class` picks the class where an encoding counts one class per pass.
+}  // namespace
+
 rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId program, int pass_class,
                                     const std::string& label) {
     rhi::FullscreenPassDesc pass;
@@ -39,8 +39,6 @@ rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId prog
                      rhi::Uniform::ints("u_class", pass_class)};
     return pass;
 }
-
-}  // namespace
 
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes) {
@@ -135,8 +133,8 @@ Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, c
     return ClassCounts{by_class[0], by_class[1], by_class[2], needs.classes > 3 ? by_class[3] : 0};
 }
 
-Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
-                                              CountTimes& times) {
+Result<PendingOcclusion> issueOcclusionQueries(rhi::Device& device, FrameResources& resources,
+                                               const CompareInputs& in) {
     const AlgorithmNeeds needs = needsOf(in.algorithm);
     auto compare = resources.program({"encode_samples", needs.compare_shader}, {{"vec4", "o_counts"}});
     if (!compare) return compare.error();
@@ -145,20 +143,38 @@ Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResource
     if (!target) return target.error();
     // covered, visible, hazy, then (hazy only) the 8 bits of the colour difference.
     const int passes = needs.classes > 3 ? 3 + 8 : needs.classes;
-    ClassCounts counts;
-    const auto t0 = Clock::now();
+    PendingOcclusion pending;
     for (int pass_class = 0; pass_class < passes; ++pass_class) {
         const rhi::FullscreenPassDesc pass =
             comparePass(in, *compare, pass_class,
                         std::string(algorithmName(in.algorithm)) + " compare (occlusion query " +
                             std::to_string(pass_class) + ")");
-        auto samples = device.countSamples(*target, pass);
+        auto query = device.beginCountSamples(*target, pass);
+        if (!query) return query.error();
+        pending.queries.push_back(*query);
+    }
+    return pending;
+}
+
+Result<ClassCounts> answerOcclusionQueries(rhi::Device& device, const PendingOcclusion& pending) {
+    ClassCounts counts;
+    for (std::size_t pass_class = 0; pass_class < pending.queries.size(); ++pass_class) {
+        auto samples = device.sampleCount(pending.queries[pass_class]);
         if (!samples) return samples.error();
         if (pass_class == 0) counts.covered = *samples;
         else if (pass_class == 1) counts.visible = *samples;
         else if (pass_class == 2) counts.hazy = *samples;
         else counts.difference_sum += *samples << (pass_class - 3);
     }
+    return counts;
+}
+
+Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
+                                              CountTimes& times) {
+    const auto t0 = Clock::now();
+    auto pending = issueOcclusionQueries(device, resources, in);
+    if (!pending) return pending.error();
+    auto counts = answerOcclusionQueries(device, *pending);
     // The compare and its count are one pass here: all of it is booked as compare.
     times.compare_ms += msSince(t0);
     return counts;

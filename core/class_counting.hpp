@@ -2,6 +2,7 @@
 // the CPU (read the renders back and classify each pixel).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/algorithm.hpp"
@@ -37,6 +38,19 @@ using ClassImage = std::vector<PixelClass>;
 // The GPU way: compare shader into an RGBA32UI class buffer, then PingPong or Cpu reduction.
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes);
+
+// The compare pass for one target: output texel (0,0) holds the class of the rectangle's
+// lower-left pixel; `pass_class` picks the class where an encoding counts one class per pass.
+rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId program, int pass_class,
+                                    const std::string& label);
+
+// Occlusion queries in two halves, so a frame issues every target's queries and waits once:
+// issue draws each class's compare inside a query; answer waits for them (in issue order).
+struct PendingOcclusion {
+    std::vector<rhi::SampleQueryId> queries;  // covered, visible, hazy, then the difference's bits
+};
+Result<PendingOcclusion> issueOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in);
+Result<ClassCounts> answerOcclusionQueries(rhi::Device& device, const PendingOcclusion& pending);
 
 // Occlusion queries: one compare pass per class that discards what is not counted; the samples
 // that pass are the count. No pixel is read back.

@@ -6,6 +6,7 @@ namespace synvis {
 
 FrameResources::~FrameResources() {
     for (const auto& [key, id] : targets_) device_.destroyRenderTarget(id);
+    for (const auto& [key, buffer] : buffers_) device_.destroyStorageBuffer(buffer.first);
 }
 
 Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& desc) {
@@ -35,5 +36,40 @@ Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& f
     programs_.emplace(key, *id);
     return *id;
 }
+
+Result<rhi::ProgramId> FrameResources::computeProgram(const std::vector<std::string>& files, const std::string& prefix) {
+    std::string key = "compute:" + prefix, source = prefix;
+    for (const std::string& file : files) {
+        const char* text = shaderSource(file.c_str());
+        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
+        key += "+" + file;
+        source += text;
+        source += "\n";
+    }
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    auto id = device_.createComputeProgram({key, source});
+    if (!id) return id.error();
+    programs_.emplace(key, *id);
+    return *id;
+}
+
+Result<rhi::BufferId> FrameResources::storageBuffer(const std::string& label, std::size_t bytes) {
+    if (auto it = buffers_.find(label); it != buffers_.end()) {
+        if (it->second.second >= bytes) return it->second.first;
+        device_.destroyStorageBuffer(it->second.first);
+        buffers_.erase(it);
+    }
+    auto id = device_.createStorageBuffer(bytes);
+    if (!id) return id.error();
+    buffers_.emplace(label, std::make_pair(*id, bytes));
+    return *id;
+}
+
+const Status* FrameResources::check(const std::string& name) const {
+    auto it = checks_.find(name);
+    return it == checks_.end() ? nullptr : &it->second;
+}
+
+void FrameResources::rememberCheck(const std::string& name, Status outcome) { checks_[name] = std::move(outcome); }
 
 }  // namespace synvis

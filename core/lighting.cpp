@@ -15,12 +15,26 @@ Lighting lightingOf(const Scene& scene) {
             const float len = glm::length(light.direction);
             l.to_light[l.directional_count] = len > 0.0f ? -light.direction / len : glm::vec3(0.0f, 1.0f, 0.0f);
             l.color[l.directional_count] = light.color;
+            if (light.shadows && l.shadow_light < 0) l.shadow_light = l.directional_count;
             ++l.directional_count;
         }
     }
     l.fog_color = scene.fog.color;
     l.fog_density = scene.fog.density;
     return l;
+}
+
+int shadowingLightCount(const Scene& scene) {
+    int n = 0;
+    for (const Light& light : scene.lights) n += light.type == Light::Type::Directional && light.shadows;
+    return n;
+}
+
+Lighting inShadow(const Lighting& lighting) {
+    Lighting dark = lighting;
+    if (lighting.shadow_light >= 0) dark.color[lighting.shadow_light] = glm::vec3(0.0f);
+    dark.shadow_light = -1;
+    return dark;
 }
 
 glm::vec3 shadePoint(const Lighting& lighting, const glm::vec3& base, const glm::vec3& p, const glm::vec3& normal,

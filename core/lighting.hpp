@@ -15,12 +15,20 @@ struct Lighting {
     int directional_count = 0;
     glm::vec3 to_light[kMaxDirectionalLights];  // unit vectors toward each light
     glm::vec3 color[kMaxDirectionalLights];
+    // The directional light whose term a shadow map gates (the first with "shadows": true), -1: none.
+    int shadow_light = -1;
     glm::vec3 fog_color{0.0f};
     float fog_density = 0.0f;
 };
 
 // Ambient lights add up; directional lights past kMaxDirectionalLights are ignored.
 Lighting lightingOf(const Scene& scene);
+
+// How many directional lights ask for shadows: only the first casts them.
+int shadowingLightCount(const Scene& scene);
+
+// The same lighting with the shadowing light's term taken out: what a point in its shadow receives.
+Lighting inShadow(const Lighting& lighting);
 
 // Lambert + fog at one point, the normal turned toward the eye (two-sided surfaces).
 // `base` is material colour times texture; returns linear RGB in [0, 1] before quantisation.

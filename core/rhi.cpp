@@ -45,4 +45,46 @@ Uniform Uniform::floats(std::string name, float a, float b, float c, float d, in
     return u;
 }
 
+// The synchronous defaults of the deferred calls: answer now, keep the answer in a free slot.
+namespace {
+template <class T>
+std::uint32_t keep(std::vector<std::optional<T>>& slots, T value) {
+    for (std::size_t i = 0; i < slots.size(); ++i)
+        if (!slots[i]) {
+            slots[i] = std::move(value);
+            return std::uint32_t(i + 1);
+        }
+    slots.push_back(std::move(value));
+    return std::uint32_t(slots.size());
+}
+}  // namespace
+
+Result<SampleQueryId> Device::beginCountSamples(RenderTargetId target, const FullscreenPassDesc& pass) {
+    auto samples = countSamples(target, pass);
+    if (!samples) return samples.error();
+    return keep(settled_samples_, *samples);
+}
+
+Result<std::uint64_t> Device::sampleCount(SampleQueryId query) {
+    if (query == 0 || query > settled_samples_.size() || !settled_samples_[query - 1])
+        return internalError(std::string(name()) + ": sampleCount of a query that was not begun or was taken");
+    const std::uint64_t samples = *settled_samples_[query - 1];
+    settled_samples_[query - 1].reset();
+    return samples;
+}
+
+Result<ReadBackId> Device::beginReadTexture(TextureId texture, int level, Rect rect, TextureFormat format) {
+    std::vector<std::uint8_t> bytes(std::size_t(rect.area()) * bytesPerPixel(format));
+    SYNVIS_TRY(readTextureLevel(texture, level, rect, bytes.data(), bytes.size()));
+    return keep(settled_reads_, std::move(bytes));
+}
+
+Status Device::takeReadBack(ReadBackId read, const std::function<void(const std::uint8_t*, std::size_t)>& use) {
+    if (read == 0 || read > settled_reads_.size() || !settled_reads_[read - 1])
+        return internalError(std::string(name()) + ": takeReadBack of a read-back that was not begun or was taken");
+    use(settled_reads_[read - 1]->data(), settled_reads_[read - 1]->size());
+    settled_reads_[read - 1].reset();
+    return {};
+}
+
 }  // namespace synvis::rhi

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ namespace synvis::rhi {
 using TextureId = std::uint32_t;
 using RenderTargetId = std::uint32_t;
 using ProgramId = std::uint32_t;
+using BufferId = std::uint32_t;       // a storage buffer (compute)
+using ReadBackId = std::uint32_t;     // a read-back started and not yet taken
+using SampleQueryId = std::uint32_t;  // an occlusion query issued and not yet answered
 
 struct Rect {
     int x = 0, y = 0, width = 0, height = 0;  // window coordinates, y = 0 the bottom row
@@ -65,6 +69,9 @@ struct ObjectDraw {
     int object = -1;          // index into Scene::objects
     std::uint32_t id = 0;     // written to ObjectId attachments (24 bits used)
     glm::mat4 mvp{1.0f};      // see modelViewProjection(): identical for every back end
+    // With ScenePassDesc::shadow_map: the map's texture space from the object
+    // (ShadowProjection::lookupMatrix), through which each fragment finds its shadow-map texel.
+    glm::mat4 shadow_lookup{1.0f};
 };
 
 struct ScenePassDesc {
@@ -73,7 +80,20 @@ struct ScenePassDesc {
     glm::vec4 clear_color{0.0f};  // for ShadedColor attachments (ObjectId clears to 0)
     glm::vec3 eye{0.0f};          // world-space eye, for two-sided lighting and fog
     bool fog = true;              // false for a target alone: fog lies between eye and target
+    // Non-zero: the map from drawShadowMap gates the shadowing light's term (Lighting::shadow_light)
+    // on opaque surfaces; translucent surfaces receive no shadows.
+    TextureId shadow_map = 0;
     std::vector<ObjectDraw> draws;
+};
+
+// The casters' depths seen from the light (draws' mvp: ShadowProjection::casterMatrix) into a square
+// depth texture that compares on lookup (GL_TEXTURE_COMPARE_MODE, LEQUAL, nearest). Cut-away texels
+// cast nothing. Two slots, so the whole scene's map and a target's own map can live side by side.
+struct ShadowMapPassDesc {
+    std::string label;
+    int slot = 0;  // 0 or 1
+    int size = 0;
+    std::vector<ObjectDraw> casters;
 };
 
 struct Uniform {
@@ -112,6 +132,30 @@ struct FullscreenPassDesc {
     Rect viewport;
     std::vector<TextureBinding> textures;
     std::vector<Uniform> uniforms;
+};
+
+// A compute program: shaders/ sources without #version (the device adds its compute dialect);
+// the source declares its own local size.
+struct ComputeProgramDesc {
+    std::string name;  // for messages
+    std::string source;
+};
+
+struct StorageBinding {
+    int binding = 0;  // layout(std430, binding = N)
+    BufferId buffer = 0;
+};
+
+// One dispatch of groups_x x groups_y work groups; textures are sampled (texelFetch) as in a
+// full-screen pass.
+struct ComputePassDesc {
+    std::string label;
+    ProgramId program = 0;
+    int groups_x = 1, groups_y = 1;
+    std::vector<TextureBinding> textures;
+    std::vector<Uniform> uniforms;
+    std::vector<StorageBinding> buffers;
+    long long pixels = 0;  // for Counters::pixels_touched
 };
 
 // What the device did since the last reset: lets tests assert what was left out.
@@ -154,6 +198,10 @@ public:
     // an alpha cut-off discard the texels below it in every attachment.
     virtual Status drawScene(RenderTargetId target, const ScenePassDesc& pass) = 0;
 
+    // Renders a shadow map into `pass.slot` and returns it for ScenePassDesc::shadow_map; valid until
+    // the slot is drawn again. Needs caps().depth_texture.
+    virtual Result<TextureId> drawShadowMap(const ShadowMapPassDesc& pass) = 0;
+
     // Full-screen passes need caps().shaders.
     virtual Result<ProgramId> createProgram(const ProgramDesc& desc) = 0;
     virtual Status drawFullscreen(RenderTargetId target, const FullscreenPassDesc& pass) = 0;
@@ -165,9 +213,60 @@ public:
         return unavailable(std::string(name()) + " has no occlusion queries (pass '" + pass.label + "')");
     }
 
+    // The same, answered later: the query is issued now and its answer taken with sampleCount,
+    // so that many queries are in flight at once (one wait per frame, not per query). The
+    // default answers at once through countSamples and keeps the answer.
+    virtual Result<SampleQueryId> beginCountSamples(RenderTargetId target, const FullscreenPassDesc& pass);
+    // Waits for the answer; the id is free afterwards.
+    virtual Result<std::uint64_t> sampleCount(SampleQueryId query);
+
+    // Compute (caps().compute_shader; GL 4.3). The defaults say the back end has none.
+    virtual Result<ProgramId> createComputeProgram(const ComputeProgramDesc& desc) {
+        return unavailable(std::string(name()) + " runs no compute shaders (compute program '" + desc.name +
+                           "'); use --backend fbo-mrt on a GL 4.3 context");
+    }
+    // A storage buffer of `bytes`, zeroed.
+    virtual Result<BufferId> createStorageBuffer(std::size_t bytes) {
+        return unavailable(std::string(name()) + " has no storage buffers (" + std::to_string(bytes) + " bytes asked)");
+    }
+    virtual void destroyStorageBuffer(BufferId buffer) { (void)buffer; }
+    virtual Status clearStorageBuffer(BufferId buffer) {
+        (void)buffer;
+        return unavailable(std::string(name()) + " has no storage buffers");
+    }
+    virtual Status dispatchCompute(const ComputePassDesc& pass) {
+        return unavailable(std::string(name()) + " runs no compute shaders (pass '" + pass.label + "')");
+    }
+    // Waits for every dispatch that wrote the buffer, then copies `bytes` from `offset` into dst.
+    virtual Status readStorageBuffer(BufferId buffer, std::size_t offset, void* dst, std::size_t bytes) {
+        (void)buffer, (void)offset, (void)dst, (void)bytes;
+        return unavailable(std::string(name()) + " has no storage buffers");
+    }
+
+    // Mipmaps of a texture from its level 0 (glGenerateMipmap). Level L is max(1, W >> L) x
+    // max(1, H >> L); how exact the averages are is the driver's business (see core/mipmap_counting).
+    virtual Status generateMipmaps(TextureId texture) {
+        (void)texture;
+        return unavailable(std::string(name()) + " does not generate mipmaps of its render targets; "
+                           "use --backend fbo-mrt");
+    }
+
     // Reads `rect` of a texture into dst: rows bottom-up (y = 0 first), tightly packed,
     // bytesPerPixel(format) per pixel. Synchronous: the data is in dst when this returns.
     virtual Status readTexture(TextureId texture, Rect rect, void* dst, std::size_t dst_bytes) = 0;
+    // The same for one mip level (rect in that level's texels). The default reads level 0 only.
+    virtual Status readTextureLevel(TextureId texture, int level, Rect rect, void* dst, std::size_t dst_bytes) {
+        if (level == 0) return readTexture(texture, rect, dst, dst_bytes);
+        return unavailable(std::string(name()) + " reads no mip levels");
+    }
+    // A read-back in two halves: begin starts it (into a pixel buffer object where the device has
+    // them, so the copy runs while the CPU goes on and later passes may overwrite the texture),
+    // take waits for it and hands the bytes (layout as readTexture) to `use`, then frees the id.
+    // Without PBOs (and in the default) begin reads at once and take hands over what it kept.
+    // `format` is the texture's (what core created it with).
+    virtual Result<ReadBackId> beginReadTexture(TextureId texture, int level, Rect rect, TextureFormat format);
+    virtual Status takeReadBack(ReadBackId read,
+                                const std::function<void(const std::uint8_t* bytes, std::size_t size)>& use);
 
     virtual void finish() = 0;
 
@@ -181,6 +280,11 @@ public:
 
     virtual const Counters& counters() const = 0;
     virtual void resetCounters() = 0;
+
+protected:
+    // Kept by the default (synchronous) beginCountSamples / beginReadTexture until taken.
+    std::vector<std::optional<std::uint64_t>> settled_samples_;
+    std::vector<std::optional<std::vector<std::uint8_t>>> settled_reads_;
 };
 
 }  // namespace synvis::rhi

@@ -4,7 +4,12 @@
 #include "core/context.hpp"
 #include "core/frame_resources.hpp"
 #include "core/pass_plan.hpp"
+#include "core/reduction_choice.hpp"
 #include "core/visibility_query.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <set>
 
 namespace synvis {
 
@@ -15,6 +20,21 @@ struct Session::State {
     std::string reason;
     std::unique_ptr<FrameResources> resources;
     const Scene* scene = nullptr;
+    bool verbose = false;
+    // `--reduction auto`: the calibration file, read on the first auto query (a malformed one is a
+    // warning on every auto result, and the default table serves).
+    std::optional<CalibrationFile> calibration;
+    std::string calibration_warning;
+    std::set<std::string> reasons_said;  // verbose: each choice is said once
+
+    ReductionChoice chooseAuto(const Observer& observer, Algorithm algorithm) {
+        if (!calibration) {
+            Result<CalibrationFile> read = readCalibrationFile(calibrationPath());
+            if (!read) calibration_warning = read.error().message + "; using the default table";
+            calibration = read ? *read : CalibrationFile{};
+        }
+        return chooseReduction(*calibration, device->caps(), device->name(), algorithm, observer.width, observer.height);
+    }
 
     ~State() {
         // GL objects go before the context that owns them.
@@ -60,6 +80,7 @@ Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) 
     s.device = std::move(created->device);
     s.reason = std::move(created->reason);
     s.resources = std::make_unique<FrameResources>(*s.device);
+    s.verbose = options.verbose;
     return session;
 }
 
@@ -79,8 +100,26 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
     State& s = *state_;
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
     SYNVIS_TRY(s.context->makeCurrent());
-    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
+    // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
+    QueryOptions chosen = options;
+    std::optional<ReductionChoice> choice;
+    if (options.reduction.kind == Reduction::Kind::Auto) {
+        choice = s.chooseAuto(observer, algorithm);
+        chosen.reduction = choice->reduction;
+        if (s.verbose && s.reasons_said.insert(choice->reason).second)
+            std::fprintf(stderr, "synvis: reduction auto: %s\n", choice->reason.c_str());
+    }
+    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, chosen);
+    if (!result && choice && result.error().kind == ErrorKind::Unavailable) {
+        // A choice the caps allowed but the back end refused: the back end's own default serves.
+        const std::string refused = result.error().message;
+        result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
+        if (result) result->warnings.push_back("reduction auto chose " + choice->reduction.name() + " (" + choice->reason +
+                                               "), which this back end refused (" + refused + "); used " +
+                                               result->reduction);
+    }
     if (!result) return result.error();
+    if (choice && !s.calibration_warning.empty()) result->warnings.push_back(s.calibration_warning);
     result->context = s.context->provider();
     result->backend_reason = s.reason;
     return result;
@@ -89,7 +128,12 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
 std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
     if (!state_->scene) return "no scene: call Session::setScene first";
     const PassPlan plan = planPasses(*state_->scene, observer, algorithm, {options.plan});
-    return explainPlan(plan, *state_->scene, observer, algorithm);
+    std::string text = explainPlan(plan, *state_->scene, observer, algorithm);
+    if (options.reduction.kind == Reduction::Kind::Auto) {
+        const ReductionChoice choice = state_->chooseAuto(observer, algorithm);
+        text += "reduction auto: " + choice.reduction.name() + " (" + choice.reason + ")\n";
+    }
+    return text;
 }
 
 const Caps& Session::caps() const { return state_->caps; }

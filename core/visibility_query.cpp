@@ -3,7 +3,10 @@
 #include <chrono>
 
 #include "core/class_counting.hpp"
+#include "core/lighting.hpp"
+#include "core/shadow_projection.hpp"
 #include "core/count_encoding.hpp"
+#include "core/frame_counting.hpp"
 #include "core/pass_images.hpp"
 #include "core/pass_plan.hpp"
 
@@ -59,13 +62,56 @@ Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
     if (asked.kind == Kind::Occlusion && !caps.occlusion_query)
         return unavailable("reduction occlusion needs occlusion queries (GL 1.5 / ARB_occlusion_query)");
     if (asked.kind == Kind::Occlusion) return asked;
-    if (asked.kind == Kind::Compute || asked.kind == Kind::Mipmap)
-        return unavailable("reduction " + asked.name() + " is not built yet");
+    if (asked.kind == Kind::Compute) {
+        // Compute shaders, SSBOs and atomics are GL 4.3 / GLSL 4.30 together.
+        const bool glsl_430 = caps.glsl_major > 4 || (caps.glsl_major == 4 && caps.glsl_minor >= 30);
+        if (!caps.compute_shader || !glsl_430)
+            return unavailable(std::string("reduction compute needs compute shaders (GL 4.3 / ARB_compute_shader, "
+                                           "GLSL 4.30)") +
+                               (caps.compute_shader ? "" : ", which this context lacks or the capability mask removed") +
+                               "; this context has " + caps.versionLine() +
+                               " (use --reduction pingpong:K, occlusion or cpu)");
+        return asked;
+    }
+    if (asked.kind == Kind::Mipmap) {
+        // Averaging needs float render targets; the exactness self-test runs when first used.
+        if (!caps.framebuffer_object || !caps.texture_float)
+            return unavailable(std::string("reduction mipmap needs ") +
+                               (!caps.framebuffer_object ? "framebuffer objects (GL 3.0 / ARB_framebuffer_object)"
+                                                         : "float textures (GL 3.0 / ARB_texture_float)") +
+                               " to average an RGBA32F class texture; this context has " + caps.versionLine() +
+                               (caps.disabled.empty() ? "" : " (capability mask applied)") +
+                               " (use --reduction " + (caps.framebuffer_object ? "pingpong:K" : "copy-reduce:K") +
+                               " or cpu)");
+        return asked;
+    }
     if (asked.kind != Kind::Cpu && asked.kind != gpu_steps)
         return unavailable("reduction " + asked.name() + " does not exist on this back end: it renders into textures " +
                            (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"
                                                     : "by copying the drawable (use copy-reduce:K)"));
     return asked;
+}
+
+// Shadows need depth textures and a shadowing light among the first kMaxDirectionalLights.
+Status shadowsUsable(const Caps& caps, const Lighting& lighting) {
+    if (!caps.depth_texture)
+        return unavailable("shadows need depth textures (GL 1.4 / ARB_depth_texture), which this context lacks: "
+                           "the scene is rendered without shadows");
+    if (lighting.shadow_light < 0)
+        return unavailable("the directional light with \"shadows\": true comes after the first " +
+                           std::to_string(kMaxDirectionalLights) + " directional lights, which are all that are drawn: " +
+                           "the scene is rendered without shadows");
+    return {};
+}
+
+Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, const ShadowProjection& shadow,
+                                     const std::vector<int>& casters, int slot, std::string label) {
+    rhi::ShadowMapPassDesc pass;
+    pass.label = std::move(label);
+    pass.slot = slot;
+    pass.size = shadow.size;
+    for (int i : casters) pass.casters.push_back({i, 0, shadow.casterMatrix(scene.objects[std::size_t(i)].model)});
+    return device.drawShadowMap(pass);
 }
 
 // Ends the device's GPU timer on every way out of a query, errors included.
@@ -93,6 +139,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(checkSize(observer, device.caps()));
     auto reduction = resolveReduction(options.reduction, device.caps());
     if (!reduction) return reduction.error();
+    SYNVIS_TRY(prepareReduction(device, resources, *reduction, algorithm));
     const bool on_gpu = device.caps().shaders;
     const int w = observer.width, h = observer.height;
     const AlgorithmNeeds needs = needsOf(algorithm);
@@ -105,15 +152,25 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.reduction = reduction->name();
     result.count_encoding = !on_gpu ? "cpu"
                             : reduction->kind == Reduction::Kind::Occlusion ? "samples-passed"
+                            : reduction->kind == Reduction::Kind::Compute   ? "atomic-uint64"
+                            : reduction->kind == Reduction::Kind::Mipmap    ? "float32-mipmap"
                                                                             : countEncodingName(chooseCountEncoding(device.caps()));
     result.width = w;
     result.height = h;
 
     const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
     GpuTimerScope gpu_timer(device);
-    if (plan.shadows)
-        result.warnings.push_back("a directional light has \"shadows\": true, but shadow maps are not implemented "
-                                  "yet: the scene is rendered without shadows");
+    const Lighting lighting = lightingOf(scene);
+    ShadowProjection shadow;
+    if (plan.shadows) {
+        if (Status usable = shadowsUsable(device.caps(), lighting); !usable)
+            result.warnings.push_back(usable.error().message);
+        else
+            shadow = fitShadowProjection(scene, observer, plan.shadow_casters, lighting.to_light[lighting.shadow_light],
+                                         std::min(device.caps().maxTargetWidth(), device.caps().maxTargetHeight()));
+        if (shadowingLightCount(scene) > 1)
+            result.warnings.push_back("more than one directional light has \"shadows\": true; only the first casts them");
+    }
 
     // Whole scene, as planned: targets in their own IDs, everything else "other".
     const std::vector<int> targets = scene.targetIndices();
@@ -128,6 +185,13 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     for (int i : plan.scene_draws) scene_pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
 
     const auto t_render = Clock::now();
+    if (shadow.valid) {
+        auto map = drawShadowMap(device, scene, shadow, plan.shadow_casters, 0, "shadow map: whole scene");
+        if (!map) return map.error();
+        scene_pass.shadow_map = *map;
+        for (rhi::ObjectDraw& draw : scene_pass.draws)
+            draw.shadow_lookup = shadow.lookupMatrix(scene.objects[std::size_t(draw.object)].model);
+    }
     const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(plan, w, h);
     auto scene_target = resources.target(scene_desc);
     if (!scene_target) return scene_target.error();
@@ -151,6 +215,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         if (!created) return created.error();
         target_rt = *created;
     }
+    // Counts some strategies answer only when the frame resolves, after the loop.
+    FrameCounting frame_counts(device, resources, *reduction, plan.targets.size());
+    std::vector<std::pair<std::size_t, std::size_t>> counted;  // (index in result.targets, ticket)
     for (const PlannedTarget& planned : plan.targets) {
         const Object& object = scene.objects[std::size_t(planned.object)];
         TargetResult& target = result.targets.emplace_back();
@@ -172,6 +239,14 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         alone.eye = observer.eye;
         alone.fog = false;  // the target as it looks with nothing between it and the eye
         alone.draws = {{planned.object, targetId(planned.slot), mvp}};
+        // Alone, the target is shadowed only by itself: its own map, in the same projection, so its
+        // self-shadows fall where they fall in the whole scene.
+        if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
+            auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone");
+            if (!map) return map.error();
+            alone.shadow_map = *map;
+            alone.draws[0].shadow_lookup = shadow.lookupMatrix(object.model);
+        }
         SYNVIS_TRY(device.drawScene(target_rt, alone));
         device.finish();
         result.timing_ms.render += msSince(t_target);
@@ -193,24 +268,29 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         CountTimes times;
         ClassImage classes;
         ClassImage* keep = images.enabled() ? &classes : nullptr;
-        auto counts = !on_gpu ? countOnCpu(device, in, times, keep)
-                      : reduction->kind == Reduction::Kind::Occlusion
-                          ? countWithOcclusionQueries(device, resources, in, times)
-                          : countOnGpu(device, resources, in, *reduction, times, keep);
-        if (!counts) return counts.error();
+        auto ticket = frame_counts.add(in, times, keep);
+        if (!ticket) return ticket.error();
         result.timing_ms.compare += times.compare_ms;
         result.timing_ms.reduce += times.reduce_ms;
-        target.total = counts->covered;
-        target.visible = counts->visible;
-        target.hazy = counts->hazy;
-        finaliseCounts(target);
-        if (target.hazy > 0) target.mean_color_difference = double(counts->difference_sum) / 255.0 / double(target.hazy);
+        counted.emplace_back(result.targets.size() - 1, *ticket);
 
         const rhi::TextureId shown = in.target_color ? in.target_color : in.target_id_texture;
         SYNVIS_TRY(images.writeAttachment(device, shown, w, h, object.name + "-target-only",
                                           in.target_color ? PassImages::Kind::Color : PassImages::Kind::Ids,
                                           target.screen_rect));
         SYNVIS_TRY(images.writeVisibleSurface(w, h, target.screen_rect, classes, object.name + "-visible"));
+    }
+    CountTimes resolve_times;
+    SYNVIS_TRY(frame_counts.resolve(resolve_times));
+    result.timing_ms.reduce += resolve_times.reduce_ms;
+    for (const auto& [index, ticket] : counted) {
+        TargetResult& target = result.targets[index];
+        const ClassCounts& counts = frame_counts.counts(ticket);
+        target.total = counts.covered;
+        target.visible = counts.visible;
+        target.hazy = counts.hazy;
+        finaliseCounts(target);
+        if (target.hazy > 0) target.mean_color_difference = double(counts.difference_sum) / 255.0 / double(target.hazy);
     }
     result.timing_ms.gpu = gpu_timer.stop();
     // The GPU's interval lies inside the CPU's (the query ends after finish()), so a longer one is

@@ -47,6 +47,8 @@ CpuReadbackDevice::~CpuReadbackDevice() {
     releaseSurface();
     timer_.release(gl_);
     if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
+    for (rhi::TextureId slot : shadow_slots_)
+        if (slot) gl_.DeleteTextures(1, &textures_[slot].shadow_map);
 }
 
 std::string CpuReadbackDevice::choices() const {
@@ -165,9 +167,10 @@ rhi::TextureId CpuReadbackDevice::depthAttachment(rhi::RenderTargetId id) const 
     return targets_[id].depth_texture;
 }
 
-void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role) {
+void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role,
+                                    const Lighting& pass_lighting) {
     const bool shaded = role == rhi::AttachmentRole::ShadedColor;
-    Lighting lighting = lighting_;
+    Lighting lighting = pass_lighting;
     if (!pass.fog) lighting.fog_density = 0.0f;
     gl_.MatrixMode(GL_MODELVIEW);
     gl_.LoadIdentity();
@@ -264,19 +267,27 @@ Status CpuReadbackDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePass
     for (std::size_t i = 0; i < rt.colors.size(); ++i) {
         const rhi::AttachmentRole role = rt.colors[i].role;
         if (role == rhi::AttachmentRole::ShaderOutput) continue;
-        const glm::vec4 clear = role == rhi::AttachmentRole::ShadedColor ? pass.clear_color : glm::vec4(0.0f);
-        gl_.ClearColor(clear.r, clear.g, clear.b, clear.a);
-        gl_.ClearDepth(1.0);
-        gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        drawObjects(pass, role);
-        readRegionInto(rt.textures[i], region, GL_RGBA, GL_UNSIGNED_BYTE);
         // Every attachment pass leaves the same depths; the first one's are kept.
-        if (rt.depth_texture && i == 0) readRegionInto(rt.depth_texture, region, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
+        const bool keep_depth = rt.depth_texture && i == 0;
+        if (pass.shadow_map && role == rhi::AttachmentRole::ShadedColor) {
+            SYNVIS_TRY(drawShadowedColor(pass, rt.textures[i], region, keep_depth, rt.depth_texture));
+        } else {
+            clearSurface(role == rhi::AttachmentRole::ShadedColor ? pass.clear_color : glm::vec4(0.0f));
+            drawObjects(pass, role, lighting_);
+            readRegionInto(rt.textures[i], region, GL_RGBA, GL_UNSIGNED_BYTE);
+            if (keep_depth) readRegionInto(rt.depth_texture, region, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
+        }
         counters_.pixels_touched += region.area();
         ++counters_.passes;
     }
     gl_.Disable(GL_SCISSOR_TEST);
     return checkErrors(pass.label.c_str());
+}
+
+void CpuReadbackDevice::clearSurface(const glm::vec4& color) {
+    gl_.ClearColor(color.r, color.g, color.b, color.a);
+    gl_.ClearDepth(1.0);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
 Result<rhi::ProgramId> CpuReadbackDevice::createProgram(const rhi::ProgramDesc& desc) {

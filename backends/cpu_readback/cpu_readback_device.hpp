@@ -35,6 +35,7 @@ public:
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
     rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
+    Result<rhi::TextureId> drawShadowMap(const rhi::ShadowMapPassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
     Status readTexture(rhi::TextureId texture, rhi::Rect rect, void* dst, std::size_t dst_bytes) override;
@@ -50,6 +51,7 @@ private:
     struct CpuTexture {
         int width = 0, height = 0;
         std::vector<std::uint8_t> rgba;  // bottom-up rows; 4 bytes per pixel (RGBA8, or uint32 depth)
+        GLuint shadow_map = 0;           // instead: a GL depth texture the fixed-function lookup compares with
     };
     struct TargetRecord {
         int width = 0, height = 0;
@@ -61,7 +63,13 @@ private:
     };
 
     Status bindSurface(int width, int height);
-    void drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role);
+    void drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role, const Lighting& lighting);
+    // The shaded colour of a pass with a shadow map: lit and in-shadow renders, picked per pixel by
+    // the shadow-map lookup of the front-most opaque surface.
+    Status drawShadowedColor(const rhi::ScenePassDesc& pass, rhi::TextureId texture, const rhi::Rect& region,
+                             bool keep_depth, rhi::TextureId depth_texture);
+    void drawLitMask(const rhi::ScenePassDesc& pass, GLuint shadow_map);
+    void clearSurface(const glm::vec4& color);
     rhi::TextureId newCpuTexture(int width, int height);
     void readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type);
     void releaseSurface();
@@ -77,6 +85,8 @@ private:
     std::vector<GLuint> scene_textures_;
     std::vector<float> vertex_colors_;         // scratch, reused per draw
     std::vector<std::uint8_t> read_scratch_;   // scratch, reused per read-back
+    std::vector<std::uint8_t> shadowed_scratch_, mask_scratch_;  // scratch of drawShadowedColor
+    rhi::TextureId shadow_slots_[2] = {0, 0};
     const Scene* scene_ = nullptr;
     Lighting lighting_;
     rhi::Counters counters_;

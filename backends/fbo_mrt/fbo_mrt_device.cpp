@@ -79,6 +79,7 @@ Status FboMrtDevice::init() {
 FboMrtDevice::~FboMrtDevice() {
     if (!context_.makeCurrent()) return;  // the context is gone: so are its objects
     releaseScene();
+    releaseShadowSlots();
     for (std::size_t i = 1; i < targets_.size(); ++i) destroyRenderTarget(rhi::RenderTargetId(i));
     for (TextureRecord& t : textures_)
         if (t.name) gl_.DeleteTextures(1, &t.name);
@@ -87,14 +88,19 @@ FboMrtDevice::~FboMrtDevice() {
     if (scene_program_) gl_.DeleteProgram(scene_program_);
     timer_.release(gl_);
     sample_counter_.release(gl_);
+    sample_queries_.release(gl_);
+    pixel_reads_.release(gl_);
+    for (std::size_t i = 1; i < storage_buffers_.size(); ++i) destroyStorageBuffer(rhi::BufferId(i));
     gl_.DeleteVertexArrays(1, &fullscreen_vertex_array_);
     gl_.DeleteBuffers(1, &fullscreen_buffer_);
     gl_.DeleteFramebuffers(1, &read_framebuffer_);
 }
 
 std::string FboMrtDevice::choices() const {
-    return "MRT: native (colour + ID + depth in one pass); shaders: GLSL 3.30; "
-           "read-back: glReadPixels from a read FBO";
+    return std::string("MRT: native (colour + ID + depth in one pass); shaders: GLSL 3.30") +
+           (caps_.compute_shader ? ", compute in GLSL 4.30" : "") + "; read-back: glReadPixels from a read FBO" +
+           (caps_.pixel_buffer_object ? " into pixel buffer objects (mapped when the counts are needed)"
+                                      : " straight into memory (no pixel buffer objects)");
 }
 
 Result<rhi::TextureId> FboMrtDevice::createTexture(int width, int height, rhi::TextureFormat format) {

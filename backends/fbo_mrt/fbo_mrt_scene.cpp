@@ -79,13 +79,16 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     }
 
     gl_.UseProgram(scene_program_);
-    gl::setPassUniforms(gl_, scene_uniforms_, lighting_, pass);
+    const GLuint shadow_texture = shadowTextureName(pass.shadow_map);
+    if (pass.shadow_map && !shadow_texture)
+        return internalError("fbo-mrt: scene pass '" + pass.label + "' names a shadow map that does not exist");
+    gl::setPassUniforms(gl_, scene_uniforms_, lighting_, pass, shadow_texture);
     for (const rhi::ObjectDraw& draw : pass.draws) {
         if (draw.object < 0 || draw.object >= int(scene_->objects.size()))
             return internalError("fbo-mrt: scene pass '" + pass.label + "' draws a missing object");
         const Object& object = scene_->objects[std::size_t(draw.object)];
         const Material& material = scene_->materials[std::size_t(object.material)];
-        gl::setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_);
+        gl::setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_, shadow_texture != 0);
         // Translucent: blended over what is behind in the colour output only (an averaged ID is a
         // wrong ID), and no depth written, so what lies behind keeps its own depth.
         const bool translucent = material.alpha < 1.0f;

@@ -25,12 +25,13 @@ namespace synvis::gl {
     X(ClearColor) X(ClearDepth) X(Clear) X(ReadPixels) X(PixelStorei) X(Finish) X(Flush)          \
     X(GenTextures) X(DeleteTextures) X(BindTexture) X(TexImage2D) X(TexSubImage2D) X(TexParameteri)  \
     X(DepthFunc) X(DepthMask) X(ColorMask) X(BlendFunc) X(DrawElements) X(DrawArrays) X(ReadBuffer)  \
-    X(DrawBuffer) X(CopyTexSubImage2D) X(GetTexImage)
+    X(DrawBuffer) X(CopyTexSubImage2D) X(GetTexImage) X(PolygonOffset) X(TexParameterfv)
 
 // Fixed function (compatibility contexts only)
 #define SYNVIS_GL_FUNCTIONS_FIXED(X)                                                                \
     X(MatrixMode) X(LoadMatrixf) X(LoadIdentity) X(EnableClientState) X(DisableClientState)          \
-    X(VertexPointer) X(ColorPointer) X(TexCoordPointer) X(Color4ub) X(TexEnvi) X(ShadeModel) X(AlphaFunc)
+    X(VertexPointer) X(ColorPointer) X(TexCoordPointer) X(Color4ub) X(TexEnvi) X(ShadeModel) X(AlphaFunc)     \
+    X(TexGeni) X(TexGenfv)
 
 // GL 1.3 - 2.0
 #define SYNVIS_GL_FUNCTIONS_2_0(X)                                                                  \
@@ -51,8 +52,14 @@ namespace synvis::gl {
     X(BindVertexArray) X(DeleteVertexArrays) X(ClearBufferuiv) X(ClearBufferfv) X(BindFragDataLocation) \
     X(QueryCounter) X(GetQueryObjectui64v) X(Enablei) X(Disablei)
 
+// Buffers, mipmaps and compute (GL 1.5 - 4.3): PBO read-back, mipmap and compute reductions
+#define SYNVIS_GL_FUNCTIONS_4_3(X)                                                                  \
+    X(BufferSubData) X(GetBufferSubData) X(MapBufferRange) X(UnmapBuffer) X(BindBufferBase)         \
+    X(GenerateMipmap) X(DispatchCompute) X(MemoryBarrier)
+
 #define SYNVIS_GL_FUNCTIONS(X) \
-    SYNVIS_GL_FUNCTIONS_1_1(X) SYNVIS_GL_FUNCTIONS_FIXED(X) SYNVIS_GL_FUNCTIONS_2_0(X) SYNVIS_GL_FUNCTIONS_3_3(X)
+    SYNVIS_GL_FUNCTIONS_1_1(X) SYNVIS_GL_FUNCTIONS_FIXED(X) SYNVIS_GL_FUNCTIONS_2_0(X) SYNVIS_GL_FUNCTIONS_3_3(X) \
+    SYNVIS_GL_FUNCTIONS_4_3(X)
 
 struct Functions {
 #define SYNVIS_GL_DECLARE(name) decltype(&::gl##name) name = nullptr;

@@ -31,7 +31,8 @@ Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& 
     if (!ok) {
         const std::string log = shaderLog(gl, shader);
         gl.DeleteShader(shader);
-        return glFailure("shader '" + s.name + "' (" + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+        const char* stage_name = stage == GL_VERTEX_SHADER ? "vertex" : stage == GL_COMPUTE_SHADER ? "compute" : "fragment";
+        return glFailure("shader '" + s.name + "' (" + stage_name +
                          ") failed to compile as '" + preamble.substr(0, preamble.find('\n')) +
                          "':\n" + log);
     }
@@ -63,6 +64,26 @@ Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& s) {
         const std::string log = programLog(gl, program);
         gl.DeleteProgram(program);
         return glFailure("shader program '" + s.name + "' failed to link:\n" + log);
+    }
+    return program;
+}
+
+Result<GLuint> buildComputeProgram(const Functions& gl, const std::string& name, const std::string& preamble,
+                                   const std::string& source) {
+    if (!gl.DispatchCompute) return unavailable("shader '" + name + "': this context has no glDispatchCompute (GL 4.3)");
+    const ProgramSources s{name, {}, {}, {}, {}, {}, {}};
+    auto cs = compile(gl, GL_COMPUTE_SHADER, s, preamble, source);
+    if (!cs) return cs.error();
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, *cs);
+    gl.LinkProgram(program);
+    gl.DeleteShader(*cs);
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        const std::string log = programLog(gl, program);
+        gl.DeleteProgram(program);
+        return glFailure("compute program '" + name + "' failed to link:\n" + log);
     }
     return program;
 }

@@ -22,6 +22,10 @@ struct ProgramSources {
 
 Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& sources);
 
+// A compute program from one source (GL 4.3); messages name `name`.
+Result<GLuint> buildComputeProgram(const Functions& gl, const std::string& name, const std::string& preamble,
+                                   const std::string& source);
+
 // Looks up and sets one uniform on the program in use; a uniform the compiler optimised away
 // is not an error (location -1 is ignored by GL too).
 void setUniform(const Functions& gl, GLuint program, const rhi::Uniform& uniform);

@@ -1,4 +1,5 @@
-// One set of shader sources, two GLSL dialects: 3.30 core (fbo-mrt) and 1.10 (rtt-copy, GL 2.x).
+// One set of shader sources, two GLSL dialects: 3.30 core (fbo-mrt) and 1.10 (rtt-copy, GL 2.x),
+// plus 4.30 core for compute shaders (fbo-mrt's compute reduction; the Compute stage only).
 // Sources in shaders/ carry no #version line and use these macros where the dialects differ:
 //   SV_ATTRIBUTE, SV_VARYING, SV_INVARIANT_POSITION  in / attribute, out / varying, invariance
 //   SV_TEXTURE(s, uv)                                texture / texture2D
@@ -14,8 +15,8 @@
 
 namespace synvis::gl {
 
-enum class GlslDialect { Glsl110, Glsl330 };
-enum class ShaderStage { Vertex, Fragment };
+enum class GlslDialect { Glsl110, Glsl330, Glsl430 };
+enum class ShaderStage { Vertex, Fragment, Compute };
 
 std::string glslPreamble(GlslDialect dialect, ShaderStage stage, const std::vector<rhi::ShaderOutput>& outputs,
                          const std::vector<std::string>& defines = {});

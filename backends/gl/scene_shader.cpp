@@ -2,6 +2,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "backends/gl/gl_formats.hpp"
+#include "core/shadow_projection.hpp"
+
 namespace synvis::gl {
 
 SceneShaderUniforms SceneShaderUniforms::lookUp(const Functions& gl, GLuint program) {
@@ -9,11 +12,12 @@ SceneShaderUniforms SceneShaderUniforms::lookUp(const Functions& gl, GLuint prog
     return {loc("u_mvp"),         loc("u_model"),       loc("u_normal_matrix"), loc("u_color"),
             loc("u_has_texture"), loc("u_texture"),     loc("u_ambient"),       loc("u_light_count"),
             loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),           loc("u_fog_color"),
-            loc("u_fog_density"), loc("u_id_color"),    loc("u_alpha_cutoff"),  loc("u_write_id")};
+            loc("u_fog_density"), loc("u_id_color"),    loc("u_alpha_cutoff"),  loc("u_write_id"),
+            loc("u_shadow_light"), loc("u_shadow_lookup"), loc("u_receives_shadow"), loc("u_shadow_map")};
 }
 
 void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Lighting& lighting,
-                     const rhi::ScenePassDesc& pass) {
+                     const rhi::ScenePassDesc& pass, GLuint shadow_texture) {
     gl.Uniform3fv(u.ambient, 1, glm::value_ptr(lighting.ambient));
     gl.Uniform1i(u.light_count, lighting.directional_count);
     gl.Uniform3fv(u.to_light, kMaxDirectionalLights, glm::value_ptr(lighting.to_light[0]));
@@ -21,12 +25,17 @@ void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Li
     gl.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
     gl.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting.fog_color));
     gl.Uniform1f(u.fog_density, pass.fog ? lighting.fog_density : 0.0f);
+    gl.Uniform1i(u.shadow_light, shadow_texture ? lighting.shadow_light : -1);
+    // Always its own unit: two sampler types on one unit is an error at draw time.
+    gl.Uniform1i(u.shadow_map, kShadowMapUnit);
+    gl.ActiveTexture(GL_TEXTURE0 + kShadowMapUnit);
+    gl.BindTexture(GL_TEXTURE_2D, shadow_texture);
     gl.Uniform1i(u.texture, 0);
     gl.ActiveTexture(GL_TEXTURE0);
 }
 
 void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const Scene& scene,
-                       const rhi::ObjectDraw& draw, const std::vector<GLuint>& scene_textures) {
+                       const rhi::ObjectDraw& draw, const std::vector<GLuint>& scene_textures, bool shadowed) {
     const Object& object = scene.objects[std::size_t(draw.object)];
     const Material& material = scene.materials[std::size_t(object.material)];
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
@@ -39,6 +48,45 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
     if (material.texture >= 0) gl.BindTexture(GL_TEXTURE_2D, scene_textures[std::size_t(material.texture)]);
     const glm::vec4 id_color = idColor(draw.id);
     gl.Uniform4f(u.id_color, id_color.r, id_color.g, id_color.b, id_color.a);
+    gl.UniformMatrix4fv(u.shadow_lookup, 1, GL_FALSE, glm::value_ptr(draw.shadow_lookup));
+    gl.Uniform1i(u.receives_shadow, shadowed && material.alpha >= 1.0f ? 1 : 0);
+}
+
+Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char* device) {
+    auto name = createExactTexture(gl, size, size, rhi::TextureFormat::Depth24, device);
+    if (!name) return name.error();
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    // Beyond the map nothing casts: the border is the far plane, so the comparison says lit.
+    const GLfloat far_plane[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far_plane);
+    if (std::string e = drainErrors(gl); !e.empty()) {
+        gl.DeleteTextures(1, &*name);
+        return glFailure(std::string(device) + ": setting up a " + std::to_string(size) + "x" + std::to_string(size) +
+                         " shadow-map depth texture failed: " + e);
+    }
+    return *name;
+}
+
+void beginShadowMapPass(const Functions& gl, int size) {
+    gl.Viewport(0, 0, size, size);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_BLEND);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(kShadowSlopeOffset, kShadowUnitsOffset);
+}
+
+void endShadowMapPass(const Functions& gl) {
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 std::vector<GLuint> uploadSceneTextures(const Functions& gl, const Scene& scene) {

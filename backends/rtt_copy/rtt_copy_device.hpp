@@ -38,6 +38,7 @@ public:
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
     rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
     Status drawScene(rhi::RenderTargetId target, const rhi::ScenePassDesc& pass) override;
+    Result<rhi::TextureId> drawShadowMap(const rhi::ShadowMapPassDesc& pass) override;
     Result<rhi::ProgramId> createProgram(const rhi::ProgramDesc& desc) override;
     Status drawFullscreen(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override;
     Result<std::uint64_t> countSamples(rhi::RenderTargetId target, const rhi::FullscreenPassDesc& pass) override {
@@ -80,7 +81,8 @@ private:
     Status ensureDrawable(int width, int height);
     Result<rhi::TextureId> createTexture(int width, int height, rhi::TextureFormat format);
     void copyDrawableInto(rhi::TextureId texture, const rhi::Rect& region);
-    void drawObjects(const rhi::ScenePassDesc& pass, bool write_id);
+    Status drawObjects(const rhi::ScenePassDesc& pass, bool write_id);
+    GLuint shadowTextureName(rhi::TextureId id) const;
     void releaseScene();
 
     Context& context_;
@@ -97,6 +99,10 @@ private:
     std::vector<GLuint> programs_{0};
     std::vector<MeshRecord> meshes_;
     std::vector<GLuint> scene_textures_;
+    struct ShadowSlot {
+        rhi::TextureId texture = 0;
+        int size = 0;
+    } shadow_slots_[2];
     const Scene* scene_ = nullptr;
     Lighting lighting_;
     rhi::Counters counters_;

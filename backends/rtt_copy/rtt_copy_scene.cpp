@@ -1,5 +1,6 @@
 // rtt-copy's scene: meshes in vertex buffers (GL 1.5), drawn with the GLSL 1.10 scene shader
-// into the drawable once per attachment, each copied into its texture.
+// into the drawable once per attachment, each copied into its texture; shadow maps the same way,
+// depth only, copied into depth textures.
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backends/gl/scene_shader.hpp"
@@ -39,15 +40,18 @@ Status RttCopyDevice::uploadScene(const Scene& scene) {
     return checkErrors("rtt-copy: uploading the scene");
 }
 
-void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
+Status RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
+    const GLuint shadow_texture = shadowTextureName(pass.shadow_map);
+    if (pass.shadow_map && !shadow_texture)
+        return internalError("rtt-copy: scene pass '" + pass.label + "' names a shadow map that does not exist");
     gl_.UseProgram(scene_program_);
-    gl::setPassUniforms(gl_, scene_uniforms_, lighting_, pass);
+    gl::setPassUniforms(gl_, scene_uniforms_, lighting_, pass, shadow_texture);
     gl_.Uniform1i(scene_uniforms_.write_id, write_id ? 1 : 0);
     for (GLuint a = 0; a < 3; ++a) gl_.EnableVertexAttribArray(a);
     for (const rhi::ObjectDraw& draw : pass.draws) {
         const Object& object = scene_->objects[std::size_t(draw.object)];
         const Material& material = scene_->materials[std::size_t(object.material)];
-        gl::setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_);
+        gl::setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_, shadow_texture != 0);
         // Translucent: blended in colour passes only (an averaged ID is a wrong ID); no depth written.
         const bool translucent = material.alpha < 1.0f;
         if (translucent && !write_id) {
@@ -73,6 +77,7 @@ void RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id) {
     gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     gl_.Disable(GL_BLEND);
     gl_.DepthMask(GL_TRUE);
+    return {};
 }
 
 Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
@@ -101,7 +106,7 @@ Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc
         gl_.ClearColor(clear.r, clear.g, clear.b, clear.a);
         gl_.ClearDepth(1.0);
         gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        drawObjects(pass, role == rhi::AttachmentRole::ObjectId);
+        SYNVIS_TRY(drawObjects(pass, role == rhi::AttachmentRole::ObjectId));
         // Every attachment pass leaves the same depths: copy them once, after the first.
         if (rt.depth_texture && i == 0) copyDrawableInto(rt.depth_texture, region);
         copyDrawableInto(rt.textures[i], region);
@@ -110,6 +115,47 @@ Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc
     }
     gl_.Disable(GL_SCISSOR_TEST);
     return checkErrors(pass.label.c_str());
+}
+
+GLuint RttCopyDevice::shadowTextureName(rhi::TextureId id) const {
+    for (const ShadowSlot& slot : shadow_slots_)
+        if (id && slot.texture == id) return textures_[id].name;
+    return 0;
+}
+
+Result<rhi::TextureId> RttCopyDevice::drawShadowMap(const rhi::ShadowMapPassDesc& pass) {
+    if (pass.slot < 0 || pass.slot > 1 || pass.size < 1 || !scene_)
+        return internalError("rtt-copy: shadow-map pass '" + pass.label + "' without a scene, slot or size");
+    for (const rhi::ObjectDraw& draw : pass.casters)
+        if (draw.object < 0 || draw.object >= int(scene_->objects.size()))
+            return internalError("rtt-copy: shadow-map pass '" + pass.label + "' draws a missing object");
+    ShadowSlot& slot = shadow_slots_[pass.slot];
+    if (slot.size != pass.size) {
+        if (slot.texture) {
+            gl_.DeleteTextures(1, &textures_[slot.texture].name);
+            textures_[slot.texture] = {};
+            if (mirror_.texture == slot.texture) mirror_ = {};
+        }
+        slot = {};
+        auto name = gl::createShadowMapTexture(gl_, pass.size, "rtt-copy");
+        if (!name) return name.error();
+        textures_.push_back({*name, rhi::TextureFormat::Depth24, pass.size, pass.size});
+        slot = {rhi::TextureId(textures_.size() - 1), pass.size};
+    }
+    SYNVIS_TRY(ensureDrawable(pass.size, pass.size));
+    gl::beginShadowMapPass(gl_, pass.size);
+    rhi::ScenePassDesc depth_only;  // no fog, no shadow map: only coverage and cut-outs matter
+    depth_only.label = pass.label;
+    depth_only.fog = false;
+    depth_only.draws = pass.casters;
+    const Status drawn = drawObjects(depth_only, false);
+    gl::endShadowMapPass(gl_);
+    SYNVIS_TRY(drawn);
+    copyDrawableInto(slot.texture, {0, 0, pass.size, pass.size});
+    counters_.pixels_touched += (long long)pass.size * pass.size;
+    ++counters_.passes;
+    SYNVIS_TRY(checkErrors(pass.label.c_str()));
+    return slot.texture;
 }
 
 }  // namespace synvis

@@ -1,0 +1,83 @@
+// fbo-mrt's deferred answers: occlusion queries answered at the end of a frame, read-backs through
+// pixel buffer objects, and mip levels (generated and read) for the mipmap reduction.
+#include "backends/fbo_mrt/fbo_mrt_device.hpp"
+
+#include "backends/gl/gl_formats.hpp"
+
+namespace synvis {
+
+Result<rhi::SampleQueryId> FboMrtDevice::beginCountSamples(rhi::RenderTargetId target,
+                                                           const rhi::FullscreenPassDesc& pass) {
+    return sample_queries_.begin(gl_, caps_.occlusion_query, name(), [&] { return drawFullscreen(target, pass); });
+}
+
+Result<std::uint64_t> FboMrtDevice::sampleCount(rhi::SampleQueryId query) {
+    return sample_queries_.answer(gl_, caps_.timer_query, name(), query);
+}
+
+Status FboMrtDevice::generateMipmaps(rhi::TextureId id) {
+    if (id == 0 || id >= textures_.size() || !textures_[id].name)
+        return internalError("fbo-mrt: generateMipmaps of a dead texture");
+    if (!gl_.GenerateMipmap) return unavailable("fbo-mrt: this context has no glGenerateMipmap (GL 3.0)");
+    gl_.BindTexture(GL_TEXTURE_2D, textures_[id].name);
+    gl_.GenerateMipmap(GL_TEXTURE_2D);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    ++counters_.passes;
+    counters_.pixels_touched += (long long)textures_[id].width * textures_[id].height / 3;  // 1/4 + 1/16 + ...
+    return checkErrors("fbo-mrt: glGenerateMipmap");
+}
+
+Result<rhi::Rect> FboMrtDevice::bindForReading(rhi::TextureId id, int level, const char* what) {
+    if (id == 0 || id >= textures_.size() || !textures_[id].name)
+        return internalError(std::string("fbo-mrt: ") + what + " of a dead texture");
+    const TextureRecord& t = textures_[id];
+    if (level < 0 || (level > 0 && (t.width >> level) == 0 && (t.height >> level) == 0))
+        return internalError(std::string("fbo-mrt: ") + what + " of mip level " + std::to_string(level) +
+                             ", which a " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+                             " texture does not have");
+    const bool depth = t.format == rhi::TextureFormat::Depth24;
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer_);
+    gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth ? 0 : t.name, level);
+    gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth ? t.name : 0, level);
+    gl_.ReadBuffer(depth ? GL_NONE : GL_COLOR_ATTACHMENT0);
+    return rhi::Rect{0, 0, std::max(1, t.width >> level), std::max(1, t.height >> level)};
+}
+
+Status FboMrtDevice::readTextureLevel(rhi::TextureId id, int level, rhi::Rect rect, void* dst, std::size_t dst_bytes) {
+    if (level == 0) return readTexture(id, rect, dst, dst_bytes);
+    auto size = bindForReading(id, level, "read-back");
+    if (!size) return size.error();
+    const TextureRecord& t = textures_[id];
+    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, size->width, size->height, rhi::bytesPerPixel(t.format), dst_bytes));
+    const gl::GlFormat f = gl::glFormatOf(t.format);
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (!rect.empty()) gl_.ReadPixels(rect.x, rect.y, rect.width, rect.height, f.format, f.type, dst);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    counters_.pixels_read_back += rect.area();
+    return checkErrors("fbo-mrt: glReadPixels of a mip level");
+}
+
+Result<rhi::ReadBackId> FboMrtDevice::beginReadTexture(rhi::TextureId id, int level, rhi::Rect rect,
+                                                       rhi::TextureFormat format) {
+    auto size = bindForReading(id, level, "read-back");
+    if (!size) return size.error();
+    const TextureRecord& t = textures_[id];
+    if (t.format != format)
+        return internalError("fbo-mrt: read-back asked for another format than the texture's");
+    const std::size_t texel = rhi::bytesPerPixel(t.format);
+    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, size->width, size->height, texel, std::size_t(rect.area()) * texel));
+    const gl::GlFormat f = gl::glFormatOf(t.format);
+    auto read = pixel_reads_.begin(gl_, caps_.pixel_buffer_object, name(), rect.x, rect.y, rect.width, rect.height,
+                                   f.format, f.type, std::size_t(rect.area()) * texel);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    if (!read) return read.error();
+    counters_.pixels_read_back += rect.area();
+    return rhi::ReadBackId(*read);
+}
+
+Status FboMrtDevice::takeReadBack(rhi::ReadBackId read,
+                                  const std::function<void(const std::uint8_t*, std::size_t)>& use) {
+    return pixel_reads_.take(gl_, name(), read, use);
+}
+
+}  // namespace synvis

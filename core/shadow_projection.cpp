@@ -1,0 +1,89 @@
+#include "core/shadow_projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/observer.hpp"
+#include "core/scene.hpp"
+#include "core/screen_rect.hpp"
+
+namespace synvis {
+namespace {
+
+struct LightBox {
+    glm::dvec3 lo{std::numeric_limits<double>::infinity()};
+    glm::dvec3 hi{-std::numeric_limits<double>::infinity()};
+    bool empty() const { return !(lo.x <= hi.x); }
+    void add(const glm::dvec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+};
+
+// The objects' bounding-box corners in the light's view space.
+LightBox boundsInLightView(const Scene& scene, const std::vector<int>& objects, const glm::dmat4& light_view) {
+    LightBox box;
+    for (int index : objects) {
+        const Object& object = scene.objects[std::size_t(index)];
+        const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+        if (b.empty) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
+                                   corner & 4 ? b.hi.z : b.lo.z);
+            box.add(glm::dvec3(light_view * glm::dmat4(object.model) * glm::dvec4(local, 1.0)));
+        }
+    }
+    return box;
+}
+
+}  // namespace
+
+glm::mat4 ShadowProjection::casterMatrix(const glm::mat4& model) const {
+    return glm::mat4(view_proj * glm::dmat4(model));
+}
+
+glm::mat4 ShadowProjection::lookupMatrix(const glm::mat4& model) const {
+    // [-1, 1] -> [0, 1] in x, y and z, and z moved toward the light by the bias.
+    glm::dmat4 to_texture(0.5);
+    to_texture[3] = glm::dvec4(0.5, 0.5, 0.5 - kShadowDepthBias, 1.0);
+    return glm::mat4(to_texture * view_proj * glm::dmat4(model));
+}
+
+ShadowProjection fitShadowProjection(const Scene& scene, const Observer& observer, const std::vector<int>& casters,
+                                     const glm::vec3& to_light, int max_size) {
+    ShadowProjection p;
+    p.size = std::max(1, std::min(kShadowMapSize, max_size));
+    std::vector<int> receivers;
+    for (int i = 0; i < int(scene.objects.size()); ++i) {
+        const Object& object = scene.objects[std::size_t(i)];
+        const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+        if (!b.empty && screenExtent(b, modelViewProjection(observer, object.model), observer.width, observer.height)
+                            .inView())
+            receivers.push_back(i);
+    }
+    if (casters.empty() || receivers.empty()) return p;
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(to_light));
+    // Any up vector not parallel to the light.
+    const glm::dvec3 up = std::abs(dir.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    // Looking from the light toward the scene: view-space z is negative in front.
+    const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -dir, up);
+    const LightBox receiving = boundsInLightView(scene, receivers, light_view);
+    const LightBox casting = boundsInLightView(scene, casters, light_view);
+    if (receiving.empty() || casting.empty()) return p;
+    // Across: the receivers (with a little margin so their silhouettes keep whole texels).
+    const glm::dvec2 span = glm::dvec2(receiving.hi) - glm::dvec2(receiving.lo);
+    const double margin = 1e-3 * std::max({span.x, span.y, 1e-6});
+    const glm::dvec2 lo = glm::dvec2(receiving.lo) - margin, hi = glm::dvec2(receiving.hi) + margin;
+    // Along: nearest caster (largest z) to the farthest receiver (smallest z), both with margin.
+    const double z_near = std::max(casting.hi.z, receiving.hi.z), z_far = receiving.lo.z;
+    const double depth_margin = 1e-3 * std::max(z_near - z_far, 1e-6);
+    const glm::dmat4 ortho = glm::ortho(lo.x, hi.x, lo.y, hi.y, -(z_near + depth_margin), -(z_far - depth_margin));
+    p.view_proj = ortho * light_view;
+    p.valid = true;
+    return p;
+}
+
+}  // namespace synvis
