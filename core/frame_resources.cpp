@@ -38,16 +38,17 @@ Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& f
 }
 
 Result<rhi::ProgramId> FrameResources::computeProgram(const std::vector<std::string>& files, const std::string& prefix) {
-    std::string key = "compute:" + prefix, source = prefix;
+    std::string name, source = prefix;
     for (const std::string& file : files) {
         const char* text = shaderSource(file.c_str());
         if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
-        key += "+" + file;
+        name += (name.empty() ? "" : "+") + file;
         source += text;
         source += "\n";
     }
+    const std::string key = "compute:" + prefix + ":" + name;
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-    auto id = device_.createComputeProgram({key, source});
+    auto id = device_.createComputeProgram({name, source});
     if (!id) return id.error();
     programs_.emplace(key, *id);
     return *id;

@@ -124,7 +124,7 @@ Status mipmapSelfTest(rhi::Device& device, FrameResources& resources) {
                 }
             const std::uint64_t difference_sum = expected[3];
             // Both plans the counts use: classes only (deep levels) and with the colour difference.
-            for (const std::uint64_t max_per_pixel : {std::uint64_t(1), std::uint64_t(255)}) {
+            for (const std::uint64_t max_per_pixel : {std::uint64_t(255), std::uint64_t(1)}) {
                 const MipmapPlan plan = planMipmap(w, h, max_per_pixel);
                 expected[3] = max_per_pixel == 1 ? 0 : difference_sum;
                 auto target = resources.target(mipmapTarget(plan));

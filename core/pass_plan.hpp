@@ -23,6 +23,10 @@ struct PlannedTarget {
 
 struct PassPlan {
     bool enabled = true;               // false: everything drawn, every target over the whole view
+    // The comparison that runs: the algorithm asked for, except hazy where nothing drawn is
+    // translucent and there is neither fog nor a shadow: no colour can differ where the depth is the
+    // same, so hazy's answer is false-colour's (visible where the target's ID shows, hazy 0).
+    Algorithm compare_as = Algorithm::FalseColor;
     bool scene_color = false;          // whole-scene shaded colour attachment
     bool scene_id = false;             // whole-scene ID attachment
     bool scene_depth_texture = false;  // the scene's depth read by the compare (else a plain depth buffer)

@@ -135,6 +135,21 @@ void planAttachments(PassPlan& plan, Algorithm algorithm) {
         leaveOut(plan, "target-only depth", "with no colour kept, any fragment of the target marks its coverage");
 }
 
+// Hazy tells apart what changes a target's colour where its depth is unchanged: something
+// translucent in front, fog, a shadow. With none of them in this view, same depth means same colour
+// and its answer is false-colour's, which needs no colours, no depths and no target-only shading.
+Algorithm comparisonFor(PassPlan& plan, const Scene& scene, Algorithm algorithm) {
+    if (algorithm != Algorithm::Hazy) return algorithm;
+    const bool any_translucent = std::any_of(plan.scene_draws.begin(), plan.scene_draws.end(), [&](int i) {
+        return isTranslucent(scene, scene.objects[std::size_t(i)]);
+    });
+    if (any_translucent || scene.fog.density > 0.0f || anyLightCastsShadows(scene)) return algorithm;
+    leaveOut(plan, "hazy's colours and depths",
+             "nothing drawn is translucent and there is no fog or shadow, so no colour can change where the depth "
+             "is the same: compared as false-colour (hazy 0)");
+    return Algorithm::FalseColor;
+}
+
 void planSceneDraws(PassPlan& plan, const Scene& scene, const std::vector<Placement>& placed) {
     std::vector<int> drawn;
     for (int i = 0; i < int(scene.objects.size()); ++i) {
@@ -232,10 +247,15 @@ PassPlan unplannedPlan(const Scene& scene, const Observer& observer, const std::
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
     const std::vector<Placement> placed = placeObjects(scene, observer);
-    if (!options.enabled) return unplannedPlan(scene, observer, placed);
+    if (!options.enabled) {
+        PassPlan plan = unplannedPlan(scene, observer, placed);
+        plan.compare_as = algorithm;
+        return plan;
+    }
     PassPlan plan;
-    planAttachments(plan, algorithm);
     planSceneDraws(plan, scene, placed);
+    plan.compare_as = comparisonFor(plan, scene, algorithm);
+    planAttachments(plan, plan.compare_as);
     planBlending(plan, scene, algorithm);
     planShadows(plan, scene, placed, algorithm);
     planTargets(plan, scene, observer, placed);
@@ -315,7 +335,7 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
         const std::string area = std::to_string(t.rect.width) + "x" + std::to_string(t.rect.height);
         out << "  " << ++step << ". target " << name << " alone in " << rectText(t.rect) << " -> "
             << targetAttachments(plan) << "\n";
-        out << "  " << ++step << ". compare " << name << " in " << area << " " << compareText(algorithm) << "\n";
+        out << "  " << ++step << ". compare " << name << " in " << area << " " << compareText(plan.compare_as) << "\n";
         out << "  " << ++step << ". reduce " << name << ": " << area << " pixels -> counts\n";
     }
     if (!plan.left_out.empty()) {

@@ -56,7 +56,7 @@ std::string joined(const std::vector<std::string>& names) {
 
 // ---- reading ------------------------------------------------------------------------------------
 
-using Json = nlohmann::json;
+using Json = nlohmann::ordered_json;  // keeps the order of "candidates", so a file round-trips
 
 // The value at `key` of `object` with the expected type, or an error naming the JSON path.
 struct Reader {

@@ -93,6 +93,9 @@ struct ShadowMapPassDesc {
     std::string label;
     int slot = 0;  // 0 or 1
     int size = 0;
+    // Clear and draw only these texels (the rest of the slot keeps what it had): for a map whose
+    // lookups all fall inside, such as a target's own.
+    std::optional<Rect> scissor;
     std::vector<ObjectDraw> casters;
 };
 
@@ -165,6 +168,7 @@ struct Counters {
     long long pixels_read_back = 0;
     long long texture_copies = 0;  // glCopyTexSubImage2D from the drawable (rtt-copy)
     long long pixels_touched = 0;  // area of every pass's viewport or scissor
+    long long shadow_maps = 0;     // drawShadowMap passes (also counted in passes)
 };
 
 // Bad input (with the limits) when the target is empty or larger than the context allows.

@@ -52,16 +52,35 @@ glm::mat4 ShadowProjection::lookupMatrix(const glm::mat4& model) const {
     return glm::mat4(to_texture * view_proj * glm::dmat4(model));
 }
 
+rhi::Rect ShadowProjection::texelRect(const Scene& scene, int index) const {
+    const Object& object = scene.objects[std::size_t(index)];
+    const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+    if (b.empty) return {};
+    const glm::dmat4 to_clip = view_proj * glm::dmat4(object.model);
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
+        const glm::dvec2 texel = (glm::dvec2(to_clip * glm::dvec4(local, 1.0)) * 0.5 + 0.5) * double(size);
+        lo = glm::min(lo, texel);
+        hi = glm::max(hi, texel);
+    }
+    const int x0 = std::clamp(int(std::floor(lo.x)) - 1, 0, size), y0 = std::clamp(int(std::floor(lo.y)) - 1, 0, size);
+    const int x1 = std::clamp(int(std::ceil(hi.x)) + 1, 0, size), y1 = std::clamp(int(std::ceil(hi.y)) + 1, 0, size);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 ShadowProjection fitShadowProjection(const Scene& scene, const Observer& observer, const std::vector<int>& casters,
                                      const glm::vec3& to_light, int max_size) {
     ShadowProjection p;
-    p.size = std::max(1, std::min(kShadowMapSize, max_size));
+    p.size = std::max(1, std::min({kMaxShadowMapSize, std::max(kMinShadowMapSize, 2 * std::max(observer.width,
+                                                                                                observer.height)),
+                                   max_size}));
     std::vector<int> receivers;
     for (int i = 0; i < int(scene.objects.size()); ++i) {
         const Object& object = scene.objects[std::size_t(i)];
         const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
-        if (!b.empty && screenExtent(b, modelViewProjection(observer, object.model), observer.width, observer.height)
-                            .inView())
+        if (object.target && !b.empty &&
+            screenExtent(b, modelViewProjection(observer, object.model), observer.width, observer.height).inView())
             receivers.push_back(i);
     }
     if (casters.empty() || receivers.empty()) return p;

@@ -1,6 +1,7 @@
 #include "core/visibility_query.hpp"
 
 #include <chrono>
+#include <optional>
 
 #include "core/class_counting.hpp"
 #include "core/lighting.hpp"
@@ -105,11 +106,13 @@ Status shadowsUsable(const Caps& caps, const Lighting& lighting) {
 }
 
 Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, const ShadowProjection& shadow,
-                                     const std::vector<int>& casters, int slot, std::string label) {
+                                     const std::vector<int>& casters, int slot, std::string label,
+                                     std::optional<rhi::Rect> scissor = std::nullopt) {
     rhi::ShadowMapPassDesc pass;
     pass.label = std::move(label);
     pass.slot = slot;
     pass.size = shadow.size;
+    pass.scissor = scissor;
     for (int i : casters) pass.casters.push_back({i, 0, shadow.casterMatrix(scene.objects[std::size_t(i)].model)});
     return device.drawShadowMap(pass);
 }
@@ -139,10 +142,13 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(checkSize(observer, device.caps()));
     auto reduction = resolveReduction(options.reduction, device.caps());
     if (!reduction) return reduction.error();
-    SYNVIS_TRY(prepareReduction(device, resources, *reduction, algorithm));
+    const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
+    // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
+    const Algorithm compared = plan.compare_as;
+    SYNVIS_TRY(prepareReduction(device, resources, *reduction, compared));
     const bool on_gpu = device.caps().shaders;
     const int w = observer.width, h = observer.height;
-    const AlgorithmNeeds needs = needsOf(algorithm);
+    const AlgorithmNeeds needs = needsOf(compared);
     PassImages images(options.dump_images_dir, observer.name, algorithmName(algorithm));
 
     QueryResult result;
@@ -158,7 +164,6 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.width = w;
     result.height = h;
 
-    const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
     GpuTimerScope gpu_timer(device);
     const Lighting lighting = lightingOf(scene);
     ShadowProjection shadow;
@@ -242,7 +247,8 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         // Alone, the target is shadowed only by itself: its own map, in the same projection, so its
         // self-shadows fall where they fall in the whole scene.
         if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
-            auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone");
+            auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
+                                     shadow.texelRect(scene, planned.object));
             if (!map) return map.error();
             alone.shadow_map = *map;
             alone.draws[0].shadow_lookup = shadow.lookupMatrix(object.model);
@@ -252,7 +258,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         result.timing_ms.render += msSince(t_target);
 
         CompareInputs in;
-        in.algorithm = algorithm;
+        in.algorithm = compared;
         in.target_id = targetId(planned.slot);
         in.rect = target.screen_rect;
         in.width = w;

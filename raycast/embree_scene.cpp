@@ -243,7 +243,7 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
             object.material >= 0 && object.material < int(scene.materials.size()) ? &scene.materials[object.material] : nullptr;
         SurfaceData& surface = impl.surfaces[std::size_t(i)];
         surface.mesh = &mesh;
-        if (material) {
+        if (material && options.honour_materials) {
             surface.alpha = material->alpha;
             surface.cutoff = material->alpha_cutoff;
             if (material->alpha_cutoff > 0.0f && material->texture >= 0 && mesh.uvs.size() == mesh.positions.size()) {

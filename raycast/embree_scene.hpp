@@ -46,11 +46,15 @@ struct RaySpec {
 
 struct EmbreeSceneOptions {
     int build_threads = 2;  // Embree's own threads, for building the BVH
+    // false: plain geometry, every surface opaque and whole (no cut-outs, no translucency), for
+    // truths that are about geometry alone.
+    bool honour_materials = true;
 };
 
 class EmbreeScene {
 public:
     // Errors: no Embree device, a scene with no triangle to hit, a texture that is missing.
+    // The scene must outlive the EmbreeScene (the filter reads its meshes and textures).
     static Result<std::unique_ptr<EmbreeScene>> build(const Scene& scene, const EmbreeSceneOptions& options = {});
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;

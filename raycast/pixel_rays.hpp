@@ -15,7 +15,7 @@ struct PixelRayOptions {
     // s: each pixel is sampled at ((i + 0.5) / s, (j + 0.5) / s), i, j in [0, s); 1 is the pixel centre.
     int supersampling = 1;
     int threads = 2;
-    int packet = 8;  // rays per Embree packet: 1, 4, 8 or 16 (1 where the device has no native packets)
+    int packet = 16;  // rays per Embree packet: 1, 4, 8 or 16 (1 where the device has no native packets)
     // true: every pixel of the view gets a ray, as rendering the view by ray casting does. false: only
     // the pixels of each target's screen rectangle, as a caster that knows where targets are would do.
     bool whole_view = true;

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
           libglfw3-dev libx11-dev libglx-dev libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-          libcli11-dev doctest-dev libembree-dev xvfb xauth)
+          libcli11-dev doctest-dev libembree-dev xvfb xauth gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -2,9 +2,9 @@
 // fog, the open; light fog with a pane; all of them on one target beside a second target), against the
 // independent hazy truth, through every context, back end and reduction; colour-based and
 // false-colour on the same scenes, each checked for its documented behaviour:
-//   hazy:        pane -> hazy, fog -> hazy, wall -> hidden, cut-away texels -> nothing in front
-//   colour:      whatever changes the colour is "not visible": pane and fog count hidden
-//   false-colour: a pane shows its own ID (hidden); fog does not touch IDs (visible)
+//   hazy:        pane -> hazy, fog -> hazy, shadow -> hazy, wall -> hidden, cut-away texels -> nothing in front
+//   colour:      whatever changes the colour is "not visible": pane, fog and shadow count hidden
+//   false-colour: a pane shows its own ID (hidden); fog and shadow do not touch IDs (visible)
 // Pixels allowed to differ from the truth: its ambiguous ones (a centre within 0.02 px of an edge, a
 // filtered alpha within 0.03 of the cut-off, depths that tie). From one combination to another: none.
 #include <doctest/doctest.h>
@@ -90,6 +90,22 @@ HazyScene sceneWith(std::vector<HazyShape> shapes) {
     return s;
 }
 
+// plainLights() with the sun casting shadows: it shines from +x, +y, +z (the eye's side), along
+// (-1, -2, -1.5), so a caster 2.5 above the crate's centre and (1.25, 1.875) toward the sun
+// shades it.
+HazyScene inSunlight(std::vector<HazyShape> shapes) {
+    HazyScene s = sceneWith(std::move(shapes));
+    for (Light& light : s.lights) light.shadows = light.type == Light::Type::Directional;
+    return s;
+}
+
+// A horizontal slab between the sun and the crate, height y above it, whose shadow on the plane
+// y = 0 covers x in [x0, x1] and z in [-1.5, 1.5] around the crate.
+PlanarShape canopy(const char* name, double y, double x0, double x1) {
+    const double t = y / 2.0;  // along the sun's direction, y drops 2 per unit
+    return rectangle(name, {(x0 + x1) / 2.0 + t, y, 1.5 * t}, {(x1 - x0) / 2.0, 1.5}, false, {-90, 0, 0});
+}
+
 const glm::dvec3 kGlass{0.80, 0.90, 1.00};
 const glm::dvec3 kWall{0.20, 0.30, 0.75};
 const glm::dvec3 kCord{0.30, 0.25, 0.20};
@@ -156,6 +172,14 @@ std::vector<HazyCase> hazyCases() {
                        shapeOf(rectangle("net", {-0.375, 0, 5}, {0.375, 4}, false), kCord, Surface::CutOut),
                        shapeOf(rectangle("wall", {0.375, 0, 5}, {0.375, 4}, false), kWall)})));
     }
+    // Shadows: the left half of the crate under a slab in view; the whole crate under a slab above the
+    // view (a caster outside the frustum still shades); and a shadow-casting sun with nothing in its
+    // way, where a map that shadows lit faces by itself (acne) would turn the crate hazy.
+    cases.push_back(makeCase("half in a shadow", inSunlight({crate(), shapeOf(canopy("canopy", 2.5, -3, 0), kWall)})));
+    cases.push_back(makeCase("in the shadow of a caster out of view",
+                             inSunlight({crate(), shapeOf(canopy("cloud", 8.0, -3, 3), kWall)})));
+    cases.push_back(makeCase("in the sun, casting its own shadow",
+                             inSunlight({crate(), shapeOf(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
     return cases;
 }
 
@@ -171,6 +195,7 @@ void checkGeometryAgainstAnalyticTruth(const HazyCase& c) {
     const TruthCounts analytic = analyticTruth(geometryOnly(c.hazy));
     bool all_opaque = c.hazy.fog.density == 0.0f;
     for (const HazyShape& shape : c.hazy.shapes) all_opaque &= shape.surface == Surface::Opaque;
+    for (const Light& light : c.hazy.lights) all_opaque &= !light.shadows;  // a shadow changes colours too
     for (const HazyTargetTruth& t : c.truth.targets) {
         const TargetTruth* a = analytic.find(t.name);
         REQUIRE(a != nullptr);
@@ -243,6 +268,22 @@ void checkTruthIntent(const HazyCase& c) {
         const HazyTargetTruth& post = truthOf(c, "post");
         CHECK(post.total > 100);
         CHECK(post.visible == post.total);
+    } else if (c.name == "half in a shadow") {
+        CHECK(t.hazy > 0.1 * t.total);  // the left half of the faces that the sun lights
+        CHECK(t.visible > 0.2 * t.total);
+        CHECK(t.hidden == 0);
+        CHECK(t.hidden_ambiguous == 0);
+        CHECK(t.unobstructed == t.total);  // nothing stands between the eye and the crate
+        CHECK(t.min_color_difference > 0.05);
+    } else if (c.name == "in the shadow of a caster out of view") {
+        CHECK(t.hazy > 0.3 * t.total);
+        CHECK(t.hidden == 0);
+        CHECK(t.unobstructed == t.total);
+    } else if (c.name == "in the sun, casting its own shadow") {
+        CHECK(t.visible == t.total);
+        CHECK(t.hazy == 0);
+        CHECK(t.hazy_ambiguous == 0);
+        CHECK(t.max_color_difference == 0.0);
     } else {
         FAIL("no intent stated for scene ", c.name);
     }
@@ -399,10 +440,13 @@ void checkCasePromise(const HazyCase& c, const Evaluation& e) {
         CHECK(got.hidden == 0);
         CHECK(got.hazy == got.total);
         CHECK(got.mean_color_difference > 0.0);
-    } else if (c.name == "in the open") {
+    } else if (c.name == "in the open" || c.name == "in the sun, casting its own shadow") {
         CHECK(got.visible == got.total);
         CHECK(got.hazy == 0);
         CHECK(got.mean_color_difference == 0.0);
+    } else if (c.name == "half in a shadow" || c.name == "in the shadow of a caster out of view") {
+        CHECK(got.hidden == 0);
+        CHECK(got.hazy > 0);
     } else if (c.name == "behind an opaque wall" || c.name == "behind a cut-out net") {
         CHECK(got.hazy == 0);
     } else if (c.name == "behind a translucent pane") {

@@ -177,9 +177,33 @@ TEST_CASE("false-colour keeps IDs only: no shaded colour, no target-only colour 
     CHECK(leftOut(p, "depth textures", "not depths"));
 }
 
-TEST_CASE("hazy keeps colours and depth textures, no IDs") {
-    const Scene scene = wallAndTarget();
+TEST_CASE("hazy where nothing can change a colour at the same depth compares as false-colour") {
+    const Scene scene = wallAndTarget();  // opaque, no fog, no shadows
     const PassPlan p = plan(scene, Algorithm::Hazy);
+    CHECK(p.compare_as == Algorithm::FalseColor);
+    CHECK_FALSE(p.scene_color);
+    CHECK(p.scene_id);
+    CHECK_FALSE(p.scene_depth_texture);
+    CHECK_FALSE(p.target_only_color);
+    CHECK_FALSE(p.target_only_depth_texture);
+    CHECK(leftOut(p, "hazy's colours and depths", "no fog or shadow"));
+    CHECK(plan(scene, Algorithm::Color).compare_as == Algorithm::Color);  // colour-based keeps its own test
+    CHECK(planPasses(scene, scene.observers[0], Algorithm::Hazy, {false}).compare_as == Algorithm::Hazy);
+}
+
+TEST_CASE("hazy keeps colours and depth textures, no IDs, where fog, a pane or a shadow can change colours") {
+    Scene scene = wallAndTarget();
+    SUBCASE("fog") { scene.fog.density = 0.01f; }
+    SUBCASE("a translucent pane") {
+        addMaterial(scene, "glass");
+        scene.materials.back().alpha = 0.5f;
+        scene.objects[0].material = int(scene.materials.size()) - 1;  // the wall
+    }
+    SUBCASE("a shadow") {
+        scene.lights.push_back({Light::Type::Directional, glm::vec3(0.5f), glm::vec3(0, -1, 0), true});
+    }
+    const PassPlan p = plan(scene, Algorithm::Hazy);
+    CHECK(p.compare_as == Algorithm::Hazy);
     CHECK(p.scene_color);
     CHECK_FALSE(p.scene_id);
     CHECK(p.scene_depth_texture);

@@ -94,15 +94,16 @@ TEST_SUITE("backends") {
                 CHECK(seen == 4);
                 // The scene pass (one attachment: colour or IDs) draws only the 4 boxes in view; each is
                 // then drawn alone once per attachment pass (cpu-readback emulates MRT): colour + ID for
-                // color and hazy, ID only for false-color.
-                const long long per_target_passes = algorithm == Algorithm::FalseColor ? 1 : 2;
+                // color, ID only for false-color and for hazy (nothing here is translucent, fogged or
+                // shadowed, so hazy compares as false-colour).
+                const long long per_target_passes = algorithm == Algorithm::Color ? 2 : 1;
                 if (backend == "cpu-readback") {
                     CHECK(with_plan.draw_calls == 4 + 4 * per_target_passes);
                     CHECK(with_plan.passes == 1 + 4 * per_target_passes);
                 } else {
-                    // Scene and target draws, plus the full-screen compare and reduce steps of 4 targets.
+                    // Scene and target draws, plus at least the full-screen compare of 4 targets.
                     CHECK(with_plan.draw_calls >= 4 + 4);
-                    CHECK(with_plan.passes >= 1 + 4 * 3);
+                    CHECK(with_plan.passes >= 1 + 4 * 2);
                 }
                 CHECK(with_plan.draw_calls * 4 < without_plan.draw_calls);
                 CHECK(with_plan.pixels_touched * 8 < without_plan.pixels_touched);

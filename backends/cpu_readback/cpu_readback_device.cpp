@@ -46,6 +46,7 @@ CpuReadbackDevice::~CpuReadbackDevice() {
     if (!context_.makeCurrent()) return;
     releaseSurface();
     timer_.release(gl_);
+    pixel_reads_.release(gl_);
     if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
     for (rhi::TextureId slot : shadow_slots_)
         if (slot) gl_.DeleteTextures(1, &textures_[slot].shadow_map);
@@ -55,7 +56,8 @@ std::string CpuReadbackDevice::choices() const {
     return std::string("drawing: fixed function, per-vertex Lambert computed on the CPU; MRT: emulated, one pass per "
                        "attachment; surface: ") +
            (use_fbo_ ? "a framebuffer object" : "the context's own drawable") +
-           "; compare and count: on the CPU after glReadPixels";
+           "; compare and count: on the CPU after glReadPixels" +
+           (caps_.pixel_buffer_object ? " into a pixel buffer object" : " straight into memory (no pixel buffer objects)");
 }
 
 void CpuReadbackDevice::releaseSurface() {
@@ -140,13 +142,26 @@ rhi::TextureId CpuReadbackDevice::newCpuTexture(int width, int height) {
 // glReadPixels of the drawing surface's region into the same region of a CPU texture.
 void CpuReadbackDevice::readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type) {
     CpuTexture& t = textures_[texture];
-    std::vector<std::uint8_t>& block = read_scratch_;  // kept between passes: no allocation per frame
-    block.resize(std::size_t(region.area()) * 4);
-    gl_.ReadPixels(region.x, region.y, region.width, region.height, format, type, block.data());
-    for (int row = 0; row < region.height; ++row)
-        std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],
-                    &block[std::size_t(row) * std::size_t(region.width) * 4], std::size_t(region.width) * 4);
+    const auto copyRows = [&](const std::uint8_t* block) {
+        for (int row = 0; row < region.height; ++row)
+            std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],
+                        &block[std::size_t(row) * std::size_t(region.width) * 4], std::size_t(region.width) * 4);
+    };
     counters_.pixels_read_back += region.area();
+    const std::size_t bytes = std::size_t(region.area()) * 4;
+    if (caps_.pixel_buffer_object) {
+        // Through a pixel buffer object, mapped at once: the shadow pass edits these rows right
+        // after, so the copy cannot wait for the next pass here. A failure falls back to glReadPixels
+        // into memory (GL errors still surface at the pass boundary).
+        auto read = pixel_reads_.begin(gl_, true, name(), region.x, region.y, region.width, region.height, format,
+                                       type, bytes);
+        if (read && pixel_reads_.take(gl_, name(), *read, [&](const std::uint8_t* b, std::size_t) { copyRows(b); }))
+            return;
+    }
+    std::vector<std::uint8_t>& block = read_scratch_;  // kept between passes: no allocation per frame
+    block.resize(bytes);
+    gl_.ReadPixels(region.x, region.y, region.width, region.height, format, type, block.data());
+    copyRows(block.data());
 }
 
 void CpuReadbackDevice::destroyRenderTarget(rhi::RenderTargetId id) {

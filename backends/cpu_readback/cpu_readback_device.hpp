@@ -8,6 +8,7 @@
 
 #include "backends/gl/gl_functions.hpp"
 #include "backends/gl/gpu_timer.hpp"
+#include "backends/gl/pixel_pack_reads.hpp"
 #include "core/context.hpp"
 #include "core/lighting.hpp"
 #include "core/rhi.hpp"
@@ -91,6 +92,7 @@ private:
     Lighting lighting_;
     rhi::Counters counters_;
     gl::GpuTimer timer_;
+    gl::PixelPackReads pixel_reads_;
 };
 
 }  // namespace synvis

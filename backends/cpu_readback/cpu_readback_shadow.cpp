@@ -41,7 +41,7 @@ Result<rhi::TextureId> CpuReadbackDevice::drawShadowMap(const rhi::ShadowMapPass
     SYNVIS_TRY(bindSurface(pass.size, pass.size));
     gl_.Disable(GL_LIGHTING);
     gl_.Disable(GL_CULL_FACE);
-    gl::beginShadowMapPass(gl_, pass.size);
+    gl::beginShadowMapPass(gl_, pass);
     rhi::ScenePassDesc depth_only;  // ID drawing: flat, with cut-outs alpha-tested
     depth_only.label = pass.label;
     depth_only.fog = false;
@@ -49,10 +49,12 @@ Result<rhi::TextureId> CpuReadbackDevice::drawShadowMap(const rhi::ShadowMapPass
     drawObjects(depth_only, rhi::AttachmentRole::ObjectId, lighting_);
     gl::endShadowMapPass(gl_);
     gl_.BindTexture(GL_TEXTURE_2D, textures_[slot].shadow_map);
-    gl_.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, pass.size, pass.size);
+    const rhi::Rect r = pass.scissor.value_or(rhi::Rect{0, 0, pass.size, pass.size});
+    gl_.CopyTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.x, r.y, r.width, r.height);
     gl_.BindTexture(GL_TEXTURE_2D, 0);
-    counters_.pixels_touched += (long long)pass.size * pass.size;
+    counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)pass.size * pass.size;
     ++counters_.passes;
+    ++counters_.shadow_maps;
     SYNVIS_TRY(checkErrors(pass.label.c_str()));
     return slot;
 }

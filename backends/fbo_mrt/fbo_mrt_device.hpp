@@ -75,6 +75,7 @@ private:
         GLuint name = 0;
         rhi::TextureFormat format = rhi::TextureFormat::RGBA8;
         int width = 0, height = 0;
+        bool mip_levels = false;  // levels 1.. allocated (generateMipmaps)
     };
     struct TargetRecord {
         GLuint framebuffer = 0;

@@ -2,6 +2,8 @@
 // pixel buffer objects, and mip levels (generated and read) for the mipmap reduction.
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 
+#include <algorithm>
+
 #include "backends/gl/gl_formats.hpp"
 
 namespace synvis {
@@ -19,7 +21,27 @@ Status FboMrtDevice::generateMipmaps(rhi::TextureId id) {
     if (id == 0 || id >= textures_.size() || !textures_[id].name)
         return internalError("fbo-mrt: generateMipmaps of a dead texture");
     if (!gl_.GenerateMipmap) return unavailable("fbo-mrt: this context has no glGenerateMipmap (GL 3.0)");
-    gl_.BindTexture(GL_TEXTURE_2D, textures_[id].name);
+    TextureRecord& t = textures_[id];
+    gl_.BindTexture(GL_TEXTURE_2D, t.name);
+    if (!t.mip_levels) {
+        // Every level is allocated before the first glGenerateMipmap: where the driver allocates
+        // them itself it may move the texture to new storage, and Mesa's llvmpipe then keeps
+        // rendering into the old one through the framebuffer it is attached to (later compares
+        // would not reach the mipmaps). The attachment is renewed for the same reason.
+        const gl::GlFormat f = gl::glFormatOf(t.format);
+        for (int level = 1; (t.width >> level) > 0 || (t.height >> level) > 0; ++level)
+            gl_.TexImage2D(GL_TEXTURE_2D, level, f.internal, std::max(1, t.width >> level),
+                           std::max(1, t.height >> level), 0, f.format, f.type, nullptr);
+        for (const TargetRecord& rt : targets_)
+            for (std::size_t i = 0; rt.live && i < rt.textures.size(); ++i)
+                if (rt.textures[i] == id) {
+                    gl_.BindFramebuffer(GL_FRAMEBUFFER, rt.framebuffer);
+                    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, 0, 0);
+                    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D, t.name, 0);
+                    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+                }
+        t.mip_levels = true;
+    }
     gl_.GenerateMipmap(GL_TEXTURE_2D);
     gl_.BindTexture(GL_TEXTURE_2D, 0);
     ++counters_.passes;

@@ -51,7 +51,7 @@ Result<rhi::TextureId> FboMrtDevice::drawShadowMap(const rhi::ShadowMapPassDesc&
                              " framebuffer for the shadow map is incomplete on this driver");
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, slot.framebuffer);
-    gl::beginShadowMapPass(gl_, pass.size);
+    gl::beginShadowMapPass(gl_, pass);
     gl_.UseProgram(scene_program_);
     rhi::ScenePassDesc depth_only;  // no fog, no shadow map: only coverage and cut-outs matter
     depth_only.fog = false;
@@ -69,8 +69,9 @@ Result<rhi::TextureId> FboMrtDevice::drawShadowMap(const rhi::ShadowMapPassDesc&
     }
     gl_.BindVertexArray(0);
     gl::endShadowMapPass(gl_);
-    counters_.pixels_touched += (long long)pass.size * pass.size;
+    counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)pass.size * pass.size;
     ++counters_.passes;
+    ++counters_.shadow_maps;
     SYNVIS_TRY(checkErrors(pass.label.c_str()));
     return slot.texture;
 }

@@ -70,9 +70,14 @@ Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char*
     return *name;
 }
 
-void beginShadowMapPass(const Functions& gl, int size) {
-    gl.Viewport(0, 0, size, size);
-    gl.Disable(GL_SCISSOR_TEST);
+void beginShadowMapPass(const Functions& gl, const rhi::ShadowMapPassDesc& pass) {
+    gl.Viewport(0, 0, pass.size, pass.size);
+    if (pass.scissor) {
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(pass.scissor->x, pass.scissor->y, pass.scissor->width, pass.scissor->height);
+    } else {
+        gl.Disable(GL_SCISSOR_TEST);
+    }
     gl.Disable(GL_BLEND);
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl.Enable(GL_DEPTH_TEST);
@@ -86,6 +91,7 @@ void beginShadowMapPass(const Functions& gl, int size) {
 
 void endShadowMapPass(const Functions& gl) {
     gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.Disable(GL_SCISSOR_TEST);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 

@@ -35,7 +35,7 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
 Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char* device);
 
 // Depth-only drawing state of a shadow-map pass (colour writes off, slope-scaled offset), and back.
-void beginShadowMapPass(const Functions& gl, int size);
+void beginShadowMapPass(const Functions& gl, const rhi::ShadowMapPassDesc& pass);
 void endShadowMapPass(const Functions& gl);
 
 // The scene's images as RGBA8 textures (linear, repeating, rows bottom-up as OBJ's v expects).

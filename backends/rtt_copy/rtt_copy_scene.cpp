@@ -143,7 +143,7 @@ Result<rhi::TextureId> RttCopyDevice::drawShadowMap(const rhi::ShadowMapPassDesc
         slot = {rhi::TextureId(textures_.size() - 1), pass.size};
     }
     SYNVIS_TRY(ensureDrawable(pass.size, pass.size));
-    gl::beginShadowMapPass(gl_, pass.size);
+    gl::beginShadowMapPass(gl_, pass);
     rhi::ScenePassDesc depth_only;  // no fog, no shadow map: only coverage and cut-outs matter
     depth_only.label = pass.label;
     depth_only.fog = false;
@@ -151,9 +151,10 @@ Result<rhi::TextureId> RttCopyDevice::drawShadowMap(const rhi::ShadowMapPassDesc
     const Status drawn = drawObjects(depth_only, false);
     gl::endShadowMapPass(gl_);
     SYNVIS_TRY(drawn);
-    copyDrawableInto(slot.texture, {0, 0, pass.size, pass.size});
-    counters_.pixels_touched += (long long)pass.size * pass.size;
+    copyDrawableInto(slot.texture, pass.scissor.value_or(rhi::Rect{0, 0, pass.size, pass.size}));
+    counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)pass.size * pass.size;
     ++counters_.passes;
+    ++counters_.shadow_maps;
     SYNVIS_TRY(checkErrors(pass.label.c_str()));
     return slot.texture;
 }

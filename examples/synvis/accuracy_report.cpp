@@ -125,14 +125,16 @@ std::string writeParetoPlot(const std::string& png_path, const std::vector<Accur
     const fs::path data = fs::path(png).replace_extension(".dat");
     const fs::path script = fs::path(png).replace_extension(".gp");
 
-    // One data block per series (gnuplot's `index`): each synthetic-vision algorithm, line of sight,
-    // rays per pixel, and the Pareto front. Zero error is drawn at the axis floor.
+    // One data block per series (gnuplot's `index`): each algorithm on each back end (per size its
+    // fastest reduction: they all count the same), line of sight, rays per pixel, and the Pareto
+    // front. Zero error is drawn at the axis floor.
     std::vector<std::string> series;
-    std::map<std::string, std::vector<const AccuracySummary*>> by_series;
+    std::map<std::string, std::map<std::pair<int, std::string>, const AccuracySummary*>> by_series;
     for (const AccuracySummary& s : summaries) {
-        const std::string name = s.method == "synthetic-vision" ? s.variant : s.method;
+        const std::string name = s.method == "synthetic-vision" ? s.variant + " / " + s.backend : s.method;
         if (by_series.find(name) == by_series.end()) series.push_back(name);
-        by_series[name].push_back(&s);
+        const AccuracySummary*& slot = by_series[name][{s.size, s.size > 0 ? std::string() : s.variant}];
+        if (!slot || s.time_ms < slot->time_ms) slot = &s;
     }
     std::ofstream out(data);
     if (!out) return "cannot write " + data.string();
@@ -142,7 +144,12 @@ std::string writeParetoPlot(const std::string& png_path, const std::vector<Accur
     };
     for (const std::string& name : series) {
         out << "# " << name << "\n";
-        for (const AccuracySummary* s : by_series[name]) point(*s);
+        std::vector<const AccuracySummary*> points;
+        for (const auto& entry : by_series[name]) points.push_back(entry.second);
+        std::sort(points.begin(), points.end(), [](auto* a, auto* b) {
+            return a->size != b->size ? a->size < b->size : a->variant.size() < b->variant.size();
+        });
+        for (const AccuracySummary* s : points) point(*s);
         out << "\n\n";
     }
     std::vector<const AccuracySummary*> front;
@@ -161,9 +168,30 @@ std::string writeParetoPlot(const std::string& png_path, const std::vector<Accur
        << "set xlabel 'time per query, ms (median; log scale)'\nset ylabel 'mean error over targets, percentage points (log)'\n"
        << "set logscale xy\nset grid\nset key outside right top\n"
        << "plot ";
-    for (std::size_t i = 0; i < series.size(); ++i)
-        gp << "'" << data.string() << "' index " << i << " using 1:2 with linespoints pt " << (i + 5) << " title '"
-           << series[i] << "', '' index " << i << " using 1:2:3 with labels offset 0.8,0.6 font ',7' notitle, ";
+    // Colour says the algorithm (or the peer), point and dash say the back end. Sizes are written
+    // beside the peer's points and beside false-colour on the first back end only.
+    const auto style = [](const std::string& name) {
+        const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
+        const char* colour = has("line-of-sight") ? "#7b3294"
+                             : has("pixel-rays")  ? "#000000"
+                             : has("false-color") ? "#d7191c"
+                             : has("hazy")        ? "#2c7bb6"
+                                                  : "#fdae61";
+        const int marker = has("rtt-copy") ? 7 : has("cpu-readback") ? 9 : has("fbo-mrt") ? 5 : has("pixel-rays") ? 6 : 12;
+        const int dash = has("rtt-copy") ? 2 : has("cpu-readback") ? 3 : 1;
+        std::ostringstream text;
+        text << "lc rgb '" << colour << "' pt " << marker << " dt " << dash << " lw " << (has("pixel-rays") ? 2 : 1.2);
+        return text.str();
+    };
+    bool labelled_synthetic = false;
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const bool peer = series[i] == "line-of-sight" || series[i] == "pixel-rays";
+        const bool label = peer || (!labelled_synthetic && series[i].rfind("false-color", 0) == 0);
+        labelled_synthetic = labelled_synthetic || (!peer && label);
+        gp << "'" << data.string() << "' index " << i << " using 1:2 with linespoints " << style(series[i]) << " title '"
+           << series[i] << "', ";
+        if (label) gp << "'' index " << i << " using 1:2:3 with labels offset 0.9,0.6 font ',7' notitle, ";
+    }
     gp << "'" << data.string() << "' index " << series.size()
        << " using 1:2 with steps lw 2 lc rgb '#888888' dt 2 title 'Pareto front'\n";
     gp.close();

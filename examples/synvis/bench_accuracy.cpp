@@ -25,9 +25,11 @@
 #include "examples/synvis/accuracy_suite.hpp"
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_report.hpp"
+#if SYNVIS_WITH_EMBREE
 #include "raycast/embree_scene.hpp"
 #include "raycast/line_of_sight.hpp"
 #include "raycast/pixel_rays.hpp"
+#endif
 
 namespace synvis::cli {
 
@@ -46,7 +48,14 @@ struct AccuracyOptions {
 
 namespace {
 
-constexpr const char* kHelpFooter = R"(What is measured:
+constexpr const char* kHelpFooter = R"(The scenes (examples/synvis/accuracy_suite.cpp):
+  default  the built-in scene with the figure half behind the wall (eye x = 5)
+  far      four figures 150 to 1800 units away, two partly behind walls (small and sub-pixel targets)
+  effects  docs/scenes/effects.json: in the open, behind glass, behind a cut-out net, mostly behind a
+           wall, behind a screen of the target's own colour
+  models   the Stanford bunny behind a crate and the textured Spot behind a fence (../shared/models)
+  (--quick: the default scene only)
+What is measured:
   Truth, per target: Embree rays through a 4 x 4 grid of sample points in every pixel at the finest
   size asked for (--truth-supersampling), through the observer's own camera. 'total' is the samples
   whose ray meets the target when it is alone; the fractions below are of that total.
@@ -64,12 +73,13 @@ constexpr const char* kHelpFooter = R"(What is measured:
   (targets the truth itself does not see are left out; a target a method misses counts as 0).
   Time = median wall clock of one whole query on a scene (all its targets) after a warm-up,
   averaged over the scenes; scene upload and BVH build are not included.
-  Rays per pixel: one ray per pixel centre over the whole view, 2 threads, 8-ray packets.
+  Rays per pixel: one ray per pixel centre over the whole view, 2 threads, 16-ray packets.
   Line of sight: 1 ray (1 of 1), 5 rays (3 of 5), 12 rays (8 of 12), aimed at fixed points of the
   target's bounding box as the eye sees it (raycast/line_of_sight.hpp).
 Output in --out: accuracy_rows.csv (per configuration and target), accuracy_summary.csv,
 accuracy_pareto.png (gnuplot; without gnuplot the .dat and .gp files are written).)";
 
+#if SYNVIS_WITH_EMBREE
 const std::vector<std::string>& knownAlgorithms() {
     static const std::vector<std::string> names = {"color", "false-color", "hazy"};
     return names;
@@ -109,7 +119,7 @@ Result<std::vector<std::string>> parseNames(const std::string& text, const std::
     std::vector<std::string> names;
     for (const std::string& item : splitList(text)) {
         if (std::find(known.begin(), known.end(), item) == known.end())
-            return badInput(std::string(option) + ": '" + item + "' is not a " + what + "; expected one of " + joined(known));
+            return badInput(std::string(option) + ": '" + item + "' is not " + what + "; expected one of " + joined(known));
         if (std::find(names.begin(), names.end(), item) == names.end()) names.push_back(item);
     }
     if (names.empty()) return badInput(std::string(option) + ": nothing given; expected some of " + joined(known));
@@ -319,12 +329,13 @@ Result<PreparedScene> prepareScene(const AccuracyScene& source, int finest, int 
 }
 
 // The performance bar: false-colour at 512x512 on the default scene against one ray per pixel there.
+// The two are timed in alternation, run for run, so that a change of machine load hits both alike.
 void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
     const Observer observer = resized(scene.source->scene.observers.front(), 512);
     const int bar_runs = std::max(runs, 9);
     std::string rays_line;
-    double best_rays = -1.0;
     int best_packet = 1;
+    double best_packet_ms = -1.0;
     for (int packet : {1, 4, 8, 16}) {
         raycast::PixelRayOptions ray_options;
         ray_options.packet = packet;
@@ -332,7 +343,7 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
         std::ostringstream s;
         s << std::fixed << std::setprecision(2) << ms;
         rays_line += (rays_line.empty() ? "" : ", ") + std::to_string(packet) + ": " + s.str() + " ms";
-        if (best_rays < 0 || ms < best_rays) best_rays = ms, best_packet = packet;
+        if (best_packet_ms < 0 || ms < best_packet_ms) best_packet_ms = ms, best_packet = packet;
     }
     std::cout << "\nrays per pixel at 512x512 on the default scene, by packet size (2 threads): " << rays_line << "\n";
     if (!backend) {
@@ -345,18 +356,31 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
     }
     QueryOptions query;
     query.reduction = *parseReduction(reductionsFor(backend->name, true).front());
-    const double sv = timed(bar_runs, [&] { return backend->session->evaluate(observer, Algorithm::FalseColor, query).ok(); });
-    if (sv < 0) {
-        std::cout << "bar: false-color on " << backend->name << " failed\n";
-        return;
+    raycast::PixelRayOptions ray_options;
+    ray_options.packet = best_packet;
+    std::vector<double> sv_times, ray_times;
+    for (int run = 0; run <= bar_runs; ++run) {
+        auto start = std::chrono::steady_clock::now();
+        if (!backend->session->evaluate(observer, Algorithm::FalseColor, query)) {
+            std::cout << "bar: false-color on " << backend->name << " failed\n";
+            return;
+        }
+        const double sv = msSince(start);
+        start = std::chrono::steady_clock::now();
+        if (!raycast::castPixelRays(*scene.rays, observer, ray_options)) return;
+        const double rays = msSince(start);
+        if (run > 0) sv_times.push_back(sv), ray_times.push_back(rays);  // run 0 warms up
     }
+    const double sv = median(sv_times), rays = median(ray_times);
     std::cout << std::fixed << std::setprecision(3) << "bar: at equal resolution (512x512, default scene) synthetic vision "
-              << "false-color on " << backend->name << " (" << query.reduction.name() << " reduction) takes " << sv
-              << " ms against " << best_rays << " ms for Embree's ray per pixel (" << best_packet
-              << "-ray packets, 2 threads), medians of " << bar_runs << ": ratio " << std::setprecision(2)
-              << best_rays / sv << " -> " << (sv < best_rays ? "met" : "not met") << " (synthetic vision is "
-              << (sv < best_rays ? "faster" : "slower") << ")\n";
+              << "false-color on " << backend->name << " (" << query.reduction.name() << " reduction, render + count) takes "
+              << sv << " ms against " << rays << " ms for Embree's ray per pixel (" << best_packet
+              << "-ray packets, 2 threads), medians of " << bar_runs << " alternating runs: ray time / synthetic-vision time = "
+              << std::setprecision(2) << rays / sv << " -> " << (sv < rays ? "met" : "not met") << " (synthetic vision is "
+              << (sv < rays ? "faster" : "slower") << ")\n";
 }
+
+#endif  // SYNVIS_WITH_EMBREE
 
 }  // namespace
 
@@ -409,6 +433,11 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
 }
 
 int accuracyCommand(const AccuracyOptions& given) {
+#if !SYNVIS_WITH_EMBREE
+    (void)given;
+    return reportError(unavailable("bench accuracy needs the ray-casting peer, which needs Embree: configure with "
+                                   "-DSYNVIS_WITH_EMBREE=ON (Debian: libembree-dev)"));
+#else
     AccuracyOptions options = given;
     if (options.quick) {
         if (!options.sizes_given) options.sizes = "64,256";
@@ -418,9 +447,9 @@ int accuracyCommand(const AccuracyOptions& given) {
     if (!sizes) return reportError(sizes.error());
     std::vector<std::string> known_backends;
     for (const BackendInfo& b : backends()) known_backends.push_back(b.name);
-    Result<std::vector<std::string>> backend_names = parseNames(options.backends, known_backends, "--backends", "back end");
+    Result<std::vector<std::string>> backend_names = parseNames(options.backends, known_backends, "--backends", "a back end");
     if (!backend_names) return reportError(backend_names.error());
-    Result<std::vector<std::string>> algorithms = parseNames(options.algorithms, knownAlgorithms(), "--algorithms", "algorithm");
+    Result<std::vector<std::string>> algorithms = parseNames(options.algorithms, knownAlgorithms(), "--algorithms", "an algorithm");
     if (!algorithms) return reportError(algorithms.error());
 
     std::error_code error;
@@ -450,12 +479,10 @@ int accuracyCommand(const AccuracyOptions& given) {
         if (!p) return reportError(p.error());
         prepared.push_back(std::move(*p));
     }
-    int steps = 0;
-    for (const PreparedScene& p : prepared) {
-        steps += 3 + int(sizes->size());
-        for (const std::string& b : *backend_names)
-            steps += int(sizes->size() * algorithms->size() * reductionsFor(b, options.quick).size());
-    }
+    int steps_per_scene = 3 + int(sizes->size());
+    for (const std::string& b : *backend_names)
+        steps_per_scene += int(sizes->size() * algorithms->size() * reductionsFor(b, options.quick).size());
+    const int steps = steps_per_scene * int(prepared.size());
     Progress progress(steps);
     std::vector<AccuracyRow> rows;
     for (const PreparedScene& p : prepared) addPeerRows(p, *sizes, options.runs, rows, progress);
@@ -502,6 +529,7 @@ int accuracyCommand(const AccuracyOptions& given) {
         if (r.name == "fbo-mrt") bar_backend = &r;
     printBar(bar_backend, prepared.front(), options.runs);
     return 0;
+#endif
 }
 
 }  // namespace synvis::cli

@@ -33,9 +33,11 @@ struct CrossoverOptions {
     int warmup = 1;
     std::string context = "auto";
     bool quick = false;
-    // Above this side llvmpipe needs about a second a query: fewer runs and every other k there.
+    // From sparse_side on every other k (1, 4, 16, ...); above large_side (about a second a query on
+    // llvmpipe) also fewer runs: the default grid stays near 15 minutes.
+    int sparse_side = 2048;
     int large_side = 2048;
-    int large_runs = 3;
+    int large_runs = 2;
     CLI::Option* sizes_option = nullptr;
     CLI::Option* runs_option = nullptr;
     CLI::Option* algorithms_option = nullptr;
@@ -84,6 +86,7 @@ private:
 };
 
 bool isLarge(const CrossoverOptions& o, const ViewSize& s) { return s.side() > o.large_side; }
+bool isSparse(const CrossoverOptions& o, const ViewSize& s) { return s.side() >= o.sparse_side; }
 
 int runsFor(const CrossoverOptions& o, const ViewSize& s) {
     return isLarge(o, s) ? std::min(o.runs, o.large_runs) : o.runs;
@@ -92,8 +95,8 @@ int runsFor(const CrossoverOptions& o, const ViewSize& s) {
 // Strategies a configuration is expected to measure, before it is probed: for the estimate only.
 double expectedStrategies(const std::string& backend, const ViewSize& s, const CrossoverOptions& o) {
     if (backend == "cpu-readback") return 1;
-    const int ks = int(std::log2(std::max(2, s.side() / 8)) / (isLarge(o, s) ? 2 : 1));
-    return ks + 2;
+    const int ks = int(std::log2(std::max(2, s.side() / 8)) / (isSparse(o, s) ? 2 : 1));
+    return ks + 3;
 }
 
 }  // namespace
@@ -106,8 +109,9 @@ CLI::App* addCrossoverCommand(CLI::App& parent, CrossoverOptions*& options) {
         "Measure every reduction strategy (pingpong:k / copy-reduce:k for k = 1, 2, 4, ..., cpu, occlusion, compute, "
         "mipmap) per back end, algorithm, scene and resolution; write a CSV, plots (gnuplot) and the crossover table. "
         "k stops below the largest target rectangle's side (a larger k does no GPU step: that is the cpu strategy). "
-        "Strategies a back end refuses are skipped with a note. To keep the default grid near 15 minutes on llvmpipe "
-        "(2 cores), sizes above 2048 get 3 timed runs and k = 1, 4, 16, ... (the CSV's note column says so).");
+        "Strategies a back end refuses are skipped with a note. One session per back end and size (rtt-copy draws "
+        "into a drawable of the session's size). To keep the default grid near 15 minutes on llvmpipe (2 cores), "
+        "sizes from 2048 on take k = 1, 4, 16, ... and sizes above 2048 2 timed runs (the CSV's note column says so).");
     c->add_option("--out", storage.out_dir, "Folder for crossover.csv, the plots and the table")
         ->type_name("DIR")
         ->capture_default_str();
@@ -170,11 +174,8 @@ int crossoverCommand(const CrossoverOptions& given) {
     CsvWriter csv(csv_path, kCsvColumns);
     if (!csv.ok()) return reportError(badInput("--out " + options.out_dir + ": cannot write " + csv_path));
 
-    int max_w = 1, max_h = 1;
     double planned = 0;
     for (const ViewSize& s : sizes) {
-        max_w = std::max(max_w, s.width);
-        max_h = std::max(max_h, s.height);
         for (const std::string& b : backends)
             planned += double(scenes.size() * algorithms.size()) * evaluationCost(s) *
                        (1 + expectedStrategies(b, s, options) * (std::max(1, options.warmup) + runsFor(options, s)));
@@ -191,26 +192,30 @@ int crossoverCommand(const CrossoverOptions& given) {
     for (const std::string& name : scenes) scene_data.push_back(benchScene(name));
 
     for (const std::string& backend : backends) {
-        SessionOptions session_options;
-        session_options.context = options.context;
-        session_options.backend = backend;
-        session_options.width = max_w;
-        session_options.height = max_h;
-        Result<std::unique_ptr<Session>> created = Session::create(session_options);
-        if (!created) {
-            const std::string line = backend + ": " + created.error().message;
-            if (created.error().kind == ErrorKind::Unavailable) printMessage("note: skipped " + line);
-            else errors.push_back(line);
-            continue;
-        }
-        Session& session = **created;
-        printMessage("back end " + backend + " on " + session.contextDescription());
-        for (std::size_t sc = 0; sc < scenes.size(); ++sc) {
-            if (Status s = session.setScene(scene_data[sc]); !s) {
-                errors.push_back(backend + ", scene " + scenes[sc] + ": " + s.error().message);
+        bool announced = false;
+        for (const ViewSize& size : sizes) {
+            // One session per back end and size: rtt-copy draws into the context's drawable, made at
+            // session creation, and a 64x64 view drawn in a 4096x4096 drawable costs what the drawable costs.
+            SessionOptions session_options;
+            session_options.context = options.context;
+            session_options.backend = backend;
+            session_options.width = size.width;
+            session_options.height = size.height;
+            Result<std::unique_ptr<Session>> created = Session::create(session_options);
+            if (!created) {
+                const std::string line = backend + " at " + size.text() + ": " + created.error().message;
+                if (created.error().kind == ErrorKind::Unavailable) printMessage("note: skipped " + line);
+                else errors.push_back(line);
                 continue;
             }
-            for (const ViewSize& size : sizes) {
+            Session& session = **created;
+            if (!announced) printMessage("back end " + backend + " on " + session.contextDescription());
+            announced = true;
+            for (std::size_t sc = 0; sc < scenes.size(); ++sc) {
+                if (Status s = session.setScene(scene_data[sc]); !s) {
+                    errors.push_back(backend + ", scene " + scenes[sc] + ": " + s.error().message);
+                    continue;
+                }
                 for (Algorithm algorithm : algorithms) {
                     Observer observer = scene_data[sc].observers.front();
                     observer.width = size.width;
@@ -218,16 +223,16 @@ int crossoverCommand(const CrossoverOptions& given) {
                     const std::string what = backend + ", " + scenes[sc] + " scene, " + size.text() + ", " +
                                              algorithmName(algorithm);
                     const double cost = evaluationCost(size);
-                    const double expected =
-                        1 + expectedStrategies(backend, size, options) * (std::max(1, options.warmup) + runsFor(options, size));
-                    progress.say(what, true);
+                    const double expected = 1 + expectedStrategies(backend, size, options) *
+                                                    (std::max(1, options.warmup) + runsFor(options, size));
+                    progress.say(what, algorithm == algorithms.front());
                     Result<int> rect_side = largestTargetSide(session, observer, algorithm);
                     if (!rect_side) {
                         errors.push_back(what + ": " + rect_side.error().message);
                         progress.replan(-expected * cost);
                         continue;
                     }
-                    const bool sparse = isLarge(options, size);
+                    const bool sparse = isSparse(options, size);
                     MeasureOptions measure;
                     measure.warmup = options.warmup;
                     measure.runs = runsFor(options, size);
@@ -250,11 +255,10 @@ int crossoverCommand(const CrossoverOptions& given) {
                             printMessage("note: " + backend + " refuses " + r + " (skipped)");
                     for (const std::string& m : measured->mismatches) errors.push_back(what + ": counts differ: " + m);
                     std::string note;
-                    if (sparse && measure.runs < options.runs)
-                        note = std::to_string(measure.runs) + " runs and k = 1, 4, 16, ... above " +
-                               std::to_string(options.large_side) + " (default grid kept short)";
-                    else if (sparse)
-                        note = "k = 1, 4, 16, ... above " + std::to_string(options.large_side);
+                    if (sparse) note = "k = 1, 4, 16, ... from " + std::to_string(options.sparse_side);
+                    if (measure.runs < options.runs)
+                        note += "; " + std::to_string(measure.runs) + " runs above " + std::to_string(options.large_side);
+                    if (!note.empty()) note += " (default grid kept short)";
                     for (StrategyResult& s : measured->strategies) {
                         CrossoverRow row{scenes[sc], backend, session.contextName(), algorithmName(algorithm), size,
                                          {}, s.runs.empty() ? "" : s.runs.front().count_encoding, note};

@@ -121,8 +121,11 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->capture_default_str();
     run.add_option("--reduction", options.reduction,
                    "How class buffers become counts: pingpong:K (FBO back ends) or copy-reduce:K (rtt-copy) "
-                   "reduce on the GPU to KxK, then the CPU adds the rest; occlusion counts with GL_SAMPLES_PASSED; "
-                   "cpu counts it all on the CPU")
+                   "reduce on the GPU to KxK, then the CPU adds the rest; occlusion counts with GL_SAMPLES_PASSED, "
+                   "answered once per frame; compute (fbo-mrt, GL 4.3) adds every pixel into a per-target histogram "
+                   "with atomics, read once per frame; mipmap (fbo-mrt) averages a zero-padded power-of-two float "
+                   "texture with glGenerateMipmap, after a self-test of its exactness; cpu counts it all on the CPU "
+                   "(read back through pixel buffer objects where there are any)")
         ->type_name("REDUCTION")
         ->check(reductionValidator())
         ->capture_default_str();

@@ -129,8 +129,9 @@ void printCrossoverTable(std::ostream& out, const std::vector<CrossoverRow>& row
         if (std::find(pairs.begin(), pairs.end(), g.scene + "|" + g.algorithm) == pairs.end())
             pairs.push_back(g.scene + "|" + g.algorithm);
     for (const std::string& pair : pairs) {
+        // Across back ends only the whole query compares fairly: cpu-readback reads pixels back in its render.
         out << "\nscene " << pair.substr(0, pair.find('|')) << ", " << pair.substr(pair.find('|') + 1)
-            << ", every back end\n";
+            << ", every back end, by total query time (median ms)\n";
         out << "  " << column("size", 11) << column("fastest", 28) << column("ms", 9) << column("runner-up", 28)
             << column("ms", 9) << "margin\n";
         std::vector<ViewSize> sizes;
@@ -150,18 +151,18 @@ void printCrossoverTable(std::ostream& out, const std::vector<CrossoverRow>& row
                 for (const std::string& f : families) bests.push_back(g.fastestOf(f));
             }
             std::sort(bests.begin(), bests.end(), [](const CrossoverRow* a, const CrossoverRow* b) {
-                return a->strategy.count() < b->strategy.count();
+                return a->strategy.total.median < b->strategy.total.median;
             });
             if (bests.empty()) continue;
             const CrossoverRow* best = bests[0];
             const CrossoverRow* second = bests.size() > 1 ? bests[1] : nullptr;
             char margin[32] = "-";
-            if (second && best->strategy.count() > 0)
-                std::snprintf(margin, sizeof margin, "%.2fx", second->strategy.count() / best->strategy.count());
+            if (second && best->strategy.total.median > 0)
+                std::snprintf(margin, sizeof margin, "%.2fx", second->strategy.total.median / best->strategy.total.median);
             out << "  " << column(size.text(), 11) << column(best->backend + " " + best->strategy.name, 28)
-                << column(msOf(best), 9)
-                << column(second ? second->backend + " " + second->strategy.name : "-", 28) << column(msOf(second), 9)
-                << margin << "\n";
+                << column(ms(best->strategy.total.median), 9)
+                << column(second ? second->backend + " " + second->strategy.name : "-", 28)
+                << column(second ? ms(second->strategy.total.median) : "-", 9) << margin << "\n";
         }
     }
 }

@@ -61,9 +61,9 @@ inline const std::vector<std::string>& backendsUnderTest() {
     return names;
 }
 
-// Ping-pong reductions and occlusion queries are GPU passes: only fbo-mrt has them here.
+// Ping-pong, occlusion, compute and mipmap reductions are GPU passes: only fbo-mrt has them here.
 inline std::vector<std::string> reductionsFor(const std::string& backend) {
-    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8", "occlusion"};
+    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8", "occlusion", "compute", "mipmap"};
     return {"cpu"};
 }
 

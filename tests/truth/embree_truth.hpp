@@ -1,6 +1,7 @@
 // Ground truth for any triangle scene: one Embree ray per pixel centre through the truth's own camera
 // (pinhole_camera.hpp), with the meshes in world space. Independent of GL and of the library's
-// renderers; it shares only the scene data (MeshData and Object::model) with them.
+// renderers; it shares only the scene data (MeshData and Object::model) with them, and the Embree
+// scene of the ray-casting peer (raycast/embree_scene.hpp, plain geometry: every surface opaque).
 #pragma once
 #include "core/observer.hpp"
 #include "core/scene.hpp"

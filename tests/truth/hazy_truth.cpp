@@ -114,13 +114,15 @@ struct Face {
     Surface surface = Surface::Opaque;
     double alpha = 1.0;
     glm::dvec3 lit{0.0};                   // material colour under the lights, the normal turned to the eye
+    glm::dvec3 lit_in_shadow{0.0};         // ... without the shadowing light (the same where there is none)
     double fog_low = 1.0, fog_high = 1.0;  // range of exp(-density * distance) over the face
 };
 
 // Lambert from ambient and directional lights, the normal turned toward the eye (two-sided surfaces).
 // A face's normal is the same at every vertex and the eye is on one side of its plane, so per-vertex
 // (Gouraud) lighting gives this one colour all over it.
-glm::dvec3 litColour(const HazyScene& scene, const glm::dvec3& color, const Face& face) {
+// `skip` (a light of scene.lights) is left out: the colour in its shadow.
+glm::dvec3 litColour(const HazyScene& scene, const glm::dvec3& color, const Face& face, const Light* skip = nullptr) {
     glm::dvec3 n = glm::normalize(glm::cross(face.u, face.v));
     if (glm::dot(n, glm::dvec3(scene.observer.eye) - face.centre) < 0.0) n = -n;
     glm::dvec3 light(0.0);
@@ -129,10 +131,18 @@ glm::dvec3 litColour(const HazyScene& scene, const glm::dvec3& color, const Face
             light += glm::dvec3(l.color);
             continue;
         }
+        if (&l == skip) continue;
         const glm::dvec3 to_light = -glm::normalize(glm::dvec3(l.direction));
         light += glm::dvec3(l.color) * std::max(glm::dot(n, to_light), 0.0);
     }
     return glm::clamp(color * light, 0.0, 1.0);
+}
+
+// The first directional light with shadows: the one the library's shadow map serves.
+const Light* shadowingLight(const HazyScene& scene) {
+    for (const Light& l : scene.lights)
+        if (l.type == Light::Type::Directional && l.shadows) return &l;
+    return nullptr;
 }
 
 // Fog is computed per vertex and interpolated; both that and the exact per-point value lie between
@@ -184,6 +194,7 @@ std::vector<Face> worldFaces(const HazyScene& scene) {
             f.u = axes.first;
             f.v = axes.second;
             f.lit = litColour(scene, shape.color, f);
+            f.lit_in_shadow = litColour(scene, shape.color, f, shadowingLight(scene));
             fogRange(scene, f);
             out.push_back(f);
         }
@@ -243,9 +254,15 @@ struct Sampler {
         if (std::abs(s) > 1.0 || std::abs(r) > 1.0) return h;
         h.depth = t;
         h.window_depth = windowDepth(t);
-        h.presence = Presence::Present;
-        h.nominally_present = true;
-        if (face.surface != Surface::CutOut) return h;
+        h.presence = presenceAt(face, s, r, h.nominally_present);
+        return h;
+    }
+
+    // Whether a face is there at face coordinates (s, r) in [-1, 1]: a cut-out only where its alpha
+    // passes the cut-off, Either where the alpha is too close to the cut-off to tell.
+    Presence presenceAt(const Face& face, double s, double r, bool& nominally_present) const {
+        nominally_present = true;
+        if (face.surface != Surface::CutOut) return Presence::Present;
         // makeQuad's uvs: (0, 0) at (-w/2, -h/2), (1, 1) at (+w/2, +h/2).
         const double u = (s + 1.0) / 2.0, v = (r + 1.0) / 2.0;
         const double cutoff = scene.net.cutoff;
@@ -254,9 +271,59 @@ struct Sampler {
         const bool kept = repeat >= cutoff;
         const bool close = std::abs(repeat - cutoff) < options.alpha_margin ||
                            std::abs(clamp - cutoff) < options.alpha_margin || kept != (clamp >= cutoff);
-        h.nominally_present = kept;
-        h.presence = close ? Presence::Either : (kept ? Presence::Present : Presence::Absent);
-        return h;
+        nominally_present = kept;
+        return close ? Presence::Either : (kept ? Presence::Present : Presence::Absent);
+    }
+
+    // Does `face` stand between `from` and the light (toward `to_light`)?
+    Presence blocksLight(const Face& face, const glm::dvec3& from, const glm::dvec3& to_light,
+                         bool& nominally_present) const {
+        nominally_present = false;
+        const glm::dvec3 normal = glm::cross(face.u, face.v);
+        const double along = glm::dot(normal, to_light);
+        if (std::abs(along) <= 1e-12 * glm::length(normal)) return Presence::Absent;
+        const double t = glm::dot(normal, face.centre - from) / along;
+        if (!(t > 1e-9)) return Presence::Absent;
+        const glm::dvec3 p = from + t * to_light - face.centre;
+        const double s = glm::dot(p, face.u) / glm::dot(face.u, face.u);
+        const double r = glm::dot(p, face.v) / glm::dot(face.v, face.v);
+        if (std::abs(s) > 1.0 || std::abs(r) > 1.0) return Presence::Absent;
+        return presenceAt(face, s, r, nominally_present);
+    }
+
+    struct ShadowState {
+        bool maybe_lit = true, maybe_shadowed = false, nominally_shadowed = false;
+    };
+
+    // The shadowing light's view of point p on face `at`: blocked by any opaque or cut-out face (only
+    // the faces of target `only_target` when >= 0: the target alone). A shadow map moves shadow edges
+    // by about a texel, so p is also tried +-shadow_edge_margin along the face; where the tries
+    // disagree both answers are possible.
+    ShadowState shadowAt(const std::vector<Face>& faces, const Face& at, const glm::dvec3& p, int only_target) const {
+        ShadowState state;
+        const Light* light = shadowingLight(scene);
+        if (!light) return state;
+        const glm::dvec3 to_light = -glm::normalize(glm::dvec3(light->direction));
+        const double m = options.shadow_edge_margin;
+        const glm::dvec3 du = m * glm::normalize(at.u), dv = m * glm::normalize(at.v);
+        const glm::dvec3 tries[5] = {p, p - du, p + du, p - dv, p + dv};
+        state.maybe_lit = false;
+        for (int i = 0; i < 5; ++i) {
+            bool surely = false, maybe = false, nominal = false;
+            for (const Face& f : faces) {
+                if (&f == &at || f.surface == Surface::Translucent) continue;
+                if (only_target >= 0 && f.target != only_target) continue;
+                bool present = false;
+                const Presence blocked = blocksLight(f, tries[i], to_light, present);
+                surely |= blocked == Presence::Present;
+                maybe |= blocked != Presence::Absent;
+                nominal |= present;
+            }
+            state.maybe_shadowed |= maybe;
+            state.maybe_lit |= !surely;
+            if (i == 0) state.nominally_shadowed = nominal;
+        }
+        return state;
     }
 };
 
@@ -266,15 +333,17 @@ struct ColourChange {
     double midpoint_levels = 0.0;          // largest channel change, midway in its range, in 8-bit levels
 };
 
-// Whole-scene colour against the target-only colour (lit, no fog) where the target is the front-most
-// opaque surface and `panes` (far to near) are blended over it. Every colour is affine in each face's
+// Whole-scene colour against the target-only colour (no fog) where the target is the front-most
+// opaque surface, lit `scene_lit` in the scene and `alone_lit` alone (they differ where only the
+// scene's casters shadow it), and `panes` (far to near) are blended over it. Every colour is affine in each face's
 // fog factor, so each channel's difference takes its extremes at the corners of the fog ranges.
 //
 // The library calls a pixel hazy when some channel differs by more than kColorToleranceLevels after
 // both renders are rounded to 8 bits. Rounding moves a difference by up to 1 level, 8-bit blending by
 // another; so the change is surely hazy above tolerance + 3 levels and surely not below 0.5 level
 // (where an unchanged colour, 0 exactly, lies).
-ColourChange colourChange(const HazyScene& scene, const Face& target, const std::vector<const Face*>& panes) {
+ColourChange colourChange(const HazyScene& scene, const Face& target, const glm::dvec3& scene_lit,
+                          const glm::dvec3& alone_lit, const std::vector<const Face*>& panes) {
     const glm::dvec3 fog(scene.fog.color);
     const std::size_t n = 1 + panes.size();
     glm::dvec3 low(kInfinity), high(-kInfinity);
@@ -282,12 +351,12 @@ ColourChange colourChange(const HazyScene& scene, const Face& target, const std:
         const auto factor = [&](const Face& f, std::size_t bit) {
             return (corner >> bit) & 1u ? f.fog_high : f.fog_low;
         };
-        glm::dvec3 c = glm::mix(fog, target.lit, factor(target, 0));
+        glm::dvec3 c = glm::mix(fog, scene_lit, factor(target, 0));
         for (std::size_t p = 0; p < panes.size(); ++p) {
             const Face& pane = *panes[p];
             c = pane.alpha * glm::mix(fog, pane.lit, factor(pane, p + 1)) + (1.0 - pane.alpha) * c;
         }
-        const glm::dvec3 d = c - target.lit;
+        const glm::dvec3 d = c - alone_lit;
         low = glm::min(low, d);
         high = glm::max(high, d);
     }
@@ -314,8 +383,10 @@ struct SampleClass {
     double rms_low = kInfinity, rms_high = 0.0;  // over the hazy possibilities
 };
 
-SampleClass classify(const HazyScene& scene, const std::vector<Face>& faces, const std::vector<Hit>& hits,
-                     int target, double depth_epsilon) {
+SampleClass classify(const Sampler& sampler, const std::vector<Face>& faces, const std::vector<Hit>& hits,
+                     const Ray& ray, int target) {
+    const HazyScene& scene = sampler.scene;
+    const double depth_epsilon = sampler.options.depth_epsilon;
     SampleClass out;
     // The target alone: its nearest face passes the depth test; faces tied with it may show instead.
     int front = -1;
@@ -359,6 +430,18 @@ SampleClass classify(const HazyScene& scene, const std::vector<Face>& faces, con
     }
     if (maybe_hidden) out.possible |= kHidden;
 
+    // In the scene every opaque surface shadows the target; alone, only the target itself.
+    const glm::dvec3 point = ray.at(depth);
+    const Sampler::ShadowState in_scene = sampler.shadowAt(faces, faces[std::size_t(front)], point, -1);
+    const Sampler::ShadowState alone = sampler.shadowAt(faces, faces[std::size_t(front)], point, target);
+    const auto litUnder = [](const Face& face, bool shadowed) { return shadowed ? face.lit_in_shadow : face.lit; };
+    const auto possibleStates = [](const Sampler::ShadowState& s) {
+        std::vector<bool> states;
+        if (s.maybe_lit) states.push_back(false);
+        if (s.maybe_shadowed) states.push_back(true);
+        return states;
+    };
+
     // Panes far to near, as the library blends them.
     const auto farToNear = [](std::vector<std::pair<double, const Face*>> panes) {
         std::sort(panes.begin(), panes.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -374,12 +457,17 @@ SampleClass classify(const HazyScene& scene, const std::vector<Face>& faces, con
             if ((subset >> i) & 1u) panes.push_back(tied_panes[i]);
         const std::vector<const Face*> sorted = farToNear(panes);
         for (const Face* face : target_faces) {
-            const ColourChange c = colourChange(scene, *face, sorted);
-            if (c.maybe_visible) out.possible |= sorted.empty() ? kVisibleClear : kVisibleThroughPane;
-            if (c.maybe_hazy) {
-                out.possible |= sorted.empty() ? kHazyClear : kHazyThroughPane;
-                out.rms_low = std::min(out.rms_low, c.rms_low);
-                out.rms_high = std::max(out.rms_high, c.rms_high);
+            for (bool scene_shadowed : possibleStates(in_scene)) {
+                for (bool alone_shadowed : possibleStates(alone)) {
+                    const ColourChange c = colourChange(scene, *face, litUnder(*face, scene_shadowed),
+                                                        litUnder(*face, alone_shadowed), sorted);
+                    if (c.maybe_visible) out.possible |= sorted.empty() ? kVisibleClear : kVisibleThroughPane;
+                    if (c.maybe_hazy) {
+                        out.possible |= sorted.empty() ? kHazyClear : kHazyThroughPane;
+                        out.rms_low = std::min(out.rms_low, c.rms_low);
+                        out.rms_high = std::max(out.rms_high, c.rms_high);
+                    }
+                }
             }
         }
     }
@@ -388,7 +476,9 @@ SampleClass classify(const HazyScene& scene, const std::vector<Face>& faces, con
         out.nominal = kHidden;
     } else {
         const std::vector<const Face*> sorted = farToNear(nominal_panes);
-        const ColourChange c = colourChange(scene, faces[std::size_t(front)], sorted);
+        const Face& face = faces[std::size_t(front)];
+        const ColourChange c = colourChange(scene, face, litUnder(face, in_scene.nominally_shadowed),
+                                            litUnder(face, alone.nominally_shadowed), sorted);
         const bool hazy = c.maybe_hazy && (!c.maybe_visible || c.midpoint_levels > kColorToleranceLevels);
         if (sorted.empty())
             out.nominal = hazy ? kHazyClear : kVisibleClear;
@@ -425,16 +515,16 @@ HazyTruthCounts hazyTruth(const HazyScene& scene, const HazyTruthOptions& option
     std::vector<std::vector<Hit>> hits(5, std::vector<Hit>(faces.size()));
     for (int y = 0; y < camera.height(); ++y) {
         for (int x = 0; x < camera.width(); ++x) {
+            Ray rays[5];
             for (int s = 0; s < 5; ++s) {
-                const Ray ray = camera.rayThrough(x + 0.5 + offsets[s].x, y + 0.5 + offsets[s].y);
+                rays[s] = camera.rayThrough(x + 0.5 + offsets[s].x, y + 0.5 + offsets[s].y);
                 for (std::size_t f = 0; f < faces.size(); ++f)
-                    hits[std::size_t(s)][f] = sampler.hit(faces[f], ray);
+                    hits[std::size_t(s)][f] = sampler.hit(faces[f], rays[s]);
             }
             for (int k = 0; k < target_count; ++k) {
                 unsigned possible = 0, nominal = 0;
                 for (int s = 0; s < 5; ++s) {
-                    const SampleClass c =
-                        classify(scene, faces, hits[std::size_t(s)], k, options.depth_epsilon);
+                    const SampleClass c = classify(sampler, faces, hits[std::size_t(s)], rays[s], k);
                     possible |= c.possible;
                     if (s == 0) nominal = c.nominal;
                     if (c.possible & kHazy) {

@@ -1,6 +1,8 @@
 // Ground truth for the hazy algorithm and the effects it sees: the planar scenes of analytic_truth.hpp
 // with surfaces that are opaque, translucent (blended, no depth written, occlude nothing) or cut out
-// by a texture whose alpha is known texel by texel, under lights and exponential fog. One ray per
+// by a texture whose alpha is known texel by texel, under lights (the first directional light with
+// "shadows" casts them: from every opaque or cut-out surface in the scene, and from the target
+// itself when it is drawn alone) and exponential fog. One ray per
 // sample through the truth's own camera, in double precision; no GL and no library renderer involved.
 // The library's rule it reproduces: same depth + same colour = visible, same depth + other colour =
 // hazy, other depth (something opaque nearer) = hidden; the target alone is drawn without fog.
@@ -42,7 +44,7 @@ struct CutOutTexture {
 struct HazyScene {
     std::vector<HazyShape> shapes;
     CutOutTexture net;          // used when a shape is CutOut
-    std::vector<Light> lights;  // ambient and directional (no shadows)
+    std::vector<Light> lights;  // ambient and directional (the first with shadows casts them)
     Fog fog;                    // density 0: no fog
     glm::dvec3 background{0.5, 0.5, 0.5};
     Observer observer;
@@ -89,6 +91,10 @@ struct HazyTruthOptions {
     // A filtered alpha this close to the cut-off may land on either side: GPUs and llvmpipe filter
     // with 8-bit weights and 8-bit texels, a few levels of error (0.03 is about 8 levels).
     double alpha_margin = 0.03;
+    // A shadow map puts a shadow edge within about a texel of the exact one: a point this close (in
+    // world units, along its surface) to a shadow edge may fall on either side. The library's map
+    // is 2048 texels across the receivers in view, so a few texels of the test scenes' extent.
+    double shadow_edge_margin = 0.02;
 };
 
 HazyTruthCounts hazyTruth(const HazyScene& scene, const HazyTruthOptions& options = {});
