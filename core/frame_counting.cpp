@@ -22,7 +22,9 @@ Status prepareReduction(rhi::Device& device, FrameResources& resources, const Re
         auto program = computeCountProgram(resources, algorithm);
         if (!program) {
             if (program.error().kind == ErrorKind::Unavailable) return program.error();
-            return glFailure("reduction compute: " + program.error().message);
+            // A driver that rejects the compute dialect cannot run this strategy: a refusal, not a crash.
+            return unavailable("reduction compute cannot run here, its compute shader was rejected (" +
+                               program.error().message + "); use --reduction pingpong:K, occlusion or cpu");
         }
     }
     return {};

@@ -326,13 +326,17 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
     out << "plan for observer " << observer.name << " (" << observer.width << "x" << observer.height << "), "
         << algorithmName(algorithm) << (plan.enabled ? "" : ", unplanned: everything drawn and kept") << ":\n";
     int step = 0;
-    if (plan.shadows) out << "  " << ++step << ". shadow map: " << plan.shadow_casters.size() << " opaque casters\n";
+    if (plan.shadows)
+        out << "  " << ++step << ". shadow map: " << plan.shadow_casters.size()
+            << " opaque casters, fitted to the targets in view\n";
     out << "  " << ++step << ". whole scene: " << sceneDrawsText(plan, scene) << " -> " << sceneAttachments(plan)
         << "\n";
     for (const PlannedTarget& t : plan.targets) {
         if (!plan.target_only_pass || t.skip != SkipReason::None) continue;
         const std::string& name = scene.objects[std::size_t(t.object)].name;
         const std::string area = std::to_string(t.rect.width) + "x" + std::to_string(t.rect.height);
+        if (plan.shadows && plan.target_only_color)
+            out << "  " << ++step << ". shadow map: " << name << " alone (it shadows only itself)\n";
         out << "  " << ++step << ". target " << name << " alone in " << rectText(t.rect) << " -> "
             << targetAttachments(plan) << "\n";
         out << "  " << ++step << ". compare " << name << " in " << area << " " << compareText(plan.compare_as) << "\n";

@@ -334,7 +334,7 @@ TEST_CASE("synvis without or with an unknown subcommand is bad input") {
     CHECK(none.exit_code == 2);
     checkMessageLines(none);
     const CliRun unknown = runCli("frobnicate");
-    checkBadInput(unknown, {"frobnicate", "run or info"});
+    checkBadInput(unknown, {"frobnicate", "run, info, bench or calibrate"});
 }
 
 TEST_CASE("synvis run on the default scene prints a table") {

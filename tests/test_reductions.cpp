@@ -54,7 +54,7 @@ std::unique_ptr<Session> openSession(const std::string& context, const std::stri
 std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector<Algorithm>& algorithms) {
     const Observer& observer = scene.observers.front();
     std::vector<Evaluation> out;
-    for (const std::string disable : {std::string(), std::string("pixel_buffer_object")}) {
+    for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
         std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", observer.width, observer.height, disable);
         REQUIRE(session->setScene(scene).ok());
         const std::string choices = session->device().choices();
@@ -69,9 +69,13 @@ std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector
                 INFO(combination.label(), " on ", scene.source);
                 QueryOptions query;
                 query.reduction = *parseReduction(strategy.reduction);
+                session->device().resetCounters();
                 Result<QueryResult> result = session->evaluate(observer, algorithm, query);
                 REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
                 CHECK(result->reduction == query.reduction.name());
+                // Histograms and query answers come back without a single pixel read back.
+                if (strategy.reduction == "compute" || strategy.reduction == "occlusion")
+                    CHECK(session->device().counters().pixels_read_back == 0);
                 if (strategy.reduction == "compute") CHECK(result->count_encoding == "atomic-uint64");
                 if (strategy.reduction == "mipmap") CHECK(result->count_encoding == "float32-mipmap");
                 out.push_back({combination, std::move(*result)});
@@ -285,7 +289,7 @@ TEST_CASE("every strategy equals the analytic truth and pingpong, colour and fal
 TEST_CASE("cpu-readback reads back through a PBO and without one: the same counts, equal to the truth") {
     const PlanarCase c = planarCase("NPOT 203x151", {tiltedCrate("crate", {0.3, 0.2, 0}, true), rightHalfWall()}, 203, 151);
     std::vector<Evaluation> results;
-    for (const std::string disable : {std::string(), std::string("pixel_buffer_object")}) {
+    for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
         std::unique_ptr<Session> session = openSession("egl", "cpu-readback", 203, 151, disable);
         const std::string choices = session->device().choices();
         INFO(choices);
@@ -343,7 +347,7 @@ TEST_CASE("a 4096x4096 whole-view target counts 16777216 through compute and mip
     REQUIRE(session->caps().maxTargetWidth() >= kSide);
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> results;
-    for (const std::string reduction : {"compute", "mipmap"}) {
+    for (const char* reduction : {"compute", "mipmap"}) {
         INFO(reduction);
         QueryOptions query;
         query.reduction = *parseReduction(reduction);
@@ -401,12 +405,12 @@ TEST_CASE("the mipmap self-test passes here and is remembered; the reduction the
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> frames;
     for (int frame = 0; frame < 3; ++frame)
-        for (const std::string reduction : {"mipmap", "pingpong:1"}) {
+        for (const char* reduction : {"mipmap", "pingpong:1"}) {
             QueryOptions query;
             query.reduction = *parseReduction(reduction);
             Result<QueryResult> result = session->evaluate(c.scene.observers.front(), Algorithm::FalseColor, query);
             REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
-            frames.push_back({{"egl", "fbo-mrt", Algorithm::FalseColor, reduction + " frame " + std::to_string(frame)},
+            frames.push_back({{"egl", "fbo-mrt", Algorithm::FalseColor, std::string(reduction) + " frame " + std::to_string(frame)},
                               std::move(*result)});
         }
     checkAgainstTruth(frames, c.truth);
