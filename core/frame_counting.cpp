@@ -57,6 +57,15 @@ Result<std::size_t> FrameCounting::add(const CompareInputs& in, CountTimes& time
     rhi::Device& device = device_;
     if (!device.caps().shaders) return ready(countOnCpu(device, in, times, classes));
     const bool one_pass_encoding = passesPerComparison(chooseCountEncoding(device.caps())) == 1;
+    const bool gives_classes = reduction_.kind == Kind::PingPong || reduction_.kind == Kind::CopyReduce ||
+                               reduction_.kind == Kind::Cpu;
+    if (classes && !gives_classes) {
+        // --dump-images wants every pixel's class, which queries, histograms and mipmaps never see:
+        // one more compare through the class buffer gives them, outside this strategy's timings.
+        CountTimes untimed;
+        auto pixel_classes = countOnGpu(device, resources_, in, Reduction{Kind::Cpu, 1}, untimed, classes);
+        if (!pixel_classes) return pixel_classes.error();
+    }
     switch (reduction_.kind) {
         case Kind::Occlusion: {
             const auto t0 = Clock::now();

@@ -17,25 +17,27 @@ namespace {
 constexpr int kCalibrationVersion = 1;
 
 // ---- the default table --------------------------------------------------------------------------
-// Used where no calibration exists for this renderer and back end. Figures: `synvis bench crossover`
-// (default grid) on Mesa 22.3.6 llvmpipe, 2 cores, see docs/notes/crossover.md: the fastest median
-// count time (compare + reduce) per resolution, over the default and the many-target scene and the
-// three algorithms. Rows of a back end are in rising pixel count; the first whose max_side covers
-// the view's larger side applies.
+// Used where no calibration exists for this renderer and back end. Source: `synvis bench crossover`
+// (default grid, 2026-12-13) on Mesa 22.3.6 llvmpipe (LLVM 15), 2 cores: per back end and size, the
+// strategy with the lowest geometric mean of (count time / fastest count time) over the default and
+// the many-target scene and the three algorithms (docs/notes/crossover.md). On llvmpipe reading the
+// compare buffer back is nearly free, so `cpu` (compare on the GPU, read back, add on the CPU) wins on
+// fbo-mrt at every size (1.00-1.19 of the fastest; compute and part-way ping-pong 1.1-2.2); on
+// rtt-copy `cpu` wins up to 512 and occlusion queries from 1000 to 3000 (1.01-1.14 of the fastest), the
+// two tying at 4096. A row whose strategy the caps lack (occlusion masked away) takes its fallback.
 struct DefaultRow {
     const char* backend;
     int max_side;           // the view's larger side at most this
     const char* reduction;  // what to use there
+    const char* fallback;   // where the caps lack it
 };
 
+constexpr int kAnySize = std::numeric_limits<int>::max();
 constexpr DefaultRow kDefaultTable[] = {
-    {"fbo-mrt", 256, "cpu"},
-    {"fbo-mrt", 1024, "pingpong:16"},
-    {"fbo-mrt", std::numeric_limits<int>::max(), "pingpong:16"},
-    {"rtt-copy", 256, "cpu"},
-    {"rtt-copy", 1024, "copy-reduce:16"},
-    {"rtt-copy", std::numeric_limits<int>::max(), "copy-reduce:16"},
-    {"cpu-readback", std::numeric_limits<int>::max(), "cpu"},
+    {"fbo-mrt", kAnySize, "cpu", "cpu"},
+    {"rtt-copy", 512, "cpu", "cpu"},
+    {"rtt-copy", kAnySize, "occlusion", "cpu"},
+    {"cpu-readback", kAnySize, "cpu", "cpu"},
 };
 
 // Where neither a calibration nor a table row fits: the GPU's own full reduction, or the CPU.
@@ -237,13 +239,17 @@ ReductionChoice defaultTableChoice(const Caps& caps, const std::string& backend,
     const int side = std::max(width, height);
     for (const DefaultRow& row : kDefaultTable) {
         if (backend != row.backend || side > row.max_side) continue;
+        const std::string where = " for " + backend + (row.max_side == kAnySize ? std::string(" at any size")
+                                                                               : " up to " + std::to_string(row.max_side) +
+                                                                                     " pixels a side");
+        const char* note = " (measured on llvmpipe; `synvis calibrate` measures this machine)";
         const auto reduction = parseReduction(row.reduction);
         if (reduction && reductionFitsCaps(*reduction, caps))
-            return {*reduction, std::string("default table: ") + row.reduction + " for " + backend + " up to " +
-                                    (row.max_side == std::numeric_limits<int>::max()
-                                         ? std::string("any size")
-                                         : std::to_string(row.max_side) + " pixels a side") +
-                                    " (measured on llvmpipe; `synvis calibrate` measures this machine)"};
+            return {*reduction, std::string("default table: ") + row.reduction + where + note};
+        const auto fallback = parseReduction(row.fallback);
+        if (fallback && reductionFitsCaps(*fallback, caps))
+            return {*fallback, std::string("default table: ") + row.fallback + where + " (" + row.reduction +
+                                   " needs what these caps lack)" + note};
         break;
     }
     const Reduction classic = classicChoice(caps);

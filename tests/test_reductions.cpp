@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -394,6 +395,29 @@ TEST_CASE("refusals name what is missing and what to use instead") {
     SUBCASE("cpu-readback has no shaders: only cpu") {
         CHECK(refusal("egl", "cpu-readback", "", "compute").find("needs shaders") != std::string::npos);
     }
+}
+
+TEST_CASE("--dump-images works with every strategy, also those that never see a pixel's class") {
+    const PlanarCase c = planarCase("half behind a wall", {tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, 96, 72);
+    std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", 96, 72);
+    REQUIRE(session->setScene(c.scene).ok());
+    std::vector<Evaluation> results;
+    for (const char* reduction : {"pingpong:1", "compute", "mipmap", "occlusion"}) {
+        const std::filesystem::path dir =
+            std::filesystem::temp_directory_path() / ("synvis-reductions-dump-" + std::string(reduction).substr(0, 7));
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);  // as the command line does
+        QueryOptions query;
+        query.reduction = *parseReduction(reduction);
+        query.dump_images_dir = dir.string();
+        Result<QueryResult> result = session->evaluate(c.scene.observers.front(), Algorithm::FalseColor, query);
+        REQUIRE_MESSAGE(result.ok(), std::string(reduction), ": ", (result.ok() ? std::string() : result.error().message));
+        CHECK(std::filesystem::exists(dir / "front-false-color-crate-visible.png"));
+        results.push_back({{"egl", "fbo-mrt", Algorithm::FalseColor, reduction}, std::move(*result)});
+        std::filesystem::remove_all(dir);
+    }
+    checkAgainstTruth(results, c.truth);
+    checkIdenticalAcrossCombinations(results);
 }
 
 TEST_CASE("the mipmap self-test passes here and is remembered; the reduction then stays exact frame after frame") {

@@ -44,7 +44,7 @@ void addLights(Scene& scene) {
 glm::mat4 at(glm::vec3 position) { return glm::translate(glm::mat4(1.0f), position); }
 
 // Figures 6 x 18 x 2 from 150 to 1800 units away, two of them half behind a wall: at 32 x 32 the
-// farthest is under a pixel, at 2048 x 2048 it is about 30 pixels tall.
+// farthest is under a pixel, at 2048 x 2048 it is about 35 pixels tall.
 Scene farScene() {
     Scene scene;
     scene.source = "<far small targets>";
