@@ -34,7 +34,7 @@ struct CrossoverOptions {
     std::string context = "auto";
     bool quick = false;
     // From sparse_side on every other k (1, 4, 16, ...); above large_side (about a second a query on
-    // llvmpipe) also fewer runs: the default grid stays near 15 minutes.
+    // llvmpipe) also fewer runs: the default grid takes about 15 minutes there.
     int sparse_side = 2048;
     int large_side = 2048;
     int large_runs = 2;
@@ -110,7 +110,7 @@ CLI::App* addCrossoverCommand(CLI::App& parent, CrossoverOptions*& options) {
         "mipmap) per back end, algorithm, scene and resolution; write a CSV, plots (gnuplot) and the crossover table. "
         "k stops below the largest target rectangle's side (a larger k does no GPU step: that is the cpu strategy). "
         "Strategies a back end refuses are skipped with a note. One session per back end and size (rtt-copy draws "
-        "into a drawable of the session's size). To keep the default grid near 15 minutes on llvmpipe (2 cores), "
+        "into a drawable of the session's size). The default grid takes about 15 minutes on llvmpipe (2 cores): "
         "sizes from 2048 on take k = 1, 4, 16, ... and sizes above 2048 2 timed runs (the CSV's note column says so).");
     c->add_option("--out", storage.out_dir, "Folder for crossover.csv, the plots and the table")
         ->type_name("DIR")
@@ -119,7 +119,7 @@ CLI::App* addCrossoverCommand(CLI::App& parent, CrossoverOptions*& options) {
                                ->type_name("SIZES")
                                ->check(sizeListValidator())
                                ->capture_default_str();
-    c->add_option("--backends", storage.backends, "Back ends, one session each")
+    c->add_option("--backends", storage.backends, "Back ends (one session per back end and size)")
         ->type_name("BACKENDS")
         ->check(backendListValidator())
         ->capture_default_str();
