@@ -132,6 +132,16 @@ if(SYNVIS_BUILD_TESTS)
   include(${CMAKE_SOURCE_DIR}/cmake/bench_tests.cmake)
   include(${CMAKE_SOURCE_DIR}/cmake/raycast_tests.cmake)
   add_test(NAME core COMMAND synvis_tests --test-suite=core --no-intro)
+  # No test reads the developer's own calibration cache: `auto` takes the documented default table
+  # unless a test writes a calibration of its own.
+  get_property(SYNVIS_ALL_TESTS DIRECTORY PROPERTY TESTS)
+  foreach(test ${SYNVIS_ALL_TESTS})
+    get_test_property(${test} ENVIRONMENT test_environment)
+    if(NOT test_environment MATCHES "SYNVIS_CALIBRATION=")
+      set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+                   "SYNVIS_CALIBRATION=${CMAKE_BINARY_DIR}/no-calibration-for-tests.json")
+    endif()
+  endforeach()
 endif()
 
 add_executable(synvis_minimal_example examples/minimal/minimal_example.cpp)

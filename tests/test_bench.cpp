@@ -45,18 +45,6 @@ private:
     bool had_ = false;
 };
 
-bool haveGl() {
-    static const bool have = runCli("info").exit_code == 0;
-    return have;
-}
-
-#define SKIP_WITHOUT_GL()                                                               \
-    do {                                                                                \
-        if (!haveGl()) {                                                                \
-            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)"); \
-            return;                                                                     \
-        }                                                                               \
-    } while (0)
 
 // The planar "half behind a wall" case at a given size: analytic truth, edges decided by GL only.
 PlanarCase halfBehindWall(int width, int height) {

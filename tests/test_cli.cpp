@@ -32,19 +32,6 @@ fs::path writeFile(const std::string& name, const std::string& text) {
     return path;
 }
 
-// Whether `synvis info` finds a working context; GL-dependent cases say so when it does not.
-bool haveGl() {
-    static const bool have = runCli("info").exit_code == 0;
-    return have;
-}
-
-#define SKIP_WITHOUT_GL()                                                               \
-    do {                                                                                \
-        if (!haveGl()) {                                                                \
-            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)"); \
-            return;                                                                     \
-        }                                                                               \
-    } while (0)
 
 // Whether `synvis info` finds a working context on which `backend` can run.
 bool backendRunsSomewhere(const std::string& backend) {

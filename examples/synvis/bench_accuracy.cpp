@@ -24,6 +24,7 @@
 #include "examples/synvis/accuracy_report.hpp"
 #include "examples/synvis/accuracy_suite.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_report.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "raycast/embree_scene.hpp"
@@ -407,12 +408,7 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
     app->add_option("--algorithms", storage.algorithms, "Algorithms, comma-separated")
         ->type_name("LIST")
         ->capture_default_str();
-    std::vector<std::string> contexts = {"auto"};
-    for (const ContextProviderInfo& provider : contextProviders()) contexts.push_back(provider.name);
-    app->add_option("--context", storage.context, "Context provider for every back end")
-        ->type_name("CONTEXT")
-        ->check(CLI::IsMember(contexts))
-        ->capture_default_str();
+    addContextOption(*app, storage.context, "Context provider for every back end");
     app->add_option("--runs", storage.runs, "Timed runs per configuration after one warm-up; the median is reported")
         ->type_name("N")
         ->check(CLI::Range(1, 1000))

@@ -14,6 +14,7 @@
 #include "core/rhi.hpp"
 #include "core/session.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
 #include "examples/synvis/bench_timing.hpp"
@@ -255,12 +256,7 @@ CLI::App* addBarsCommand(CLI::App& parent, BarsOptions*& options) {
         "The performance bars, each a ratio of medians from this one run: the false-colour query vs a bare render "
         "(512x512), the best reduction vs the thesis's copy-reduce:2 (512x512 and 2048x2048), 16 targets vs 1, and "
         "synthetic vision vs one Embree ray per pixel. Exit 0 whether bars pass or miss.");
-    std::vector<std::string> contexts = {"auto"};
-    for (const ContextProviderInfo& p : contextProviders()) contexts.push_back(p.name);
-    c->add_option("--context", storage.context, "Context provider")
-        ->type_name("CONTEXT")
-        ->check(CLI::IsMember(contexts))
-        ->capture_default_str();
+    addContextOption(*c, storage.context, "Context provider");
     c->add_option("--runs", storage.runs, "Timed runs per measurement")
         ->type_name("N")
         ->check(CLI::Range(1, 100000))

@@ -15,6 +15,7 @@
 #include "core/context.hpp"
 #include "core/session.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
 #include "examples/synvis/bench_timing.hpp"
@@ -140,12 +141,7 @@ CLI::App* addCrossoverCommand(CLI::App& parent, CrossoverOptions*& options) {
         ->type_name("N")
         ->check(CLI::Range(0, 1000))
         ->capture_default_str();
-    std::vector<std::string> contexts = {"auto"};
-    for (const ContextProviderInfo& p : contextProviders()) contexts.push_back(p.name);
-    c->add_option("--context", storage.context, "Context provider for every back end")
-        ->type_name("CONTEXT")
-        ->check(CLI::IsMember(contexts))
-        ->capture_default_str();
+    addContextOption(*c, storage.context, "Context provider for every back end");
     c->add_flag("--quick", storage.quick,
                 "A tiny grid for tests: sizes 64,100, 2 runs, the default scene (unless given explicitly)");
     return c;

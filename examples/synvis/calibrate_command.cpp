@@ -12,6 +12,7 @@
 #include "core/reduction_choice.hpp"
 #include "core/session.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
 #include "examples/synvis/cli_report.hpp"
@@ -104,12 +105,7 @@ CLI::App* addCalibrateCommand(CLI::App& parent, CalibrateOptions*& options) {
         ->type_name("BACKEND")
         ->check(CLI::IsMember(backend_names))
         ->capture_default_str();
-    std::vector<std::string> contexts = {"auto"};
-    for (const ContextProviderInfo& p : contextProviders()) contexts.push_back(p.name);
-    c->add_option("--context", storage.context, "Context provider")
-        ->type_name("CONTEXT")
-        ->check(CLI::IsMember(contexts))
-        ->capture_default_str();
+    addContextOption(*c, storage.context, "Context provider");
     c->add_option("--out", storage.out, "Calibration file to write (default: the cache path above)")->type_name("FILE");
     c->add_option("--sizes", storage.sizes, "View sizes to measure: N (N x N) or WxH, comma-separated")
         ->type_name("SIZES")

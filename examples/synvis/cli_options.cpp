@@ -95,6 +95,13 @@ std::string parseSize(const std::string& text, ImageSize& size) {
     return {};
 }
 
+void addContextOption(CLI::App& command, std::string& context, const std::string& help) {
+    command.add_option("--context", context, help)
+        ->type_name("CONTEXT")
+        ->check(CLI::IsMember(contextChoices()))
+        ->capture_default_str();
+}
+
 void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_option("scene", options.scene_path,
                    "Scene file (JSON, \"synvis_scene\": 1); without one, the built-in default scene")

@@ -38,6 +38,8 @@ struct InfoOptions {
 };
 
 void addRunOptions(CLI::App& run, RunOptions& options);
+// --context, one of "auto" and the context providers, as every command spells it.
+void addContextOption(CLI::App& command, std::string& context, const std::string& help = "Context provider");
 void addInfoOptions(CLI::App& info, InfoOptions& options);
 
 // Parses "WxH" with both positive; an empty string on success, else what is wrong with it.

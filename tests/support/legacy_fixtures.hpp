@@ -197,6 +197,20 @@ inline CliRun runCli(const std::string& args, const std::string& env_prefix = ""
     return run;
 }
 
+// Whether `synvis info` finds a working context; GL-dependent CLI cases say so when it does not.
+inline bool haveGl() {
+    static const bool have = runCli("info").exit_code == 0;
+    return have;
+}
+
+#define SKIP_WITHOUT_GL()                                                               \
+    do {                                                                                \
+        if (!synvis::testing::haveGl()) {                                               \
+            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)"); \
+            return;                                                                     \
+        }                                                                               \
+    } while (0)
+
 // One entry of a `--json` result's "targets" (nlohmann::json or ordered_json).
 template <class Json>
 TargetResult targetFromJson(const Json& t) {
