@@ -117,6 +117,46 @@ Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, co
     return device.drawShadowMap(pass);
 }
 
+// The shadow map's projection where the plan has a shadow pass and the context can draw one; why
+// not, in `warnings`, where it cannot.
+ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, const Observer& observer,
+                                     const Caps& caps, std::vector<std::string>& warnings) {
+    if (!plan.shadows) return {};
+    if (shadowingLightCount(scene) > 1)
+        warnings.push_back("more than one directional light has \"shadows\": true; only the first casts them");
+    const Lighting lighting = lightingOf(scene);
+    if (Status usable = shadowsUsable(caps, lighting); !usable) {
+        warnings.push_back(usable.error().message);
+        return {};
+    }
+    return fitShadowProjection(scene, observer, plan.shadow_casters, lighting.to_light[lighting.shadow_light],
+                               std::min(caps.maxTargetWidth(), caps.maxTargetHeight()));
+}
+
+// One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
+// own map, in the same projection, so its self-shadows fall where they fall in the whole scene).
+Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
+                                           const PassPlan& plan, const ShadowProjection& shadow,
+                                           const PlannedTarget& planned, const glm::mat4& mvp,
+                                           const glm::vec4& clear_color) {
+    const Object& object = scene.objects[std::size_t(planned.object)];
+    rhi::ScenePassDesc alone;
+    alone.label = "target only: " + object.name;
+    alone.scissor = planned.rect;
+    alone.clear_color = clear_color;
+    alone.eye = observer.eye;
+    alone.fog = false;
+    alone.draws = {{planned.object, targetId(planned.slot), mvp}};
+    if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
+        auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
+                                 shadow.texelRect(scene, planned.object));
+        if (!map) return map.error();
+        alone.shadow_map = *map;
+        alone.draws[0].shadow_lookup = shadow.lookupMatrix(object.model);
+    }
+    return alone;
+}
+
 // Ends the device's GPU timer on every way out of a query, errors included.
 class GpuTimerScope {
 public:
@@ -165,17 +205,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.height = h;
 
     GpuTimerScope gpu_timer(device);
-    const Lighting lighting = lightingOf(scene);
-    ShadowProjection shadow;
-    if (plan.shadows) {
-        if (Status usable = shadowsUsable(device.caps(), lighting); !usable)
-            result.warnings.push_back(usable.error().message);
-        else
-            shadow = fitShadowProjection(scene, observer, plan.shadow_casters, lighting.to_light[lighting.shadow_light],
-                                         std::min(device.caps().maxTargetWidth(), device.caps().maxTargetHeight()));
-        if (shadowingLightCount(scene) > 1)
-            result.warnings.push_back("more than one directional light has \"shadows\": true; only the first casts them");
-    }
+    const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device.caps(), result.warnings);
 
     // Whole scene, as planned: targets in their own IDs, everything else "other".
     const std::vector<int> targets = scene.targetIndices();
@@ -237,23 +267,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
 
         // The target alone, limited to its screen rectangle.
         const auto t_target = Clock::now();
-        rhi::ScenePassDesc alone;
-        alone.label = "target only: " + object.name;
-        alone.scissor = target.screen_rect;
-        alone.clear_color = scene_pass.clear_color;
-        alone.eye = observer.eye;
-        alone.fog = false;  // the target as it looks with nothing between it and the eye
-        alone.draws = {{planned.object, targetId(planned.slot), mvp}};
-        // Alone, the target is shadowed only by itself: its own map, in the same projection, so its
-        // self-shadows fall where they fall in the whole scene.
-        if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
-            auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
-                                     shadow.texelRect(scene, planned.object));
-            if (!map) return map.error();
-            alone.shadow_map = *map;
-            alone.draws[0].shadow_lookup = shadow.lookupMatrix(object.model);
-        }
-        SYNVIS_TRY(device.drawScene(target_rt, alone));
+        auto alone = targetAlonePass(device, scene, observer, plan, shadow, planned, mvp, scene_pass.clear_color);
+        if (!alone) return alone.error();
+        SYNVIS_TRY(device.drawScene(target_rt, *alone));
         device.finish();
         result.timing_ms.render += msSince(t_target);
 
