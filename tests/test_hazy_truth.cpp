@@ -45,19 +45,9 @@ Observer frontObserver(int width, int height) {
     return o;
 }
 
-HazyShape shapeOf(PlanarShape geometry, glm::dvec3 color, Surface surface = Surface::Opaque,
-                  double alpha = 1.0) {
-    HazyShape s;
-    s.geometry = std::move(geometry);
-    s.surface = surface;
-    s.color = color;
-    s.alpha = alpha;
-    return s;
-}
-
 // The target: a box tilted so that three faces show, in a colour far from every other surface's.
 HazyShape crate(glm::dvec3 centre = {0, 0, 0}, double scale = 1.0) {
-    return shapeOf(box("crate", centre, glm::dvec3(1.2, 0.9, 0.8) * scale, true, {25, 35, 5}),
+    return hazyShape(box("crate", centre, glm::dvec3(1.2, 0.9, 0.8) * scale, true, {25, 35, 5}),
                    {0.90, 0.25, 0.05});
 }
 
@@ -129,16 +119,16 @@ std::vector<HazyCase> hazyCases() {
     std::vector<HazyCase> cases;
     cases.push_back(
         makeCase("behind a translucent pane",
-                 sceneWith({crate(), shapeOf(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)})));
+                 sceneWith({crate(), hazyShape(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)})));
     {
         // Hung high, so that the crate sees the net's lower half (v from 0.24 to 0.39), where the rows are.
         PlanarShape net = leftHalf("net");
         net.centre.y = 1.5;
         cases.push_back(
-            makeCase("behind a cut-out net", sceneWith({crate(), shapeOf(net, kCord, Surface::CutOut)})));
+            makeCase("behind a cut-out net", sceneWith({crate(), hazyShape(net, kCord, Surface::CutOut)})));
     }
     cases.push_back(
-        makeCase("behind an opaque wall", sceneWith({crate(), shapeOf(leftHalf("wall"), kWall)})));
+        makeCase("behind an opaque wall", sceneWith({crate(), hazyShape(leftHalf("wall"), kWall)})));
     {
         // 30 units away in fog of density 0.3: exp(-9), about 1e-4 of the crate's own colour is left.
         HazyScene fog = sceneWith({crate({0, 0, -20}, 3.0)});
@@ -148,11 +138,11 @@ std::vector<HazyCase> hazyCases() {
     }
     cases.push_back(
         makeCase("in the open",
-                 sceneWith({crate(), shapeOf(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
+                 sceneWith({crate(), hazyShape(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
     {
         // Fog thin enough to leave most of the colour (exp(-0.2) at 10 units), still changing it by
         // 10 levels or more: the crate is hazy all over, through the pane and beside it.
-        HazyScene fog = sceneWith({crate(), shapeOf(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)});
+        HazyScene fog = sceneWith({crate(), hazyShape(leftHalf("pane"), kGlass, Surface::Translucent, 0.5)});
         fog.fog.color = {0.6f, 0.7f, 0.8f};
         fog.fog.density = 0.02f;
         cases.push_back(makeCase("light fog and a pane", fog));
@@ -162,24 +152,24 @@ std::vector<HazyCase> hazyCases() {
         // covers a quarter of it): pane, net (here smaller than a pixel per texel), wall, then the
         // open, where a second target stands in front of it.
         HazyShape banner =
-            shapeOf(rectangle("banner", {0, 0, 0}, {3, 1.5}, true, {0, 10, 0}), {0.90, 0.25, 0.05});
-        HazyShape post = shapeOf(box("post", {2.2, -0.3, 2}, {0.2, 2, 0.2}, true), {0.10, 0.85, 0.15});
+            hazyShape(rectangle("banner", {0, 0, 0}, {3, 1.5}, true, {0, 10, 0}), {0.90, 0.25, 0.05});
+        HazyShape post = hazyShape(box("post", {2.2, -0.3, 2}, {0.2, 2, 0.2}, true), {0.10, 0.85, 0.15});
         cases.push_back(makeCase(
             "pane, net, wall and a second target",
             sceneWith({banner, post,
-                       shapeOf(rectangle("pane", {-1.125, 0, 5}, {0.375, 4}, false), kGlass,
+                       hazyShape(rectangle("pane", {-1.125, 0, 5}, {0.375, 4}, false), kGlass,
                                Surface::Translucent, 0.5),
-                       shapeOf(rectangle("net", {-0.375, 0, 5}, {0.375, 4}, false), kCord, Surface::CutOut),
-                       shapeOf(rectangle("wall", {0.375, 0, 5}, {0.375, 4}, false), kWall)})));
+                       hazyShape(rectangle("net", {-0.375, 0, 5}, {0.375, 4}, false), kCord, Surface::CutOut),
+                       hazyShape(rectangle("wall", {0.375, 0, 5}, {0.375, 4}, false), kWall)})));
     }
     // Shadows: the left half of the crate under a slab in view; the whole crate under a slab above the
     // view (a caster outside the frustum still shades); and a shadow-casting sun with nothing in its
     // way, where a map that shadows lit faces by itself (acne) would turn the crate hazy.
-    cases.push_back(makeCase("half in a shadow", inSunlight({crate(), shapeOf(canopy("canopy", 2.5, -3, 0), kWall)})));
+    cases.push_back(makeCase("half in a shadow", inSunlight({crate(), hazyShape(canopy("canopy", 2.5, -3, 0), kWall)})));
     cases.push_back(makeCase("in the shadow of a caster out of view",
-                             inSunlight({crate(), shapeOf(canopy("cloud", 8.0, -3, 3), kWall)})));
+                             inSunlight({crate(), hazyShape(canopy("cloud", 8.0, -3, 3), kWall)})));
     cases.push_back(makeCase("in the sun, casting its own shadow",
-                             inSunlight({crate(), shapeOf(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
+                             inSunlight({crate(), hazyShape(box("post", {-3.5, 0, 0}, {0.3, 2, 0.3}, false), kWall)})));
     return cases;
 }
 
@@ -513,8 +503,8 @@ TEST_SUITE("hazy") {
     TEST_CASE("hazy truth: cut-away texels hide nothing, cords hide what is behind them") {
         // A target filling the view behind a net filling the view: hidden exactly where the cords are.
         HazyScene s =
-            sceneWith({shapeOf(rectangle("backdrop", {0, 0, 0}, {100, 100}, true), {0.9, 0.25, 0.05}),
-                       shapeOf(rectangle("net", {0, 0, 5}, {2.5, 4}, false), kCord, Surface::CutOut)});
+            sceneWith({hazyShape(rectangle("backdrop", {0, 0, 0}, {100, 100}, true), {0.9, 0.25, 0.05}),
+                       hazyShape(rectangle("net", {0, 0, 5}, {2.5, 4}, false), kCord, Surface::CutOut)});
         const HazyTruthCounts truth = hazyTruth(s);
         const HazyTargetTruth& t = truth.targets.at(0);
         INFO("total ", t.total, ", visible ", t.visible, " (+-", t.visible_ambiguous, "), hidden ", t.hidden,

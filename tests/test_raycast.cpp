@@ -99,23 +99,15 @@ CutOutTexture cordTexture() {
     return {alphaTexture(n, n, alpha), 0.5};
 }
 
-HazyShape hazyShape(PlanarShape geometry, Surface surface, glm::dvec3 color, double alpha = 1.0) {
-    HazyShape s;
-    s.geometry = std::move(geometry);
-    s.surface = surface;
-    s.color = color;
-    s.alpha = alpha;
-    return s;
-}
 
 // The target of targetWith() behind a translucent pane over its left half (as the eye sees it) and
 // a cut-out net over its right half.
 HazyScene paneAndNet() {
     HazyScene s;
-    s.shapes.push_back(hazyShape(box("target", {0, 0, 0}, {2, 3, 0.5}, true), Surface::Opaque, {0.9, 0.25, 0.05}));
-    s.shapes.push_back(hazyShape(rectangle("pane", {2.5, 0, -10}, {2.5, 4}, false), Surface::Translucent,
-                                 {0.8, 0.9, 1.0}, 0.5));
-    s.shapes.push_back(hazyShape(rectangle("net", {-2.5, 0, -10}, {2.5, 4}, false), Surface::CutOut, {0.3, 0.25, 0.2}));
+    s.shapes.push_back(hazyShape(box("target", {0, 0, 0}, {2, 3, 0.5}, true), {0.9, 0.25, 0.05}));
+    s.shapes.push_back(hazyShape(rectangle("pane", {2.5, 0, -10}, {2.5, 4}, false), {0.8, 0.9, 1.0},
+                                 Surface::Translucent, 0.5));
+    s.shapes.push_back(hazyShape(rectangle("net", {-2.5, 0, -10}, {2.5, 4}, false), {0.3, 0.25, 0.2}, Surface::CutOut));
     s.net = cordTexture();
     s.lights = plainLights();
     s.observer = eyeAt({0, 0, -50}, 320, 240);
@@ -216,8 +208,8 @@ TEST_CASE("panes are looked through and cut-away texels are not there, as the ha
 TEST_CASE("line of sight through a pane passes and says so; a net blocks only where its texels are") {
     HazyScene pane = paneAndNet();
     pane.shapes.resize(1);
-    pane.shapes.push_back(hazyShape(rectangle("pane", {0, 0, -10}, {5, 5}, false), Surface::Translucent,
-                                    {0.8, 0.9, 1.0}, 0.5));
+    pane.shapes.push_back(hazyShape(rectangle("pane", {0, 0, -10}, {5, 5}, false), {0.8, 0.9, 1.0},
+                                    Surface::Translucent, 0.5));
     const Scene through_glass = toSynvisScene(pane);
     const std::unique_ptr<raycast::EmbreeScene> rays = built(through_glass);
     CHECK(rays->hasTranslucency());
@@ -229,7 +221,7 @@ TEST_CASE("line of sight through a pane passes and says so; a net blocks only wh
     for (std::uint8_t alpha : {std::uint8_t(0), std::uint8_t(255)}) {
         HazyScene netted = paneAndNet();
         netted.shapes.resize(1);
-        netted.shapes.push_back(hazyShape(rectangle("net", {0, 0, -10}, {5, 5}, false), Surface::CutOut, {0.3, 0.25, 0.2}));
+        netted.shapes.push_back(hazyShape(rectangle("net", {0, 0, -10}, {5, 5}, false), {0.3, 0.25, 0.2}, Surface::CutOut));
         netted.net = {alphaTexture(8, 8, std::vector<std::uint8_t>(64, alpha)), 0.5};
         const Scene scene = toSynvisScene(netted);
         const std::unique_ptr<raycast::EmbreeScene> net_rays = built(scene);

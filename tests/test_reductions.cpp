@@ -122,15 +122,6 @@ PlanarCase planarCase(std::string name, std::vector<PlanarShape> shapes, int w, 
 
 // ---- the hazy algorithm: panes and fog make hazy pixels with colour differences -----------------
 
-HazyShape hazyShape(PlanarShape geometry, glm::dvec3 color, Surface surface = Surface::Opaque, double alpha = 1.0) {
-    HazyShape s;
-    s.geometry = std::move(geometry);
-    s.surface = surface;
-    s.color = color;
-    s.alpha = alpha;
-    return s;
-}
-
 HazyScene hazyScene(std::vector<HazyShape> shapes, int w, int h) {
     HazyScene s;
     s.shapes = std::move(shapes);

@@ -16,6 +16,15 @@
 
 namespace synvis::truth {
 
+HazyShape hazyShape(PlanarShape geometry, glm::dvec3 color, Surface surface, double alpha) {
+    HazyShape s;
+    s.geometry = std::move(geometry);
+    s.surface = surface;
+    s.color = color;
+    s.alpha = alpha;
+    return s;
+}
+
 std::vector<Light> plainLights() {
     Light ambient;
     ambient.type = Light::Type::Ambient;

@@ -32,6 +32,8 @@ struct HazyShape {
     double alpha = 1.0;  // Translucent only; Opaque and CutOut materials have alpha 1
 };
 
+HazyShape hazyShape(PlanarShape geometry, glm::dvec3 color, Surface surface = Surface::Opaque, double alpha = 1.0);
+
 // The one texture every CutOut shape uses: RGB white (so it leaves the colour alone), alpha per texel.
 // Sampled as the library samples it, bilinearly without mipmaps; the wrap mode is not part of the
 // contract, so the truth tries both REPEAT and CLAMP_TO_EDGE and calls a sample ambiguous where they
