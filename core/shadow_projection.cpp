@@ -24,11 +24,12 @@ struct LightBox {
 };
 
 // The objects' bounding-box corners in the light's view space.
-LightBox boundsInLightView(const Scene& scene, const std::vector<int>& objects, const glm::dmat4& light_view) {
+LightBox boundsInLightView(const Scene& scene, const std::vector<Bounds>& bounds, const std::vector<int>& objects,
+                           const glm::dmat4& light_view) {
     LightBox box;
     for (int index : objects) {
         const Object& object = scene.objects[std::size_t(index)];
-        const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+        const Bounds& b = bounds[std::size_t(index)];
         if (b.empty) continue;
         for (int corner = 0; corner < 8; ++corner) {
             const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
@@ -54,7 +55,7 @@ glm::mat4 ShadowProjection::lookupMatrix(const glm::mat4& model) const {
 
 rhi::Rect ShadowProjection::texelRect(const Scene& scene, int index) const {
     const Object& object = scene.objects[std::size_t(index)];
-    const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+    const Bounds& b = object_bounds[std::size_t(index)];
     if (b.empty) return {};
     const glm::dmat4 to_clip = view_proj * glm::dmat4(object.model);
     glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
@@ -75,10 +76,13 @@ ShadowProjection fitShadowProjection(const Scene& scene, const Observer& observe
     p.size = std::max(1, std::min({kMaxShadowMapSize, std::max(kMinShadowMapSize, 2 * std::max(observer.width,
                                                                                                 observer.height)),
                                    max_size}));
+    // Each object's box once: the fit and every target's texel rectangle read them.
+    p.object_bounds.clear();
+    for (const Object& object : scene.objects) p.object_bounds.push_back(meshBounds(scene.meshes[std::size_t(object.mesh)]));
     std::vector<int> receivers;
     for (int i = 0; i < int(scene.objects.size()); ++i) {
         const Object& object = scene.objects[std::size_t(i)];
-        const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
+        const Bounds& b = p.object_bounds[std::size_t(i)];
         if (object.target && !b.empty &&
             screenExtent(b, modelViewProjection(observer, object.model), observer.width, observer.height).inView())
             receivers.push_back(i);
@@ -89,8 +93,8 @@ ShadowProjection fitShadowProjection(const Scene& scene, const Observer& observe
     const glm::dvec3 up = std::abs(dir.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
     // Looking from the light toward the scene: view-space z is negative in front.
     const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -dir, up);
-    const LightBox receiving = boundsInLightView(scene, receivers, light_view);
-    const LightBox casting = boundsInLightView(scene, casters, light_view);
+    const LightBox receiving = boundsInLightView(scene, p.object_bounds, receivers, light_view);
+    const LightBox casting = boundsInLightView(scene, p.object_bounds, casters, light_view);
     if (receiving.empty() || casting.empty()) return p;
     // Across: the receivers (with a little margin so their silhouettes keep whole texels).
     const glm::dvec2 span = glm::dvec2(receiving.hi) - glm::dvec2(receiving.lo);

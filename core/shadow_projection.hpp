@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "core/rhi.hpp"
+#include "core/screen_rect.hpp"
 
 namespace synvis {
 
@@ -36,6 +37,7 @@ struct ShadowProjection {
     bool valid = false;        // false: nothing to fit (no receivers or no casters)
     glm::dmat4 view_proj{1.0}; // world -> the light's clip space ([-1, 1]^3 inside the map)
     int size = kMinShadowMapSize;
+    std::vector<Bounds> object_bounds;  // per scene object, in model space
 
     // The caster's matrix for the map pass: the light's clip space from the object.
     glm::mat4 casterMatrix(const glm::mat4& model) const;

@@ -60,12 +60,6 @@ Result<rhi::TextureId> CpuReadbackDevice::drawShadowMap(const rhi::ShadowMapPass
 }
 
 void CpuReadbackDevice::drawLitMask(const rhi::ScenePassDesc& pass, GLuint shadow_map) {
-    rhi::ScenePassDesc opaque = pass;
-    opaque.draws.clear();
-    for (const rhi::ObjectDraw& draw : pass.draws) {
-        const Object& object = scene_->objects[std::size_t(draw.object)];
-        if (scene_->materials[std::size_t(object.material)].alpha >= 1.0f) opaque.draws.push_back(draw);
-    }
     // Unit 1: the map's comparison (luminance 1 lit, 0 in shadow) times the white of the ID drawing.
     gl_.ActiveTexture(GL_TEXTURE0 + gl::kShadowMapUnit);
     gl_.Enable(GL_TEXTURE_2D);
@@ -79,8 +73,13 @@ void CpuReadbackDevice::drawLitMask(const rhi::ScenePassDesc& pass, GLuint shado
         gl_.Enable(enables[c]);
     }
     gl_.ActiveTexture(GL_TEXTURE0);
-    // drawObjects draws one object at a time; the planes follow each draw's lookup matrix.
-    for (const rhi::ObjectDraw& draw : opaque.draws) {
+    // One opaque object per drawObjects call: the planes follow each draw's lookup matrix.
+    rhi::ScenePassDesc one;
+    one.label = pass.label;
+    one.draws.resize(1);
+    for (const rhi::ObjectDraw& draw : pass.draws) {
+        const Object& object = scene_->objects[std::size_t(draw.object)];
+        if (scene_->materials[std::size_t(object.material)].alpha < 1.0f) continue;
         gl_.ActiveTexture(GL_TEXTURE0 + gl::kShadowMapUnit);
         for (int c = 0; c < 4; ++c) {
             const GLfloat plane[4] = {draw.shadow_lookup[0][c], draw.shadow_lookup[1][c], draw.shadow_lookup[2][c],
@@ -88,8 +87,7 @@ void CpuReadbackDevice::drawLitMask(const rhi::ScenePassDesc& pass, GLuint shado
             gl_.TexGenfv(coords[c], GL_OBJECT_PLANE, plane);
         }
         gl_.ActiveTexture(GL_TEXTURE0);
-        rhi::ScenePassDesc one = opaque;
-        one.draws = {draw};
+        one.draws[0] = draw;
         one.draws[0].id = 0xFFFFFF;  // white: the mask is the comparison itself
         drawObjects(one, rhi::AttachmentRole::ObjectId, lighting_);
     }
