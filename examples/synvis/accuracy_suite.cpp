@@ -9,6 +9,7 @@
 #include "core/mesh_primitives.hpp"
 #include "core/obj_loader.hpp"
 #include "core/scene_json.hpp"
+#include "core/screen_rect.hpp"
 
 namespace synvis::cli {
 
@@ -43,6 +44,18 @@ void addLights(Scene& scene) {
 
 glm::mat4 at(glm::vec3 position) { return glm::translate(glm::mat4(1.0f), position); }
 
+// A 512 x 512 eye; the suite renders it at each size of the sweep.
+Observer eyeAt(glm::vec3 eye, glm::vec3 look_at, float fov_y_deg, float near_plane, float far_plane) {
+    Observer o;
+    o.eye = eye;
+    o.look_at = look_at;
+    o.fov_y_deg = fov_y_deg;
+    o.width = o.height = 512;
+    o.near_plane = near_plane;
+    o.far_plane = far_plane;
+    return o;
+}
+
 // Figures 6 x 18 x 2 from 150 to 1800 units away, two of them half behind a wall: at 32 x 32 the
 // farthest is under a pixel, at 2048 x 2048 it is about 35 pixels tall.
 Scene farScene() {
@@ -73,27 +86,18 @@ Scene farScene() {
                                      at({p.x + 4.0f, 0, z - 10.0f}));
     }
     addLights(scene);
-    Observer eye;
-    eye.eye = {0, 2, -100};
-    eye.look_at = {0, 0, 1000};
-    eye.fov_y_deg = 30.0f;
-    eye.width = 512;
-    eye.height = 512;
-    eye.near_plane = 1.0f;
-    eye.far_plane = 5000.0f;
-    scene.observers.push_back(eye);
+    scene.observers.push_back(eyeAt({0, 2, -100}, {0, 0, 1000}, 30.0f, 1.0f, 5000.0f));
     return scene;
 }
 
 // Moves a mesh's bounding-box centre to `position`, its largest extent scaled to `size`, turned about Y.
 glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg) {
-    glm::vec3 low = mesh.positions.front(), high = low;
-    for (const glm::vec3& p : mesh.positions) low = glm::min(low, p), high = glm::max(high, p);
-    const glm::vec3 extent = high - low;
+    const Bounds b = meshBounds(mesh);
+    const glm::vec3 extent = b.hi - b.lo;
     const float scale = size / std::max(extent.x, std::max(extent.y, extent.z));
     glm::mat4 m = glm::rotate(at(position), glm::radians(yaw_deg), glm::vec3(0, 1, 0));
     m = glm::scale(m, glm::vec3(scale));
-    return glm::translate(m, -0.5f * (low + high));
+    return glm::translate(m, -b.centre());
 }
 
 // The Stanford bunny behind a crate and the textured Spot behind a fence, side by side.
@@ -116,15 +120,7 @@ Result<Scene> modelScene(const std::string& dir) {
     addObject(scene, "fence", makeQuad(9.0f, 30.0f), addMaterial(scene, "fence", {1.0f, 0.0f, 1.0f}), false,
               at({-20.0f, 0.0f, -15.0f}));
     addLights(scene);
-    Observer eye;
-    eye.eye = {0.0f, 6.0f, -70.0f};
-    eye.look_at = {0.0f, 0.0f, 0.0f};
-    eye.fov_y_deg = 45.0f;
-    eye.width = 512;
-    eye.height = 512;
-    eye.near_plane = 0.5f;
-    eye.far_plane = 1000.0f;
-    scene.observers.push_back(eye);
+    scene.observers.push_back(eyeAt({0.0f, 6.0f, -70.0f}, {0.0f, 0.0f, 0.0f}, 45.0f, 0.5f, 1000.0f));
     return scene;
 }
 
