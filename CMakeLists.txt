@@ -1,57 +1,68 @@
-cmake_minimum_required(VERSION 3.16)
-project(synvis VERSION 0.1.0 LANGUAGES C CXX)
+# 3.22: PROJECT_IS_TOP_LEVEL (3.21) and the tests' ENVIRONMENT_MODIFICATION (3.22).
+cmake_minimum_required(VERSION 3.22)
+project(synvis VERSION 0.2.0 DESCRIPTION "Synthetic vision: which targets an observer sees, from rendered images"
+        LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+# A consumer's build type is its own; only a top-level build without one gets ours.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
 option(SYNVIS_WITH_OSMESA "OSMesa context provider" ON)
 option(SYNVIS_WITH_GLFW "GLFW window context provider" ON)
 option(SYNVIS_WITH_GLX "GLX pbuffer context provider (X11; Debian: libx11-dev libglx-dev)" ON)
-option(SYNVIS_WITH_EMBREE "Embree ray-casting ground truth and peer" ON)
-option(SYNVIS_BUILD_TESTS "doctest unit and end-to-end tests" ON)
+# What a project that adds synvis as a sub-directory rarely wants: on only when synvis is the top level.
+option(SYNVIS_BUILD_CLI "The synvis command line (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
+option(SYNVIS_WITH_EMBREE "Embree ray-casting ground truth and peer (for the CLI's benches and the tests)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(SYNVIS_BUILD_TESTS "doctest unit and end-to-end tests" ${PROJECT_IS_TOP_LEVEL})
+option(SYNVIS_BUILD_EXAMPLES "The library examples" ${PROJECT_IS_TOP_LEVEL})
+option(SYNVIS_INSTALL "Install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 
+include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# pkg-config prefixes carry the project's name, so they cannot clash with a consumer's own.
+pkg_check_modules(SYNVIS_EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(SYNVIS_STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
-find_package(CLI11 REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(SYNVIS_WITH_OSMESA)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(SYNVIS_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
 if(SYNVIS_WITH_GLFW)
   find_package(glfw3 3.3 REQUIRED)
 endif()
 if(SYNVIS_WITH_GLX)
-  pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11)
-  pkg_check_modules(GLX REQUIRED IMPORTED_TARGET glx)
+  pkg_check_modules(SYNVIS_X11 REQUIRED IMPORTED_TARGET x11)
+  pkg_check_modules(SYNVIS_GLX REQUIRED IMPORTED_TARGET glx)
 endif()
 if(SYNVIS_WITH_EMBREE)
   find_package(embree 3 REQUIRED)
 endif()
 
 set(SYNVIS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+set(SYNVIS_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+
+# The version, from project() above, for C++ (<synvis/version.hpp>) and `synvis --version`.
+configure_file(cmake/version.hpp.in ${SYNVIS_GENERATED_DIR}/include/synvis/version.hpp @ONLY)
 
 # Shaders are files in shaders/, turned into string constants at build time so the library
 # works from any directory.
-file(GLOB SYNVIS_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
-set(SYNVIS_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/shader_sources.cpp)
+file(GLOB SYNVIS_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(SYNVIS_SHADER_CPP ${SYNVIS_GENERATED_DIR}/shader_sources.cpp)
 add_custom_command(
   OUTPUT ${SYNVIS_SHADER_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SYNVIS_SHADER_CPP} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders
-          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${SYNVIS_SHADER_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SYNVIS_SHADER_CPP} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${SYNVIS_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders")
 
-file(GLOB SYNVIS_CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
-file(GLOB SYNVIS_GL_SOURCES CONFIGURE_DEPENDS backends/gl/*.cpp)
-file(GLOB SYNVIS_BACKEND_SOURCES CONFIGURE_DEPENDS backends/*.cpp backends/fbo_mrt/*.cpp backends/rtt_copy/*.cpp
-  backends/cpu_readback/*.cpp)
+file(GLOB_RECURSE SYNVIS_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+file(GLOB SYNVIS_BACKEND_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/backends/*.cpp ${PROJECT_SOURCE_DIR}/backends/gl/*.cpp
+  ${PROJECT_SOURCE_DIR}/backends/fbo_mrt/*.cpp ${PROJECT_SOURCE_DIR}/backends/rtt_copy/*.cpp
+  ${PROJECT_SOURCE_DIR}/backends/cpu_readback/*.cpp)
 set(SYNVIS_CONTEXT_SOURCES
   backends/context/context_registry.cpp
   backends/context/egl_common.cpp
@@ -68,82 +79,88 @@ if(SYNVIS_WITH_GLX)
   list(APPEND SYNVIS_CONTEXT_SOURCES legacy/glx_pbuffer_context.cpp)
 endif()
 
-# The ray-casting peer (Embree): line-of-sight rays and rays per pixel, beside synthetic vision.
-set(SYNVIS_RAYCAST_SOURCES "")
-if(SYNVIS_WITH_EMBREE)
-  file(GLOB SYNVIS_RAYCAST_SOURCES CONFIGURE_DEPENDS raycast/*.cpp)
-endif()
-
-add_library(synvis STATIC
-  ${SYNVIS_CORE_SOURCES} ${SYNVIS_GL_SOURCES} ${SYNVIS_BACKEND_SOURCES} ${SYNVIS_CONTEXT_SOURCES}
-  ${SYNVIS_RAYCAST_SOURCES} ${SYNVIS_SHADER_CPP})
-target_include_directories(synvis PUBLIC ${CMAKE_SOURCE_DIR})
+# BUILD_SHARED_LIBS picks static (the default) or shared, as CMake users expect.
+add_library(synvis ${SYNVIS_CORE_SOURCES} ${SYNVIS_BACKEND_SOURCES} ${SYNVIS_CONTEXT_SOURCES} ${SYNVIS_SHADER_CPP})
+add_library(synvis::synvis ALIAS synvis)
+set_target_properties(synvis PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                        POSITION_INDEPENDENT_CODE ON)
+target_compile_features(synvis PUBLIC cxx_std_17)
+# Consumers see the public headers only (<synvis/...>); the library's own sources also reach core/.
+target_include_directories(synvis
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
+         $<BUILD_INTERFACE:${SYNVIS_GENERATED_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(synvis PRIVATE ${SYNVIS_WARNINGS})
-target_compile_definitions(synvis PUBLIC
-  $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
-  $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
-  $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>
-  $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>
-  GLM_FORCE_CTOR_INIT)
+target_compile_definitions(synvis
+  PUBLIC GLM_FORCE_CTOR_INIT
+  PRIVATE $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
+          $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
+          $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>)
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
-target_link_libraries(synvis PUBLIC glm::glm PRIVATE PkgConfig::EGL nlohmann_json::nlohmann_json
-  tinyobjloader::tinyobjloader PkgConfig::STB ${CMAKE_DL_LIBS})
+# Header-only dependencies stay out of the exported interface.
+target_link_libraries(synvis PUBLIC glm::glm
+  PRIVATE PkgConfig::SYNVIS_EGL tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS}
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:PkgConfig::SYNVIS_STB>)
 if(SYNVIS_WITH_OSMESA)
-  target_link_libraries(synvis PRIVATE PkgConfig::OSMESA)
+  target_link_libraries(synvis PRIVATE PkgConfig::SYNVIS_OSMESA)
 endif()
 if(SYNVIS_WITH_GLFW)
   target_link_libraries(synvis PRIVATE glfw)
 endif()
-if(SYNVIS_WITH_EMBREE)
-  target_link_libraries(synvis PRIVATE embree)
-endif()
 if(SYNVIS_WITH_GLX)
   # libGLX (glvnd) and libX11 only: GLX entry points, not libGL's gl* symbols.
-  target_link_libraries(synvis PRIVATE PkgConfig::GLX PkgConfig::X11)
+  target_link_libraries(synvis PRIVATE PkgConfig::SYNVIS_GLX PkgConfig::SYNVIS_X11)
 endif()
 
-file(GLOB SYNVIS_CLI_SOURCES CONFIGURE_DEPENDS examples/synvis/*.cpp)
-add_executable(synvis_cli ${SYNVIS_CLI_SOURCES})
-set_target_properties(synvis_cli PROPERTIES OUTPUT_NAME synvis)
-target_compile_options(synvis_cli PRIVATE ${SYNVIS_WARNINGS})
-target_link_libraries(synvis_cli PRIVATE synvis CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The library's own tools (CLI, tests, benches) also reach the machinery behind the public headers.
+add_library(synvis_internals INTERFACE)
+target_include_directories(synvis_internals INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(synvis_internals INTERFACE synvis)
+target_compile_definitions(synvis_internals INTERFACE
+  $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
+  $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
+  $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>
+  $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>)
+
+# The ray-casting peer (Embree): line-of-sight rays and rays per pixel, beside synthetic vision.
+if(SYNVIS_WITH_EMBREE)
+  file(GLOB SYNVIS_RAYCAST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/raycast/*.cpp)
+  add_library(synvis_raycast STATIC ${SYNVIS_RAYCAST_SOURCES})
+  target_compile_options(synvis_raycast PRIVATE ${SYNVIS_WARNINGS})
+  target_link_libraries(synvis_raycast PUBLIC synvis_internals embree)
+  target_link_libraries(synvis_internals INTERFACE synvis_raycast)
+endif()
+
+if(SYNVIS_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  # The commands in a library of their own, so the tests can check the table and options directly.
+  file(GLOB SYNVIS_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/synvis/*.cpp)
+  list(REMOVE_ITEM SYNVIS_CLI_SOURCES ${PROJECT_SOURCE_DIR}/examples/synvis/main.cpp)
+  add_library(synvis_commands STATIC ${SYNVIS_CLI_SOURCES})
+  target_compile_options(synvis_commands PRIVATE ${SYNVIS_WARNINGS})
+  target_link_libraries(synvis_commands PUBLIC synvis_internals CLI11::CLI11 nlohmann_json::nlohmann_json)
+  add_executable(synvis_cli examples/synvis/main.cpp)
+  set_target_properties(synvis_cli PROPERTIES OUTPUT_NAME synvis)
+  target_compile_options(synvis_cli PRIVATE ${SYNVIS_WARNINGS})
+  target_link_libraries(synvis_cli PRIVATE synvis_commands)
+endif()
+
+if(SYNVIS_BUILD_EXAMPLES)
+  # The README's library example: the very file that tests/consumer builds against an installed package.
+  add_executable(synvis_first_query examples/first_query/first_query.cpp)
+  target_compile_options(synvis_first_query PRIVATE ${SYNVIS_WARNINGS})
+  target_link_libraries(synvis_first_query PRIVATE synvis::synvis)
+endif()
+
+if(SYNVIS_INSTALL)
+  include(cmake/install_package.cmake)
+endif()
 
 if(SYNVIS_BUILD_TESTS)
-  find_package(doctest REQUIRED)
+  if(NOT SYNVIS_BUILD_CLI)
+    message(FATAL_ERROR "SYNVIS_BUILD_TESTS needs SYNVIS_BUILD_CLI (the tests run the command line)")
+  endif()
   enable_testing()
-  file(GLOB SYNVIS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp tests/truth/*.cpp)
-  if(NOT SYNVIS_WITH_EMBREE)
-    list(FILTER SYNVIS_TEST_SOURCES EXCLUDE REGEX "embree")
-  endif()
-  add_executable(synvis_tests ${SYNVIS_TEST_SOURCES})
-  target_compile_options(synvis_tests PRIVATE ${SYNVIS_WARNINGS})
-  target_link_libraries(synvis_tests PRIVATE synvis doctest::doctest nlohmann_json::nlohmann_json)
-  target_compile_definitions(synvis_tests PRIVATE
-    SYNVIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SYNVIS_CLI_PATH="$<TARGET_FILE:synvis_cli>")
-  if(SYNVIS_WITH_EMBREE)
-    target_link_libraries(synvis_tests PRIVATE embree)
-  endif()
-  add_dependencies(synvis_tests synvis_cli)
-  include(${CMAKE_SOURCE_DIR}/cmake/test_registration.cmake)
-  include(${CMAKE_SOURCE_DIR}/cmake/planner_tests.cmake)
-  include(${CMAKE_SOURCE_DIR}/cmake/hazy_tests.cmake)
-  include(${CMAKE_SOURCE_DIR}/cmake/reduction_tests.cmake)
-  include(${CMAKE_SOURCE_DIR}/cmake/bench_tests.cmake)
-  include(${CMAKE_SOURCE_DIR}/cmake/raycast_tests.cmake)
-  add_test(NAME core COMMAND synvis_tests --test-suite=core --no-intro)
-  # No test reads the developer's own calibration cache: `auto` takes the documented default table
-  # unless a test writes a calibration of its own.
-  get_property(SYNVIS_ALL_TESTS DIRECTORY PROPERTY TESTS)
-  foreach(test ${SYNVIS_ALL_TESTS})
-    get_test_property(${test} ENVIRONMENT test_environment)
-    if(NOT test_environment MATCHES "SYNVIS_CALIBRATION=")
-      set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
-                   "SYNVIS_CALIBRATION=${CMAKE_BINARY_DIR}/no-calibration-for-tests.json")
-    endif()
-  endforeach()
+  add_subdirectory(tests)
 endif()
-
-add_executable(synvis_minimal_example examples/minimal/minimal_example.cpp)
-target_compile_options(synvis_minimal_example PRIVATE ${SYNVIS_WARNINGS})
-target_link_libraries(synvis_minimal_example PRIVATE synvis)

@@ -4,7 +4,7 @@
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
-#include "core/backend.hpp"
+#include "core/rhi/backend.hpp"
 
 namespace synvis {
 namespace {

@@ -1,7 +1,7 @@
 # Writes OUTPUT: one string constant per shaders/*.glsl file, looked up by file stem.
 file(GLOB files ${SHADER_DIR}/*.glsl)
 list(SORT files)
-set(body "// Generated from shaders/*.glsl by cmake/embed_shaders.cmake. Do not edit.\n#include \"core/shader_sources.hpp\"\n#include <cstring>\n\nnamespace synvis {\nnamespace {\nstruct Entry { const char* name; const char* source; };\nconst Entry kShaders[] = {\n")
+set(body "// Generated from shaders/*.glsl by cmake/embed_shaders.cmake. Do not edit.\n#include \"core/rhi/shader_sources.hpp\"\n#include <cstring>\n\nnamespace synvis {\nnamespace {\nstruct Entry { const char* name; const char* source; };\nconst Entry kShaders[] = {\n")
 foreach(f ${files})
   get_filename_component(stem ${f} NAME_WE)
   file(READ ${f} text)

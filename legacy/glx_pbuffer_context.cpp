@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "backends/context/gl_version_requests.hpp"
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 // Xlib last, and its `#define Status int` undone: it would turn synvis::Status into int.
 #include <GL/glx.h>

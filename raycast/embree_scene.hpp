@@ -18,8 +18,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
-#include "core/status.hpp"
+#include <synvis/scene.hpp>
+#include <synvis/status.hpp>
 
 namespace synvis::raycast {
 

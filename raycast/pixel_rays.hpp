@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/observer.hpp"
-#include "core/status.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/status.hpp>
 #include "raycast/embree_scene.hpp"
 
 namespace synvis::raycast {

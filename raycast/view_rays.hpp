@@ -4,7 +4,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "core/observer.hpp"
+#include <synvis/observer.hpp>
 #include "raycast/embree_scene.hpp"
 
 namespace synvis::raycast {

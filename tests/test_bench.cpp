@@ -15,12 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "core/bench_scenes.hpp"
-#include "core/reduction_choice.hpp"
-#include "core/session.hpp"
+#include "core/scene/bench_scenes.hpp"
+#include "core/counting/reduction_choice.hpp"
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 using namespace synvis::testing;
@@ -129,7 +130,7 @@ TEST_CASE("auto without a calibration takes the default table's choice, valid on
             const Observer& observer = c.scene.observers.front();
             for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color}) {
                 INFO(b.backend, " ", c.name, " ", algorithmName(algorithm));
-                const ReductionChoice expected = defaultTableChoice(session->device().caps(), session->backendName(),
+                const ReductionChoice expected = defaultTableChoice(synvis::SessionAccess::device(*session).caps(), session->backendName(),
                                                                     algorithm, observer.width, observer.height);
                 std::vector<Evaluation> runs = {evaluateWith(*session, b, observer, algorithm, "auto"),
                                                 evaluateWith(*session, b, observer, algorithm, "cpu")};
@@ -174,7 +175,7 @@ TEST_CASE("synvis calibrate writes a calibration that round-trips and that auto 
     const CalibrationPathScope scope(edited);
     const BackendUnderTest b{"egl", "fbo-mrt"};
     auto session = openSession(b, 64, 64);
-    CHECK(calibrationKey(session->device().caps(), session->backendName()) == calibration.key);
+    CHECK(calibrationKey(synvis::SessionAccess::device(*session).caps(), session->backendName()) == calibration.key);
     for (const auto& [size, expected] : std::vector<std::pair<int, std::string>>{{64, "pingpong:2"}, {40, "occlusion"}}) {
         const PlanarCase c = halfBehindWall(size, size);
         REQUIRE(session->setScene(c.scene).ok());
@@ -215,7 +216,7 @@ TEST_CASE("a malformed calibration file is a warning, and the default table coun
         CHECK(contains(runs[0].result.warnings[0], path.string()));
         CHECK(contains(runs[0].result.warnings[0], "default table"));
         CHECK(runs[0].result.reduction ==
-              defaultTableChoice(session->device().caps(), "fbo-mrt", Algorithm::FalseColor, 128, 96).reduction.name());
+              defaultTableChoice(synvis::SessionAccess::device(*session).caps(), "fbo-mrt", Algorithm::FalseColor, 128, 96).reduction.name());
         checkAgainstTruth(runs, c.truth);
         checkIdenticalAcrossCombinations(runs);
     }

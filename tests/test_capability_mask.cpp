@@ -19,14 +19,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/context.hpp"
-#include "core/default_scene.hpp"
-#include "core/session.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/default_scene.hpp>
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
+#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -163,7 +164,7 @@ TEST_CASE("disable framebuffer_object,texture_float: auto picks rtt-copy with RG
     options.disable = kLegacyMask;
     Result<std::unique_ptr<Session>> session = Session::create(options);
     REQUIRE_MESSAGE(session.ok(), (session.ok() ? std::string() : session.error().message));
-    const Caps& caps = (*session)->caps();
+    const Caps& caps = synvis::SessionAccess::caps(**session);
     CHECK(caps.gl_major >= 4);  // the unmodified context: only the mask makes it look old
     CHECK_FALSE(caps.framebuffer_object);
     CHECK_FALSE(caps.texture_float);
@@ -230,7 +231,7 @@ TEST_CASE("SYNVIS_DISABLE in the environment masks as SessionOptions::disable do
     options.context = "osmesa";
     Result<std::unique_ptr<Session>> session = Session::create(options);
     REQUIRE_MESSAGE(session.ok(), (session.ok() ? std::string() : session.error().message));
-    const Caps& caps = (*session)->caps();
+    const Caps& caps = synvis::SessionAccess::caps(**session);
     CHECK(std::count(caps.disabled.begin(), caps.disabled.end(), "framebuffer_object") == 1);
     CHECK(std::count(caps.disabled.begin(), caps.disabled.end(), "texture_float") == 1);
     session.value().reset();

@@ -2,7 +2,7 @@
 // renderings it prints (toJson, printTable, finaliseCounts) on hand-made results.
 #include <doctest/doctest.h>
 
-#include "core/algorithm.hpp"
+#include "core/query/pixel_compare.hpp"
 
 
 #include <cstdio>
@@ -14,8 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/results.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include <synvis/results.hpp>
+#include "examples/synvis/cli_table.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 
 namespace {
 
@@ -190,7 +191,7 @@ TEST_CASE("finaliseCounts fills hidden, the fractions and the status") {
     CHECK(target.hidden == 250);
     CHECK(target.visible_fraction == doctest::Approx(0.6));
     CHECK(target.hazy_fraction == doctest::Approx(0.15));
-    CHECK(target.status == "ok");
+    CHECK(target.status == synvis::TargetStatus::Ok);
 
     synvis::TargetResult all_visible;
     all_visible.total = all_visible.visible = 77;
@@ -204,7 +205,7 @@ TEST_CASE("finaliseCounts fills hidden, the fractions and the status") {
     CHECK(out_of_view.hidden == 0);
     CHECK(out_of_view.visible_fraction == 0.0);
     CHECK(out_of_view.hazy_fraction == 0.0);
-    CHECK(out_of_view.status == "not_in_view");
+    CHECK(out_of_view.status == synvis::TargetStatus::NotInView);
 
     // 8192 x 8192 and beyond: counts stay exact integers.
     synvis::TargetResult huge;
@@ -272,7 +273,7 @@ TEST_CASE("toJsonArray is an array of the same objects, empty included") {
 
 TEST_CASE("printTable: header, aligned columns, timing") {
     std::ostringstream out;
-    synvis::printTable(out, handMadeResult());
+    synvis::cli::printTable(out, handMadeResult());
     const std::vector<std::string> lines = linesOf(out.str());
     INFO("table:\n" << out.str());
     REQUIRE(lines.size() == 5);
@@ -299,7 +300,7 @@ TEST_CASE("printTable with no targets says so") {
     synvis::QueryResult result = handMadeResult();
     result.targets.clear();
     std::ostringstream out;
-    synvis::printTable(out, result);
+    synvis::cli::printTable(out, result);
     CHECK(contains(out.str(), "(no targets)"));
 }
 
@@ -330,8 +331,9 @@ TEST_CASE("synvis run on the default scene prints a table") {
     INFO("stderr: " << run.err);
     REQUIRE(run.exit_code == 0);
     checkMessageLines(run);
-    CHECK(contains(run.err, "synvis: context "));
-    CHECK(contains(run.err, "; back end "));
+    // One short line says what was chosen (`synvis: fbo-mrt on egl \u2014 llvmpipe, GL 4.5`); the why is for -v.
+    CHECK(contains(run.err, " on egl \u2014 "));
+    CHECK(!contains(run.err, "back end choices"));
     CHECK(contains(run.out, "figure"));
     CHECK(contains(run.out, "observer eye"));
     CHECK(contains(run.out, "visible %"));
@@ -393,7 +395,7 @@ TEST_CASE("synvis run --backend NAME runs that back end") {
         const CliRun run = runCli("run --json --backend " + backend);
         INFO("stderr: " << run.err);
         REQUIRE(run.exit_code == 0);
-        CHECK(contains(run.err, "back end " + backend));
+        CHECK(contains(run.err, "synvis: " + backend + " on "));
         const nlohmann::json results = nlohmann::json::parse(run.out);
         REQUIRE(results.size() == synvis::allAlgorithms().size());
         for (const nlohmann::json& result : results) {

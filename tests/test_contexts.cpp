@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis::context_detail {
 // Internal to backends/context/context_registry.cpp; tested directly because no machine can be

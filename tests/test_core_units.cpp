@@ -8,13 +8,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/algorithm.hpp"
-#include "core/caps.hpp"
-#include "core/count_encoding.hpp"
-#include "core/mesh_primitives.hpp"
-#include "core/observer.hpp"
-#include "core/reduction.hpp"
-#include "core/screen_rect.hpp"
+#include "core/query/pixel_compare.hpp"
+#include "core/rhi/caps.hpp"
+#include "core/counting/count_encoding.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/reduction.hpp>
+#include "core/query/screen_rect.hpp"
 
 using namespace synvis;
 

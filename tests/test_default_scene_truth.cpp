@@ -5,9 +5,9 @@
 
 #if SYNVIS_WITH_EMBREE
 
-#include "core/default_scene.hpp"
+#include <synvis/default_scene.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/embree_truth.hpp"
 
 using namespace synvis;

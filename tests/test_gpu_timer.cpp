@@ -2,8 +2,9 @@
 // says so with -1. (What the time is, is for benchmarks; here only that it is there.)
 #include <doctest/doctest.h>
 
-#include "core/default_scene.hpp"
-#include "core/session.hpp"
+#include <synvis/default_scene.hpp>
+#include <synvis/session.hpp>
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 
@@ -23,7 +24,7 @@ TEST_SUITE("backends") {
             auto first = (*session)->evaluate(scene.observers[0], Algorithm::FalseColor);
             REQUIRE(first);
             CHECK(first->timing_ms.gpu <= first->timing_ms.total + 1.0);
-            const bool timed = (*session)->device().caps().timer_query;
+            const bool timed = synvis::SessionAccess::device(**session).caps().timer_query;
             for (Algorithm algorithm : {Algorithm::Hazy, Algorithm::Color}) {
                 // Later queries find the timer free again (timers do not nest) and report a time
                 // inside the query's own wall-clock time.

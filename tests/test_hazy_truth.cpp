@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "core/algorithm.hpp"
-#include "core/reduction.hpp"
-#include "core/results.hpp"
-#include "core/session.hpp"
+#include "core/query/pixel_compare.hpp"
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/session.hpp>
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/hazy_truth.hpp"
 
@@ -386,9 +386,9 @@ void checkAgainstTruth(const HazyCase& c, const Evaluation& e) {
              expected.hidden_ambiguous, "), unobstructed ", expected.unobstructed, " (+-",
              expected.unobstructed_ambiguous, ")");
         INFO("library total ", got->total, ", visible ", got->visible, ", hazy ", got->hazy, ", hidden ",
-             got->hidden, ", mean colour difference ", got->mean_color_difference, ", status ", got->status);
+             got->hidden, ", mean colour difference ", got->mean_color_difference, ", status ", synvis::to_string(got->status));
         CHECK(got->visible + got->hazy + got->hidden == got->total);
-        CHECK(got->status == "ok");
+        CHECK(got->status == synvis::TargetStatus::Ok);
         CHECK(withinAmbiguity(got->total, expected.total, expected.total_ambiguous));
         CHECK(got->mean_color_difference >= 0.0);
         CHECK(got->mean_color_difference <= 1.0);

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "core/default_scene.hpp"
-#include "core/session.hpp"
+#include <synvis/default_scene.hpp>
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
+#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -38,7 +39,7 @@ std::unique_ptr<Session> openOsmesa(const std::string& backend, int width, int h
         Session::create(synvis::testing::sessionOptions("osmesa", backend, width, height));
     REQUIRE_MESSAGE(session.ok(), "osmesa/", backend,
                     " must work on any machine with Mesa: ", session.error().message);
-    const Caps& caps = (*session)->caps();
+    const Caps& caps = synvis::SessionAccess::caps(**session);
     INFO("context: ", (*session)->contextDescription(), "; caps: ", caps.versionLine());
     CHECK(caps.gl_major == 1);
     CHECK(caps.gl_minor == 5);

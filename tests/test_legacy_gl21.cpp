@@ -25,16 +25,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/context.hpp"
-#include "core/default_scene.hpp"
-#include "core/scene_json.hpp"
-#include "core/session.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/default_scene.hpp>
+#include <synvis/scene_file.hpp>
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
+#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -57,7 +58,7 @@ void requireGl21Overrides() {
 }
 
 void checkPretendsGl21(const Session& session) {
-    const Caps& caps = session.caps();
+    const Caps& caps = synvis::SessionAccess::caps(session);
     INFO("context: ", session.contextDescription(), "; caps: ", caps.versionLine());
     CHECK(caps.gl_major == 2);
     CHECK(caps.gl_minor == 1);

@@ -12,10 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "core/session.hpp"
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 using namespace synvis::truth;
@@ -71,8 +72,8 @@ TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
     REQUIRE_MESSAGE((*session)->backendName() == "rtt-copy", "auto chose ", (*session)->backendName(), ": ",
                     (*session)->selectionReason());
     INFO("context: ", (*session)->contextDescription());
-    REQUIRE((*session)->caps().maxTargetWidth() > kSide);
-    REQUIRE((*session)->caps().maxTargetHeight() > kSide);
+    REQUIRE(synvis::SessionAccess::caps(**session).maxTargetWidth() > kSide);
+    REQUIRE(synvis::SessionAccess::caps(**session).maxTargetHeight() > kSide);
 
     SUBCASE("a target filling the whole view counts every pixel: 16777216") {
         const PlanarCase c = makeCase("filling the whole view",

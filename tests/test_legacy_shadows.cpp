@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scene_json.hpp"
-#include "core/session.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include <synvis/scene_file.hpp>
+#include <synvis/session.hpp>
+#include "tests/support/gl_test_fixtures.hpp"
 
 using namespace synvis;
 using namespace synvis::testing;

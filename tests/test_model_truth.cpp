@@ -13,9 +13,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/image_io.hpp"
-#include "core/mesh_primitives.hpp"
-#include "core/obj_loader.hpp"
+#include "core/scene/image_io.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include "core/scene/obj_loader.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/truth/embree_truth.hpp"
 

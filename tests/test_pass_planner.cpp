@@ -9,11 +9,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/default_scene.hpp"
-#include "core/mesh_primitives.hpp"
-#include "core/observer.hpp"
-#include "core/pass_plan.hpp"
-#include "core/screen_rect.hpp"
+#include <synvis/default_scene.hpp>
+#include "core/scene/mesh_primitives.hpp"
+#include <synvis/observer.hpp>
+#include "core/query/pass_planner.hpp"
+#include "core/query/screen_rect.hpp"
 
 using namespace synvis;
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace {
 

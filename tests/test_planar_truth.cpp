@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 

@@ -8,9 +8,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/mesh_primitives.hpp"
-#include "core/rhi.hpp"
-#include "core/session.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/session.hpp>
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 
@@ -67,7 +68,7 @@ TEST_SUITE("backends") {
             auto session = Session::create(options);
             REQUIRE_MESSAGE(session, (session ? "" : session.error().message));
             REQUIRE((*session)->setScene(scene));
-            rhi::Device& device = (*session)->device();
+            rhi::Device& device = synvis::SessionAccess::device(**session);
             for (Algorithm algorithm : allAlgorithms()) {
                 CAPTURE(algorithmName(algorithm));
                 QueryOptions planned, unplanned;
@@ -89,7 +90,7 @@ TEST_SUITE("backends") {
                     CHECK(a->targets[i].visible == b->targets[i].visible);
                     CHECK(a->targets[i].hazy == b->targets[i].hazy);
                     seen += a->targets[i].total > 0;
-                    CHECK((a->targets[i].status == "ok") == (i < 4));
+                    CHECK((a->targets[i].status == synvis::TargetStatus::Ok) == (i < 4));
                 }
                 CHECK(seen == 4);
                 // The scene pass (one attachment: colour or IDs) draws only the 4 boxes in view; each is

@@ -17,7 +17,7 @@
 #include "raycast/embree_scene.hpp"
 #include "raycast/line_of_sight.hpp"
 #include "raycast/pixel_rays.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/hazy_truth.hpp"
 

@@ -14,15 +14,16 @@
 #include <string>
 #include <vector>
 
-#include "core/compute_counting.hpp"
-#include "core/mipmap_counting.hpp"
-#include "core/readback_counting.hpp"
-#include "core/rhi.hpp"
-#include "core/session.hpp"
+#include "core/counting/compute_counting.hpp"
+#include "core/counting/mipmap_counting.hpp"
+#include "core/counting/readback_counting.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
-#include "tests/support/legacy_fixtures.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/hazy_truth.hpp"
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 using namespace synvis::truth;
@@ -58,7 +59,7 @@ std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector
     for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
         std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", observer.width, observer.height, disable);
         REQUIRE(session->setScene(scene).ok());
-        const std::string choices = session->device().choices();
+        const std::string choices = synvis::SessionAccess::device(*session).choices();
         if (disable.empty())
             CHECK(choices.find("into pixel buffer objects") != std::string::npos);
         else
@@ -70,13 +71,13 @@ std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector
                 INFO(combination.label(), " on ", scene.source);
                 QueryOptions query;
                 query.reduction = *parseReduction(strategy.reduction);
-                session->device().resetCounters();
+                synvis::SessionAccess::device(*session).resetCounters();
                 Result<QueryResult> result = session->evaluate(observer, algorithm, query);
                 REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
                 CHECK(result->reduction == query.reduction.name());
                 // Histograms and query answers come back without a single pixel read back.
                 if (strategy.reduction == "compute" || strategy.reduction == "occlusion")
-                    CHECK(session->device().counters().pixels_read_back == 0);
+                    CHECK(synvis::SessionAccess::device(*session).counters().pixels_read_back == 0);
                 if (strategy.reduction == "compute") CHECK(result->count_encoding == "atomic-uint64");
                 if (strategy.reduction == "mipmap") CHECK(result->count_encoding == "float32-mipmap");
                 out.push_back({combination, std::move(*result)});
@@ -283,7 +284,7 @@ TEST_CASE("cpu-readback reads back through a PBO and without one: the same count
     std::vector<Evaluation> results;
     for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
         std::unique_ptr<Session> session = openSession("egl", "cpu-readback", 203, 151, disable);
-        const std::string choices = session->device().choices();
+        const std::string choices = synvis::SessionAccess::device(*session).choices();
         INFO(choices);
         CHECK(choices.find(disable.empty() ? "into a pixel buffer object" : "no pixel buffer objects") != std::string::npos);
         REQUIRE(session->setScene(c.scene).ok());
@@ -336,7 +337,7 @@ TEST_CASE("a 4096x4096 whole-view target counts 16777216 through compute and mip
     REQUIRE(c.truth.targets.front().total == std::uint64_t(kSide) * kSide);
     REQUIRE(c.truth.targets.front().total_ambiguous == 0);
     std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", kSide, kSide);
-    REQUIRE(session->caps().maxTargetWidth() >= kSide);
+    REQUIRE(synvis::SessionAccess::caps(*session).maxTargetWidth() >= kSide);
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> results;
     for (const char* reduction : {"compute", "mipmap"}) {

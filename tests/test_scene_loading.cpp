@@ -13,12 +13,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/default_scene.hpp"
-#include "core/image_io.hpp"
-#include "core/mesh_primitives.hpp"
-#include "core/obj_loader.hpp"
-#include "core/observer.hpp"
-#include "core/scene_json.hpp"
+#include <synvis/default_scene.hpp>
+#include "core/scene/image_io.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include "core/scene/obj_loader.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/scene_file.hpp>
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/scene_json.hpp"
-#include "core/session.hpp"
+#include <synvis/scene_file.hpp>
+#include <synvis/session.hpp>
+#include "core/query/session_access.hpp"
 
 using namespace synvis;
 
@@ -31,10 +32,10 @@ Run evaluate(Session& session, const Scene& scene, Algorithm algorithm, bool pla
     QueryOptions options;
     options.plan = plan;
     options.reduction = *parseReduction("cpu");
-    session.device().resetCounters();
+    synvis::SessionAccess::device(session).resetCounters();
     auto result = session.evaluate(scene.observers[0], algorithm, options);
     REQUIRE_MESSAGE(result, (result ? "" : result.error().message));
-    return {std::move(*result), session.device().counters()};
+    return {std::move(*result), synvis::SessionAccess::device(session).counters()};
 }
 
 void checkSameCounts(const QueryResult& a, const QueryResult& b) {

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/observer.hpp"
+#include <synvis/observer.hpp>
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 #if SYNVIS_WITH_EMBREE

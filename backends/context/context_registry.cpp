@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "backends/context/egl_common.hpp"
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis {
 
@@ -297,13 +297,12 @@ Result<std::unique_ptr<Context>> createAuto(const ContextOptions& options) {
         std::string rejected;
         if (context && options.reject_for_auto) rejected = options.reject_for_auto(**context);
         if (context && rejected.empty()) {
-            if (options.verbose) std::fprintf(stderr, "synvis: context auto: using %s\n", row.name);
+            if (options.log) options.log(LogLevel::Debug, std::string("context auto: using ") + row.name);
             return context;
         }
+        // A rejected context was created: its reason is the rejection, not an error it never had.
         failures.emplace_back(row.name, context ? std::string(row.name) + ": " + rejected : context.error().message);
-        if (options.verbose) {
-            std::fprintf(stderr, "synvis: context auto: %s\n", context.error().message.c_str());
-        }
+        if (options.log) options.log(LogLevel::Debug, "context auto: " + failures.back().second);
     }
     return unavailable(context_detail::describeAllProvidersFailed(failures));
 }

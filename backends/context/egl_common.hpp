@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis::egl {
 

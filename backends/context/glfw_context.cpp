@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis::context_detail {
 

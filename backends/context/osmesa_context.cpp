@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis::context_detail {
 

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "backends/gl/scene_shader.hpp"
-#include "core/scene.hpp"
+#include <synvis/scene.hpp>
 
 namespace synvis {
 
@@ -317,7 +317,7 @@ Status CpuReadbackDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* d
     if (id == 0 || id >= textures_.size() || textures_[id].rgba.empty())
         return internalError("cpu-readback: read-back of a dead texture");
     const CpuTexture& t = textures_[id];
-    SYNVIS_TRY(checkReadBack("cpu-readback", rect, t.width, t.height, 4, dst_bytes));
+    SYNVIS_TRY(rhi::checkReadBack("cpu-readback", rect, t.width, t.height, 4, dst_bytes));
     auto* out = static_cast<std::uint8_t*>(dst);
     for (int row = 0; row < rect.height; ++row)
         std::memcpy(out + std::size_t(row) * std::size_t(rect.width) * 4,

@@ -9,9 +9,9 @@
 #include "backends/gl/gl_functions.hpp"
 #include "backends/gl/gpu_timer.hpp"
 #include "backends/gl/pixel_pack_reads.hpp"
-#include "core/context.hpp"
-#include "core/lighting.hpp"
-#include "core/rhi.hpp"
+#include "core/rhi/context.hpp"
+#include "core/query/lighting.hpp"
+#include "core/rhi/rhi.hpp"
 
 namespace synvis {
 

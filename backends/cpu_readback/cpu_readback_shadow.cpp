@@ -10,7 +10,7 @@
 
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/gl/scene_shader.hpp"
-#include "core/scene.hpp"
+#include <synvis/scene.hpp>
 
 namespace synvis {
 

@@ -5,7 +5,7 @@
 #include "backends/gl/gl_formats.hpp"
 #include "backends/gl/gl_program.hpp"
 #include "backends/gl/glsl_dialect.hpp"
-#include "core/shader_sources.hpp"
+#include "core/rhi/shader_sources.hpp"
 
 namespace synvis {
 namespace {
@@ -231,7 +231,7 @@ Status FboMrtDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, s
     if (id == 0 || id >= textures_.size() || !textures_[id].name)
         return internalError("fbo-mrt: read-back of a dead texture");
     const TextureRecord& t = textures_[id];
-    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, t.width, t.height, rhi::bytesPerPixel(t.format), dst_bytes));
+    SYNVIS_TRY(rhi::checkReadBack("fbo-mrt", rect, t.width, t.height, rhi::bytesPerPixel(t.format), dst_bytes));
     if (rect.empty()) return {};
     const GlFormat f = glFormatOf(t.format);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer_);

@@ -70,7 +70,7 @@ Status FboMrtDevice::readTextureLevel(rhi::TextureId id, int level, rhi::Rect re
     auto size = bindForReading(id, level, "read-back");
     if (!size) return size.error();
     const TextureRecord& t = textures_[id];
-    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, size->width, size->height, rhi::bytesPerPixel(t.format), dst_bytes));
+    SYNVIS_TRY(rhi::checkReadBack("fbo-mrt", rect, size->width, size->height, rhi::bytesPerPixel(t.format), dst_bytes));
     const gl::GlFormat f = gl::glFormatOf(t.format);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     if (!rect.empty()) gl_.ReadPixels(rect.x, rect.y, rect.width, rect.height, f.format, f.type, dst);
@@ -87,7 +87,7 @@ Result<rhi::ReadBackId> FboMrtDevice::beginReadTexture(rhi::TextureId id, int le
     if (t.format != format)
         return internalError("fbo-mrt: read-back asked for another format than the texture's");
     const std::size_t texel = rhi::bytesPerPixel(t.format);
-    SYNVIS_TRY(checkReadBack("fbo-mrt", rect, size->width, size->height, texel, std::size_t(rect.area()) * texel));
+    SYNVIS_TRY(rhi::checkReadBack("fbo-mrt", rect, size->width, size->height, texel, std::size_t(rect.area()) * texel));
     const gl::GlFormat f = gl::glFormatOf(t.format);
     auto read = pixel_reads_.begin(gl_, caps_.pixel_buffer_object, name(), rect.x, rect.y, rect.width, rect.height,
                                    f.format, f.type, std::size_t(rect.area()) * texel);

@@ -3,7 +3,7 @@
 
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include "backends/gl/scene_shader.hpp"
-#include "core/scene.hpp"
+#include <synvis/scene.hpp>
 
 namespace synvis {
 

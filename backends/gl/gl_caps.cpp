@@ -6,7 +6,7 @@
 #include <string>
 
 #include "backends/gl/gl_functions.hpp"
-#include "core/backend.hpp"
+#include "core/rhi/backend.hpp"
 
 namespace synvis {
 namespace {
@@ -109,7 +109,7 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     if (const char* e = std::getenv("SYNVIS_DISABLE")) env_mask = e;
     const std::string full_mask = mask + (mask.empty() || env_mask.empty() ? "" : ",") + env_mask;
     const std::string bad = applyCapabilityMask(c, full_mask);
-    if (!bad.empty()) return badInput("capability mask '" + full_mask + "' (from --disable and SYNVIS_DISABLE): " + bad);
+    if (!bad.empty()) return badInput("capability mask '" + full_mask + "' (from SessionOptions::disable and SYNVIS_DISABLE): " + bad);
     return c;
 }
 

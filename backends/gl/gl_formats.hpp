@@ -1,8 +1,8 @@
 // The GL formats behind each RHI texture format, and the textures passes read, for the GL back ends.
 #pragma once
 #include "backends/gl/gl_functions.hpp"
-#include "core/rhi.hpp"
-#include "core/status.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

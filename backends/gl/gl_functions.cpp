@@ -1,6 +1,6 @@
 #include "backends/gl/gl_functions.hpp"
 
-#include "core/context.hpp"
+#include "core/rhi/context.hpp"
 
 namespace synvis::gl {
 

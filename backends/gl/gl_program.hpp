@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
-#include "core/rhi.hpp"
-#include "core/status.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/rhi.hpp"
+#include "core/rhi/rhi.hpp"
 
 namespace synvis::gl {
 

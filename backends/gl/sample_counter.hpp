@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "backends/gl/gl_functions.hpp"
-#include "core/status.hpp"
+#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
-#include "core/status.hpp"
+#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

@@ -3,7 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backends/gl/gl_formats.hpp"
-#include "core/shadow_projection.hpp"
+#include "core/query/shadow_projection.hpp"
 
 namespace synvis::gl {
 

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
-#include "core/lighting.hpp"
-#include "core/rhi.hpp"
-#include "core/scene.hpp"
+#include "core/query/lighting.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/scene.hpp>
 
 namespace synvis::gl {
 

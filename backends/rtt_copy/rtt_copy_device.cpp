@@ -6,7 +6,7 @@
 #include "backends/gl/gl_formats.hpp"
 #include "backends/gl/gl_program.hpp"
 #include "backends/gl/glsl_dialect.hpp"
-#include "core/shader_sources.hpp"
+#include "core/rhi/shader_sources.hpp"
 
 namespace synvis {
 namespace {
@@ -31,7 +31,7 @@ std::string rttCopyMissing(const Caps& c) {
     need(c.shaders, "GLSL 1.10");
     need(c.depth_texture, "ARB_depth_texture");
     need(c.default_framebuffer,
-         "a drawable (pbuffer, OSMesa buffer or window: --context egl-pbuffer, glx, osmesa or glfw)");
+         "a drawable (pbuffer, OSMesa buffer or window: context egl-pbuffer, glx, osmesa or glfw)");
     if (missing.empty()) return {};
     return "rtt-copy needs " + missing + "; this context has " + c.versionLine() +
            (c.default_framebuffer ? "" : ", no drawable");
@@ -240,7 +240,7 @@ Status RttCopyDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, 
         return internalError("rtt-copy: read-back of a dead texture");
     const TextureRecord& t = textures_[id];
     const std::size_t texel = rhi::bytesPerPixel(t.format);
-    SYNVIS_TRY(checkReadBack("rtt-copy", rect, t.width, t.height, texel, dst_bytes));
+    SYNVIS_TRY(rhi::checkReadBack("rtt-copy", rect, t.width, t.height, texel, dst_bytes));
     if (rect.empty()) return {};
     const GlFormat f = glFormatOf(t.format);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);

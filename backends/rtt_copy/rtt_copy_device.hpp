@@ -11,9 +11,9 @@
 #include "backends/gl/gpu_timer.hpp"
 #include "backends/gl/sample_counter.hpp"
 #include "backends/gl/scene_shader.hpp"
-#include "core/context.hpp"
-#include "core/lighting.hpp"
-#include "core/rhi.hpp"
+#include "core/rhi/context.hpp"
+#include "core/query/lighting.hpp"
+#include "core/rhi/rhi.hpp"
 
 namespace synvis {
 

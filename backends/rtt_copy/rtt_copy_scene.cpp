@@ -5,7 +5,7 @@
 
 #include "backends/gl/scene_shader.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
-#include "core/scene.hpp"
+#include <synvis/scene.hpp>
 
 namespace synvis {
 

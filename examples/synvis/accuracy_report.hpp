@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/status.hpp"
+#include <synvis/status.hpp>
 
 namespace synvis::cli {
 

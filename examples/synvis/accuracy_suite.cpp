@@ -4,12 +4,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/default_scene.hpp"
-#include "core/image_io.hpp"
-#include "core/mesh_primitives.hpp"
-#include "core/obj_loader.hpp"
-#include "core/scene_json.hpp"
-#include "core/screen_rect.hpp"
+#include <synvis/default_scene.hpp>
+#include "core/scene/image_io.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include "core/scene/obj_loader.hpp"
+#include <synvis/scene_file.hpp>
+#include "core/query/screen_rect.hpp"
 
 namespace synvis::cli {
 

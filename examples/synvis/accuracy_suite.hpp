@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
-#include "core/status.hpp"
+#include <synvis/scene.hpp>
+#include <synvis/status.hpp>
 
 namespace synvis::cli {
 

@@ -16,20 +16,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/algorithm.hpp"
-#include "core/backend.hpp"
-#include "core/context.hpp"
-#include "core/reduction.hpp"
-#include "core/session.hpp"
+#include "core/query/pixel_compare.hpp"
+#include "core/rhi/backend.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/reduction.hpp>
+#include <synvis/session.hpp>
 #include "examples/synvis/accuracy_report.hpp"
 #include "examples/synvis/accuracy_suite.hpp"
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_report.hpp"
+#include "examples/synvis/cli_output.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "raycast/embree_scene.hpp"
 #include "raycast/line_of_sight.hpp"
 #include "raycast/pixel_rays.hpp"
+#include "core/query/session_access.hpp"
 #endif
 
 namespace synvis::cli {
@@ -261,7 +263,7 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
     const Observer& base = scene.source->scene.observers.front();
     for (int size : sizes) {
         const Observer observer = resized(base, size);
-        const Caps& caps = backend.session->caps();
+        const Caps& caps = synvis::SessionAccess::caps(*backend.session);
         if ((caps.maxTargetWidth() > 0 && observer.width > caps.maxTargetWidth()) ||
             (caps.maxTargetHeight() > 0 && observer.height > caps.maxTargetHeight())) {
             printMessage("warning: " + backend.name + ": " + std::to_string(observer.width) + "x" +
@@ -346,13 +348,13 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
         rays_line += (rays_line.empty() ? "" : ", ") + std::to_string(packet) + ": " + s.str() + " ms";
         if (best_packet_ms < 0 || ms < best_packet_ms) best_packet_ms = ms, best_packet = packet;
     }
-    std::cout << "\nrays per pixel at 512x512 on the default scene, by packet size (2 threads): " << rays_line << "\n";
+    resultOutput() << "\nrays per pixel at 512x512 on the default scene, by packet size (2 threads): " << rays_line << "\n";
     if (!backend) {
-        std::cout << "bar: no back end ran, so the bar was not measured\n";
+        resultOutput() << "bar: no back end ran, so the bar was not measured\n";
         return;
     }
     if (Status set = backend->session->setScene(scene.source->scene); !set) {
-        std::cout << "bar: " << set.error().message << "\n";
+        resultOutput() << "bar: " << set.error().message << "\n";
         return;
     }
     QueryOptions query;
@@ -363,7 +365,7 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
     for (int run = 0; run <= bar_runs; ++run) {
         auto start = std::chrono::steady_clock::now();
         if (!backend->session->evaluate(observer, Algorithm::FalseColor, query)) {
-            std::cout << "bar: false-color on " << backend->name << " failed\n";
+            resultOutput() << "bar: false-color on " << backend->name << " failed\n";
             return;
         }
         const double sv = msSince(start);
@@ -373,7 +375,7 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
         if (run > 0) sv_times.push_back(sv), ray_times.push_back(rays);  // run 0 warms up
     }
     const double sv = median(sv_times), rays = median(ray_times);
-    std::cout << std::fixed << std::setprecision(3) << "bar: at equal resolution (512x512, default scene) synthetic vision "
+    resultOutput() << std::fixed << std::setprecision(3) << "bar: at equal resolution (512x512, default scene) synthetic vision "
               << "false-color on " << backend->name << " (" << query.reduction.name() << " reduction, render + count) takes "
               << sv << " ms against " << rays << " ms for Embree's ray per pixel (" << best_packet
               << "-ray packets, 2 threads), medians of " << bar_runs << " alternating runs: ray time / synthetic-vision time = "
@@ -511,7 +513,7 @@ int accuracyCommand(const AccuracyOptions& given) {
     if (runs.empty()) return reportError(unavailable("no back end of " + options.backends + " runs here"));
 
     const std::vector<AccuracySummary> summaries = summarise(rows);
-    printSummaryTable(std::cout, summaries);
+    printSummaryTable(resultOutput(), summaries);
     const std::string out = (std::filesystem::path(options.out_dir)).string();
     const std::string rows_csv = out + "/accuracy_rows.csv", summary_csv = out + "/accuracy_summary.csv";
     if (Status s = writeRowsCsv(rows_csv, rows); !s) return reportError(s.error());

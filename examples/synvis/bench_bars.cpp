@@ -8,20 +8,22 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/bench_scenes.hpp"
-#include "core/context.hpp"
-#include "core/observer.hpp"
-#include "core/rhi.hpp"
-#include "core/session.hpp"
+#include "core/scene/bench_scenes.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/observer.hpp>
+#include "core/rhi/rhi.hpp"
+#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
 #include "examples/synvis/bench_timing.hpp"
 #include "examples/synvis/cli_report.hpp"
+#include "examples/synvis/cli_output.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "raycast/embree_scene.hpp"
 #include "raycast/pixel_rays.hpp"
+#include "core/query/session_access.hpp"
 #endif
 
 namespace synvis::cli {
@@ -51,9 +53,9 @@ void printBar(const Bar& bar) {
     char line[512];
     std::snprintf(line, sizeof line, "bar: %s \u2014 measured %.2f (limit %s %.2f) %s", bar.text.c_str(), bar.measured,
                   bar.at_most ? "at most" : "at least", bar.limit, pass ? "PASS" : "MISS");
-    std::cout << line << "\n";
-    if (!bar.detail.empty()) std::cout << "     " << bar.detail << "\n";
-    std::cout.flush();
+    resultOutput() << line << "\n";
+    if (!bar.detail.empty()) resultOutput() << "     " << bar.detail << "\n";
+    resultOutput().flush();
 }
 
 std::string ms(double v) {
@@ -92,7 +94,7 @@ Result<Bar> queryAgainstBareRender(const BarsOptions& o, int side) {
     auto first = evaluateAuto(s, observer, Algorithm::FalseColor);  // also makes the context current
     if (!first) return first.error();
 
-    rhi::Device& device = s.device();
+    rhi::Device& device = synvis::SessionAccess::device(s);
     rhi::RenderTargetDesc desc{"bare render", side, side, {{rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId}},
                                true, false};
     auto target = device.createRenderTarget(desc);
@@ -301,7 +303,7 @@ int barsCommand(const BarsOptions& given) {
 #if SYNVIS_WITH_EMBREE
     report(againstPixelRays(o, small), "bar 4");
 #else
-    std::cout << "bar 4 (synthetic vision vs one Embree ray per pixel): this build has no Embree "
+    resultOutput() << "bar 4 (synthetic vision vs one Embree ray per pixel): this build has no Embree "
                  "(SYNVIS_WITH_EMBREE off); `synvis bench accuracy` prints it where Embree is built in\n";
 #endif
     return failed ? 1 : 0;

@@ -11,9 +11,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/backend.hpp"
-#include "core/context.hpp"
-#include "core/session.hpp"
+#include "core/rhi/backend.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
@@ -21,6 +21,7 @@
 #include "examples/synvis/bench_timing.hpp"
 #include "examples/synvis/cli_report.hpp"
 #include "examples/synvis/crossover_report.hpp"
+#include "examples/synvis/cli_output.hpp"
 
 namespace synvis::cli {
 
@@ -278,7 +279,7 @@ int crossoverCommand(const CrossoverOptions& given) {
 
     std::ostringstream table;
     printCrossoverTable(table, rows);
-    std::cout << table.str();
+    resultOutput() << table.str();
     std::ofstream(options.out_dir + "/crossover_table.txt", std::ios::binary) << table.str();
     for (const std::string& problem : writeCrossoverPlots(options.out_dir, rows)) printMessage("note: no plot " + problem);
     printMessage("wrote " + csv_path + " (" + std::to_string(rows.size()) + " rows), crossover_table.txt and plots in " +

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/algorithm.hpp"
-#include "core/scene.hpp"
+#include "core/query/pixel_compare.hpp"
+#include <synvis/scene.hpp>
 
 namespace CLI {
 class Validator;

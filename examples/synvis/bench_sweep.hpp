@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/algorithm.hpp"
-#include "core/reduction.hpp"
-#include "core/results.hpp"
-#include "core/session.hpp"
+#include "core/query/pixel_compare.hpp"
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/session.hpp>
 #include "examples/synvis/bench_timing.hpp"
 
 namespace synvis::cli {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/results.hpp"
+#include <synvis/results.hpp>
 
 namespace synvis::cli {
 

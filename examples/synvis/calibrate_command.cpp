@@ -7,15 +7,17 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/backend.hpp"
-#include "core/context.hpp"
-#include "core/reduction_choice.hpp"
-#include "core/session.hpp"
+#include "core/rhi/backend.hpp"
+#include "core/rhi/context.hpp"
+#include "core/counting/reduction_choice.hpp"
+#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
 #include "examples/synvis/cli_report.hpp"
+#include "examples/synvis/cli_output.hpp"
+#include "core/query/session_access.hpp"
 
 namespace synvis::cli {
 
@@ -50,7 +52,7 @@ Result<Calibration> calibrateBackend(const std::string& backend, const Calibrate
     const Scene scene = benchScene("default");
     SYNVIS_TRY((*session)->setScene(scene));
     Calibration calibration;
-    calibration.key = calibrationKey((*session)->device().caps(), (*session)->backendName());
+    calibration.key = calibrationKey(synvis::SessionAccess::device(**session).caps(), (*session)->backendName());
     calibration.context = (*session)->contextName();
     calibration.measured = utcNow();
     for (const ViewSize& size : sizes)
@@ -81,7 +83,7 @@ Result<Calibration> calibrateBackend(const std::string& backend, const Calibrate
             if (!best) continue;
             entry.reduction = best->name;
             entry.count_ms = best->count();
-            std::cout << "  " << backend << " " << size.text() << " " << entry.algorithm << ": " << entry.reduction
+            resultOutput() << "  " << backend << " " << size.text() << " " << entry.algorithm << ": " << entry.reduction
                       << " (" << entry.count_ms << " ms count time, of " << measured->strategies.size()
                       << " strategies)\n";
             calibration.entries.push_back(std::move(entry));
@@ -147,7 +149,7 @@ int calibrateCommand(const CalibrateOptions& o) {
         names.push_back(o.backend);
     int written = 0;
     for (const std::string& backend : names) {
-        std::cout << "calibrating " << backend << "\n";
+        resultOutput() << "calibrating " << backend << "\n";
         Result<Calibration> calibration = calibrateBackend(backend, o, sizes, algorithms);
         if (!calibration) {
             // A back end that cannot run here is only skipped when all were asked for.

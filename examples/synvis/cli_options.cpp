@@ -5,11 +5,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/algorithm.hpp"
-#include "core/backend.hpp"
-#include "core/caps.hpp"
-#include "core/context.hpp"
-#include "core/reduction.hpp"
+#include "core/query/pixel_compare.hpp"
+#include "core/rhi/backend.hpp"
+#include "core/rhi/caps.hpp"
+#include "core/rhi/context.hpp"
+#include <synvis/reduction.hpp>
 
 namespace synvis::cli {
 
@@ -142,6 +142,9 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_option("--observer", options.observer, "Evaluate only this observer of the scene")
         ->type_name("NAME");
     run.add_flag("--json", options.json, "Print one JSON array of results on stdout (DESIGN.md's schema)");
+    run.add_option("--output", options.output_path,
+                   "Write the JSON document (as --json prints it) to FILE; stdout keeps the tables unless --json")
+        ->type_name("FILE");
     run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
         ->type_name("DIR");
     addDisableOption(run, options.disable);
@@ -156,7 +159,7 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->type_name("N")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
-    run.add_flag("-v,--verbose", options.verbose, "Say what the library chose and why");
+    run.add_flag("-v,--verbose", options.verbose, "Say everything the library chose and why (by default one line says what it chose)");
 }
 
 void addInfoOptions(CLI::App& info, InfoOptions& options) {

@@ -23,6 +23,7 @@ struct RunOptions {
     std::string size;  // "WxH", already validated; empty: each observer's own size
     std::string observer;
     bool json = false;
+    std::string output_path;  // non-empty: the --json document is also written to this file
     std::string dump_images_dir;
     bool explain = false;  // print the pass plan and what it leaves out
     bool no_plan = false;  // the unplanned run: everything drawn, every target over the whole view

@@ -16,7 +16,18 @@ void printMessage(const std::string& message) {
 
 int reportError(const Error& error) {
     printMessage(error.message);
+    // The library speaks of its own options; here they have names a user can type.
+    if (error.kind == ErrorKind::Unavailable)
+        printMessage("hint: `synvis info` shows what works here; --context, --backend and --reduction choose "
+                     "another, and -v says why each was taken");
     return exitCodeFor(error.kind);
+}
+
+LogCallback logToStderr(bool verbose) {
+    return [verbose](LogLevel level, const std::string& message) {
+        if (level == LogLevel::Debug && !verbose) return;
+        printMessage(level == LogLevel::Warning ? "warning: " + message : message);
+    };
 }
 
 }  // namespace synvis::cli

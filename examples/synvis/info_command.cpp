@@ -1,4 +1,6 @@
+#include <synvis/version.hpp>
 #include "examples/synvis/info_command.hpp"
+#include "examples/synvis/cli_report.hpp"
 
 #include <iostream>
 #include <memory>
@@ -9,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/backend.hpp"
-#include "core/caps.hpp"
-#include "core/context.hpp"
-#include "examples/synvis/cli_version.hpp"
+#include "core/rhi/backend.hpp"
+#include "core/rhi/caps.hpp"
+#include "core/rhi/context.hpp"
+#include "examples/synvis/cli_output.hpp"
 
 namespace synvis::cli {
 
@@ -54,7 +56,7 @@ ProviderReport probeProvider(const ContextProviderInfo& provider, const InfoOpti
     report.name = provider.name;
     report.summary = provider.summary;
     ContextOptions context_options;
-    context_options.verbose = options.verbose;
+    context_options.log = logToStderr(options.verbose);
     Result<std::unique_ptr<Context>> context = createContext(provider.name, context_options);
     if (!context) {
         report.error = context.error().message;
@@ -116,7 +118,7 @@ void printCaps(std::ostream& out, const Caps& caps) {
 }
 
 void printReports(std::ostream& out, const std::vector<ProviderReport>& reports) {
-    out << "synvis " << versionString() << "\n";
+    out << "synvis " << SYNVIS_VERSION_STRING << "\n";
     for (const ProviderReport& report : reports) {
         out << "\ncontext " << report.name << " \u2014 " << report.summary << "\n";
         if (!report.works) {
@@ -160,7 +162,7 @@ nlohmann::ordered_json capsObject(const Caps& caps) {
 
 nlohmann::ordered_json reportsObject(const std::vector<ProviderReport>& reports) {
     nlohmann::ordered_json j;
-    j["synvis_version"] = versionString();
+    j["synvis_version"] = SYNVIS_VERSION_STRING;
     j["contexts"] = nlohmann::ordered_json::array();
     for (const ProviderReport& report : reports) {
         nlohmann::ordered_json c;
@@ -198,9 +200,9 @@ int infoCommand(const InfoOptions& options) {
         any_works = any_works || reports.back().works;
     }
     if (options.json)
-        std::cout << reportsObject(reports).dump(2) << "\n";
+        resultOutput() << reportsObject(reports).dump(2) << "\n";
     else
-        printReports(std::cout, reports);
+        printReports(resultOutput(), reports);
     if (!any_works) std::cerr << "synvis: no context provider works here\n";
     return any_works ? 0 : 3;
 }

@@ -5,11 +5,12 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <synvis/version.hpp>
 
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_report.hpp"
-#include "examples/synvis/cli_version.hpp"
+#include "examples/synvis/cli_output.hpp"
 #include "examples/synvis/info_command.hpp"
 #include "examples/synvis/run_command.hpp"
 
@@ -24,7 +25,7 @@ int runCli(int argc, char** argv) {
         "synvis: synthetic vision. Which targets can an observer see? Renders the scene off-screen "
         "from the observer's eye and compares images on the GPU.",
         "synvis"};
-    app.set_version_flag("--version", std::string("synvis ") + versionString());
+    app.set_version_flag("--version", std::string("synvis ") + SYNVIS_VERSION_STRING);
     app.require_subcommand(1);
 
     RunOptions run_options;
@@ -72,6 +73,7 @@ int runCli(int argc, char** argv) {
         return kExitBadInput;
     }
 
+    keepStdoutForResults();
     if (run->parsed()) return runCommand(run_options);
     if (crossover->parsed()) return crossoverCommand(*crossover_options);
     if (accuracy->parsed()) return accuracyCommand(*accuracy_options);

@@ -3,20 +3,23 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include "core/algorithm.hpp"
-#include "core/default_scene.hpp"
-#include "core/reduction.hpp"
-#include "core/results.hpp"
-#include "core/scene.hpp"
-#include "core/scene_json.hpp"
-#include "core/session.hpp"
+#include "core/query/pixel_compare.hpp"
+#include <synvis/default_scene.hpp>
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/scene.hpp>
+#include <synvis/scene_file.hpp>
+#include <synvis/session.hpp>
 #include "examples/synvis/cli_report.hpp"
+#include "examples/synvis/cli_table.hpp"
+#include "examples/synvis/cli_output.hpp"
 
 namespace synvis::cli {
 
@@ -69,11 +72,11 @@ std::vector<Algorithm> selectAlgorithms(const std::string& name) {
 // Sizes are checked against the context's limits here, where the option or file entry that set
 // them can still be named.
 Status checkSizesFit(const std::vector<Observer>& observers, const Scene& scene, const RunOptions& options,
-                     const Caps& caps) {
-    const int max_width = caps.maxTargetWidth(), max_height = caps.maxTargetHeight();
+                     const Session& session) {
+    const int max_width = session.maxViewWidth(), max_height = session.maxViewHeight();
     if (max_width <= 0 || max_height <= 0) return {};  // limits unknown: the back end will check
     const std::string limit = "at most " + std::to_string(max_width) + "x" + std::to_string(max_height) +
-                              " on " + (caps.renderer.empty() ? std::string("this context") : caps.renderer);
+                              " on " + session.glVersion();
     for (const Observer& observer : observers) {
         if (observer.width <= max_width && observer.height <= max_height) continue;
         const std::string size = std::to_string(observer.width) + "x" + std::to_string(observer.height);
@@ -153,7 +156,9 @@ int runCommand(const RunOptions& options) {
     // even on a machine without GL.
     Result<Scene> loaded = loadScene(options);
     if (!loaded) return reportError(loaded.error());
-    const Scene scene = std::move(*loaded);  // outlives the session, as setScene requires
+    // Shared with the session, which keeps it for its queries.
+    const auto shared_scene = std::make_shared<const Scene>(std::move(*loaded));
+    const Scene& scene = *shared_scene;
 
     Result<std::vector<Observer>> observers = selectObservers(scene, options);
     if (!observers) return reportError(observers.error());
@@ -170,21 +175,20 @@ int runCommand(const RunOptions& options) {
     session_options.context = options.context;
     session_options.backend = options.backend;
     session_options.disable = options.disable;
-    session_options.verbose = options.verbose;
+    session_options.log = logToStderr(options.verbose);
+    // The output file is opened before any work, so a path that cannot be written costs nothing.
+    std::ofstream output_file;
+    if (!options.output_path.empty()) {
+        output_file.open(options.output_path, std::ios::binary | std::ios::trunc);
+        if (!output_file) return reportError(badInput("--output " + options.output_path + ": cannot be written"));
+    }
     Result<std::unique_ptr<Session>> created = Session::create(session_options);
     if (!created) return reportError(created.error());
     Session& session = **created;
 
-    printMessage("context " + session.contextDescription() + "; back end " + session.backendName() + " (" +
-                 session.selectionReason() + ")");
-    if (options.verbose) {
-        printMessage(session.caps().versionLine());
-        printMessage("back end choices: " + session.device().choices());
-    }
-
-    if (Status fits = checkSizesFit(*observers, scene, options, session.caps()); !fits)
+    if (Status fits = checkSizesFit(*observers, scene, options, session); !fits)
         return reportError(fits.error());
-    if (Status uploaded = session.setScene(scene); !uploaded) return reportError(uploaded.error());
+    if (Status uploaded = session.setScene(shared_scene); !uploaded) return reportError(uploaded.error());
 
     std::vector<QueryResult> results;
     bool first_table = true;
@@ -198,20 +202,25 @@ int runCommand(const RunOptions& options) {
                     "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
                 return reportError(error);
             }
-            for (const std::string& warning : result->warnings)
-                printMessage("warning: observer " + observer.name + ", " + algorithmName(algorithm) + ": " + warning);
-            if (options.json) {
-                results.push_back(std::move(*result));
-                continue;
+            // Warnings reached stderr through the session's log.
+            const bool keep = options.json || !options.output_path.empty();
+            if (!options.json) {
+                // Tables are printed as they come, so a long run shows progress.
+                if (!first_table) resultOutput() << "\n";
+                first_table = false;
+                printTable(resultOutput(), *result);
+                resultOutput().flush();
             }
-            // Tables are printed as they come, so a long run shows progress.
-            if (!first_table) std::cout << "\n";
-            first_table = false;
-            printTable(std::cout, *result);
-            std::cout.flush();
+            if (keep) results.push_back(std::move(*result));
         }
     }
-    if (options.json) std::cout << toJsonArray(results) << "\n";
+    const std::string document = toJsonArray(results);
+    if (options.json) resultOutput() << document << "\n";
+    if (output_file.is_open()) {
+        output_file << document << "\n";
+        output_file.close();
+        if (!output_file) return reportError(internalError("--output " + options.output_path + ": writing failed"));
+    }
     return 0;
 }
 

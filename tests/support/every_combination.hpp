@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "core/algorithm.hpp"
-#include "core/reduction.hpp"
-#include "core/results.hpp"
-#include "core/scene.hpp"
-#include "core/session.hpp"
+#include "core/query/pixel_compare.hpp"
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/scene.hpp>
+#include <synvis/session.hpp>
 #include "tests/truth/truth_counts.hpp"
 
 namespace synvis::testing {
@@ -148,8 +148,8 @@ inline const TargetResult* findTarget(const QueryResult& result, const std::stri
 // view, and neither algorithm has a hazy class.
 inline void checkConsistent(const TargetResult& t) {
     CHECK(t.visible + t.hazy + t.hidden == t.total);
-    CHECK((t.status == "not_in_view") == (t.total == 0));
-    if (t.total > 0) CHECK(t.status == "ok");
+    CHECK((t.status == synvis::TargetStatus::NotInView) == (t.total == 0));
+    if (t.total > 0) CHECK(t.status == synvis::TargetStatus::Ok);
     CHECK(t.hazy == 0);
 }
 
@@ -167,7 +167,7 @@ inline void checkAgainstTruth(const std::vector<Evaluation>& evaluations, const 
                  "), visible ", expected.visible, " (+-", expected.visible_ambiguous, ")");
             REQUIRE(got != nullptr);
             INFO("library total ", got->total, ", visible ", got->visible, ", hazy ", got->hazy, ", hidden ",
-                 got->hidden, ", status ", got->status);
+                 got->hidden, ", status ", synvis::to_string(got->status));
             CHECK(truth::withinAmbiguity(got->total, expected.total, expected.total_ambiguous));
             CHECK(truth::withinAmbiguity(got->visible, expected.visible, expected.visible_ambiguous));
             checkConsistent(*got);

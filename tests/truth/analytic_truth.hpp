@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/observer.hpp"
-#include "core/scene.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/scene.hpp>
 #include "tests/truth/truth_counts.hpp"
 
 namespace synvis::truth {

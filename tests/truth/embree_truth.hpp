@@ -3,9 +3,9 @@
 // renderers; it shares only the scene data (MeshData and Object::model) with them, and the Embree
 // scene of the ray-casting peer (raycast/embree_scene.hpp, plain geometry: every surface opaque).
 #pragma once
-#include "core/observer.hpp"
-#include "core/scene.hpp"
-#include "core/status.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/scene.hpp>
+#include <synvis/status.hpp>
 #include "tests/truth/truth_counts.hpp"
 
 namespace synvis::truth {

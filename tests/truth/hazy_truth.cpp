@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "core/algorithm.hpp"  // kColorToleranceLevels: the tolerance is part of the rule reproduced
+#include "core/query/pixel_compare.hpp"  // kColorToleranceLevels: the tolerance is part of the rule reproduced
 #include "tests/truth/pinhole_camera.hpp"
 
 namespace synvis::truth {

@@ -13,8 +13,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/observer.hpp"
-#include "core/scene.hpp"
+#include <synvis/observer.hpp>
+#include <synvis/scene.hpp>
 #include "tests/truth/analytic_truth.hpp"
 
 namespace synvis::truth {

@@ -4,7 +4,7 @@
 #pragma once
 #include <glm/glm.hpp>
 
-#include "core/observer.hpp"
+#include <synvis/observer.hpp>
 
 namespace synvis::truth {
 

@@ -2,7 +2,7 @@
 // file only says how the library is to draw the shapes, with the library's own primitives.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/mesh_primitives.hpp"
+#include "core/scene/mesh_primitives.hpp"
 #include "tests/truth/analytic_truth.hpp"
 
 namespace synvis::truth {

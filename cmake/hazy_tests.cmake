@@ -1,1 +1,0 @@
-add_test(NAME hazy COMMAND synvis_tests --test-suite=hazy --no-intro)

@@ -1,0 +1,287 @@
+#include "core/counting/reduction_choice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+namespace synvis {
+namespace {
+
+constexpr int kCalibrationVersion = 1;
+
+// ---- the default table --------------------------------------------------------------------------
+// Used where no calibration exists for this renderer and back end. Source: `synvis bench crossover`
+// (default grid, 2026-12-13) on Mesa 22.3.6 llvmpipe (LLVM 15), 2 cores: per back end and size, the
+// strategy with the lowest geometric mean of (count time / fastest count time) over the default and
+// the many-target scene and the three algorithms (docs/notes/crossover.md). On llvmpipe reading the
+// compare buffer back is nearly free, so `cpu` (compare on the GPU, read back, add on the CPU) wins on
+// fbo-mrt at every size (1.00-1.19 of the fastest; compute and part-way ping-pong 1.1-2.2); on
+// rtt-copy `cpu` wins up to 512 and occlusion queries from 1000 to 3000 (1.01-1.14 of the fastest), the
+// two tying at 4096. A row whose strategy the caps lack (occlusion masked away) takes its fallback.
+struct DefaultRow {
+    const char* backend;
+    int max_side;           // the view's larger side at most this
+    const char* reduction;  // what to use there
+    const char* fallback;   // where the caps lack it
+};
+
+constexpr int kAnySize = std::numeric_limits<int>::max();
+constexpr DefaultRow kDefaultTable[] = {
+    {"fbo-mrt", kAnySize, "cpu", "cpu"},
+    {"rtt-copy", 512, "cpu", "cpu"},
+    {"rtt-copy", kAnySize, "occlusion", "cpu"},
+    {"cpu-readback", kAnySize, "cpu", "cpu"},
+};
+
+// Where neither a calibration nor a table row fits: the GPU's own full reduction, or the CPU.
+Reduction classicChoice(const Caps& caps) {
+    if (!caps.shaders) return Reduction{Reduction::Kind::Cpu, 1};
+    return Reduction{caps.framebuffer_object ? Reduction::Kind::PingPong : Reduction::Kind::CopyReduce, 1};
+}
+
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+std::string joined(const std::vector<std::string>& names) {
+    std::vector<std::string> sorted = names;
+    std::sort(sorted.begin(), sorted.end());
+    std::string out;
+    for (const std::string& n : sorted) out += (out.empty() ? "" : ",") + n;
+    return out;
+}
+
+// ---- reading ------------------------------------------------------------------------------------
+
+using Json = nlohmann::ordered_json;  // keeps the order of "candidates", so a file round-trips
+
+// The value at `key` of `object` with the expected type, or an error naming the JSON path.
+struct Reader {
+    std::string path;
+    std::string problem;
+
+    const Json* field(const Json& object, const char* key, const std::string& where, Json::value_t type) {
+        if (!problem.empty()) return nullptr;
+        const auto it = object.find(key);
+        const bool number = type == Json::value_t::number_float;
+        if (it == object.end()) {
+            problem = where + "." + key + " is missing";
+            return nullptr;
+        }
+        const bool ok = number ? it->is_number() : type == Json::value_t::number_unsigned ? it->is_number_integer()
+                                                                                           : it->type() == type;
+        if (!ok) {
+            problem = where + "." + key + " has the wrong type";
+            return nullptr;
+        }
+        return &*it;
+    }
+    std::string text(const Json& o, const char* key, const std::string& where) {
+        const Json* v = field(o, key, where, Json::value_t::string);
+        return v ? v->get<std::string>() : std::string();
+    }
+};
+
+Result<CalibrationFile> parseCalibration(const Json& root, const std::string& path) {
+    const auto bad = [&](const std::string& what) {
+        return badInput("calibration file " + path + ": " + what + " (run `synvis calibrate` to write it anew)");
+    };
+    if (!root.is_object()) return bad("expected a JSON object");
+    if (!root.contains("synvis_calibration") || root["synvis_calibration"] != kCalibrationVersion)
+        return bad("expected \"synvis_calibration\": " + std::to_string(kCalibrationVersion));
+    if (!root.contains("calibrations") || !root["calibrations"].is_array()) return bad("expected a \"calibrations\" array");
+    Reader r{path, {}};
+    CalibrationFile file;
+    for (std::size_t i = 0; i < root["calibrations"].size(); ++i) {
+        const Json& c = root["calibrations"][i];
+        const std::string where = "calibrations[" + std::to_string(i) + "]";
+        if (!c.is_object()) return bad(where + " is not an object");
+        Calibration calibration;
+        calibration.key = {r.text(c, "renderer", where), r.text(c, "version", where), r.text(c, "backend", where),
+                           r.text(c, "disabled", where)};
+        if (c.contains("context") && c["context"].is_string()) calibration.context = c["context"];
+        if (c.contains("measured") && c["measured"].is_string()) calibration.measured = c["measured"];
+        const Json* entries = r.field(c, "entries", where, Json::value_t::array);
+        if (!r.problem.empty()) return bad(r.problem);
+        for (std::size_t j = 0; j < entries->size(); ++j) {
+            const Json& e = (*entries)[j];
+            const std::string at = where + ".entries[" + std::to_string(j) + "]";
+            if (!e.is_object()) return bad(at + " is not an object");
+            CalibrationEntry entry;
+            entry.algorithm = r.text(e, "algorithm", at);
+            const Json* w = r.field(e, "width", at, Json::value_t::number_unsigned);
+            const Json* h = r.field(e, "height", at, Json::value_t::number_unsigned);
+            entry.reduction = r.text(e, "reduction", at);
+            const Json* ms = r.field(e, "count_ms", at, Json::value_t::number_float);
+            if (!r.problem.empty()) return bad(r.problem);
+            entry.width = w->get<int>();
+            entry.height = h->get<int>();
+            entry.count_ms = ms->get<double>();
+            if (entry.width < 1 || entry.height < 1) return bad(at + ": width and height must be positive");
+            if (!parseAlgorithm(entry.algorithm)) return bad(at + ".algorithm: '" + entry.algorithm + "' is not an algorithm");
+            const auto reduction = parseReduction(entry.reduction);
+            if (!reduction || reduction->kind == Reduction::Kind::Auto)
+                return bad(at + ".reduction: '" + entry.reduction + "' is not a strategy");
+            if (e.contains("candidates") && e["candidates"].is_object())
+                for (const auto& [name, value] : e["candidates"].items())
+                    if (value.is_number()) entry.candidates.emplace_back(name, value.get<double>());
+            calibration.entries.push_back(std::move(entry));
+        }
+        file.calibrations.push_back(std::move(calibration));
+    }
+    return file;
+}
+
+}  // namespace
+
+std::string calibrationPath() {
+    if (const char* explicit_path = std::getenv("SYNVIS_CALIBRATION"); explicit_path && *explicit_path)
+        return explicit_path;
+    if (const char* cache = std::getenv("XDG_CACHE_HOME"); cache && *cache)
+        return std::string(cache) + "/synvis/calibration.json";
+    const char* home = std::getenv("HOME");
+    return std::string(home && *home ? home : ".") + "/.cache/synvis/calibration.json";
+}
+
+CalibrationKey calibrationKey(const Caps& device_caps, const std::string& backend) {
+    return {device_caps.renderer, device_caps.version, backend, joined(device_caps.disabled)};
+}
+
+Result<CalibrationFile> readCalibrationFile(const std::string& path) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) return CalibrationFile{};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return badInput("calibration file " + path + ": cannot be read");
+    std::ostringstream text;
+    text << in.rdbuf();
+    const Json root = Json::parse(text.str(), nullptr, false);
+    if (root.is_discarded()) return badInput("calibration file " + path + ": not valid JSON (run `synvis calibrate` to write it anew)");
+    return parseCalibration(root, path);
+}
+
+std::string calibrationToJson(const CalibrationFile& file) {
+    nlohmann::ordered_json root;
+    root["synvis_calibration"] = kCalibrationVersion;
+    root["calibrations"] = nlohmann::ordered_json::array();
+    for (const Calibration& c : file.calibrations) {
+        nlohmann::ordered_json o;
+        o["renderer"] = c.key.renderer;
+        o["version"] = c.key.version;
+        o["backend"] = c.key.backend;
+        o["disabled"] = c.key.disabled;
+        o["context"] = c.context;
+        o["measured"] = c.measured;
+        o["entries"] = nlohmann::ordered_json::array();
+        for (const CalibrationEntry& e : c.entries) {
+            nlohmann::ordered_json j;
+            j["algorithm"] = e.algorithm;
+            j["width"] = e.width;
+            j["height"] = e.height;
+            j["reduction"] = e.reduction;
+            j["count_ms"] = e.count_ms;
+            j["candidates"] = nlohmann::ordered_json::object();
+            for (const auto& [name, ms] : e.candidates) j["candidates"][name] = ms;
+            o["entries"].push_back(std::move(j));
+        }
+        root["calibrations"].push_back(std::move(o));
+    }
+    return root.dump(2) + "\n";
+}
+
+Status writeCalibrationFile(const std::string& path, const CalibrationFile& file) {
+    std::error_code error;
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, error);
+    if (error) return badInput("calibration file " + path + ": cannot create " + parent.string() + ": " + error.message());
+    // Written beside and renamed, so a reader never sees half a file.
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << calibrationToJson(file);
+        if (!out) return badInput("calibration file " + path + ": cannot write " + temporary);
+    }
+    std::filesystem::rename(temporary, path, error);
+    if (error) return badInput("calibration file " + path + ": cannot replace it: " + error.message());
+    return {};
+}
+
+void replaceCalibration(CalibrationFile& file, Calibration calibration) {
+    for (Calibration& c : file.calibrations)
+        if (c.key == calibration.key) {
+            c = std::move(calibration);
+            return;
+        }
+    file.calibrations.push_back(std::move(calibration));
+}
+
+bool reductionFitsCaps(const Reduction& reduction, const Caps& caps) {
+    using Kind = Reduction::Kind;
+    switch (reduction.kind) {
+        case Kind::Auto:
+        case Kind::Cpu: return true;
+        case Kind::PingPong: return caps.shaders && caps.framebuffer_object;
+        case Kind::CopyReduce: return caps.shaders && !caps.framebuffer_object;
+        case Kind::Occlusion: return caps.shaders && caps.occlusion_query;
+        case Kind::Compute: return caps.shaders && caps.compute_shader;
+        case Kind::Mipmap: return caps.shaders;
+    }
+    return false;
+}
+
+ReductionChoice defaultTableChoice(const Caps& caps, const std::string& backend, Algorithm algorithm, int width,
+                                   int height) {
+    (void)algorithm;  // one row serves every algorithm: their best strategies agreed in the sweep
+    const int side = std::max(width, height);
+    for (const DefaultRow& row : kDefaultTable) {
+        if (backend != row.backend || side > row.max_side) continue;
+        const std::string where = " for " + backend + (row.max_side == kAnySize ? std::string(" at any size")
+                                                                               : " up to " + std::to_string(row.max_side) +
+                                                                                     " pixels a side");
+        const char* note = " (measured on llvmpipe; `synvis calibrate` measures this machine)";
+        const auto reduction = parseReduction(row.reduction);
+        if (reduction && reductionFitsCaps(*reduction, caps))
+            return {*reduction, std::string("default table: ") + row.reduction + where + note};
+        const auto fallback = parseReduction(row.fallback);
+        if (fallback && reductionFitsCaps(*fallback, caps))
+            return {*fallback, std::string("default table: ") + row.fallback + where + " (" + row.reduction +
+                                   " needs what these caps lack)" + note};
+        break;
+    }
+    const Reduction classic = classicChoice(caps);
+    return {classic, "default table: no row for " + backend + " at " + sizeText(width, height) +
+                         " on these capabilities; the classic " + classic.name()};
+}
+
+ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, const std::string& backend,
+                                Algorithm algorithm, int width, int height) {
+    const CalibrationKey key = calibrationKey(caps, backend);
+    const double pixels = double(width) * double(height);
+    for (const Calibration& c : file.calibrations) {
+        if (!(c.key == key)) continue;
+        // Nearest in pixel count (on a log scale: 2048^2 is nearer 4096^2 than 128^2), this
+        // algorithm's entries first, then any algorithm's.
+        for (const bool same_algorithm : {true, false}) {
+            const CalibrationEntry* best = nullptr;
+            double best_distance = std::numeric_limits<double>::max();
+            for (const CalibrationEntry& e : c.entries) {
+                if ((e.algorithm == algorithmName(algorithm)) != same_algorithm) continue;
+                const auto reduction = parseReduction(e.reduction);
+                if (!reduction || !reductionFitsCaps(*reduction, caps)) continue;
+                const double distance = std::fabs(std::log(double(e.width) * double(e.height) / pixels));
+                if (distance < best_distance) best = &e, best_distance = distance;
+            }
+            if (best)
+                return {*parseReduction(best->reduction),
+                        "calibrated: " + best->reduction + " was fastest for " + best->algorithm + " at " +
+                            sizeText(best->width, best->height) + " on " + backend + " (" + calibrationPath() + ")"};
+        }
+    }
+    return defaultTableChoice(caps, backend, algorithm, width, height);
+}
+
+}  // namespace synvis

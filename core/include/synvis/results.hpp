@@ -1,0 +1,52 @@
+// What a visibility query returns (DESIGN.md's counts), and its JSON rendering.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <synvis/pixel_rect.hpp>
+
+namespace synvis {
+
+enum class TargetStatus {
+    Ok,              // counted
+    NotInView,       // total is 0: outside the frustum, behind the eye, covering no pixel centre
+    OutOfRange,      // farther than the observer's range: not drawn
+    DepthAmbiguous,  // an occluder lies closer to the target than the depth buffer resolves there
+};
+
+const char* to_string(TargetStatus status);  // "ok", "not_in_view", "out_of_range", "depth_ambiguous"
+std::optional<TargetStatus> parseTargetStatus(const std::string& text);
+
+struct TargetResult {
+    std::string name;
+    std::uint64_t total = 0, visible = 0, hazy = 0, hidden = 0;
+    double visible_fraction = 0.0, hazy_fraction = 0.0, mean_color_difference = 0.0;
+    TargetStatus status = TargetStatus::Ok;
+    std::string not_in_view_reason;  // why no pass ran: "outside the view frustum", "behind the eye", ...
+    PixelRect screen_rect;           // where its passes ran (empty when not in view)
+};
+
+struct TimingMs {
+    double render = 0, compare = 0, reduce = 0, total = 0;  // CPU wall clock, with a finish at each boundary
+    double gpu = -1;  // GPU time of the whole query from a timer query; -1 where there is none
+};
+
+struct QueryResult {
+    std::string observer, algorithm, backend, context, reduction;
+    std::string backend_reason;  // why this back end: "asked for", or auto's one line
+    std::string count_encoding;  // how the GPU held counts: "uint32", "float32", "rgba8-digits"; "cpu" when none
+    int width = 0, height = 0;
+    std::vector<TargetResult> targets;
+    TimingMs timing_ms;
+    std::vector<std::string> warnings;  // what the scene asked for that this query could not honour
+};
+
+// Fills hidden and the fractions from total/visible/hazy, and the status.
+void finaliseCounts(TargetResult& target);
+
+std::string toJson(const QueryResult& result);  // one object, DESIGN.md's schema
+std::string toJsonArray(const std::vector<QueryResult>& results);
+
+}  // namespace synvis

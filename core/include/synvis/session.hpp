@@ -1,0 +1,63 @@
+// The library's front door: a GL context, a back end on it, a scene, and visibility queries.
+#pragma once
+#include <memory>
+#include <string>
+
+#include <synvis/algorithm.hpp>
+#include <synvis/log.hpp>
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/scene.hpp>
+#include <synvis/status.hpp>
+
+namespace synvis {
+
+struct SessionOptions {
+    std::string context = "auto";  // egl | egl-device | egl-pbuffer | osmesa | glx | glfw | auto
+    std::string backend = "auto";  // fbo-mrt | rtt-copy | cpu-readback | auto
+    std::string disable;           // capability mask, "a,b"; SYNVIS_DISABLE is added to it
+    int width = 512, height = 512; // initial drawable size
+    LogCallback log;               // where diagnostics go; none: the library stays silent
+};
+
+struct QueryOptions {
+    Reduction reduction;
+    bool plan = true;             // false: the unplanned run (everything drawn), for comparison
+    std::string dump_images_dir;  // non-empty: write a PNG of every pass there
+};
+
+class Session {
+public:
+    static Result<std::unique_ptr<Session>> create(const SessionOptions& options);
+    ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    // Uploads the scene's meshes and textures; queries then refer to it. The session keeps the scene
+    // (a copy, or the shared one), so nothing the caller frees can dangle.
+    Status setScene(Scene scene);
+    Status setScene(std::shared_ptr<const Scene> scene);
+    const Scene* scene() const;  // the scene set last; null before the first setScene
+
+    Result<QueryResult> evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {});
+
+    // What evaluate() would run, and what it leaves out and why (`synvis run --explain`).
+    std::string explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {}) const;
+
+    std::string backendName() const;         // "fbo-mrt"
+    std::string contextName() const;         // "egl"
+    std::string contextDescription() const;  // "EGL 1.5 (Mesa Project), surfaceless platform; OpenGL 4.5 ..."
+    std::string glVersion() const;           // "GL 4.5 (compat), GLSL 4.50, llvmpipe ..."
+    std::string implementationChoices() const;  // "MRT: native; read-back: PBO" (chosen once, at creation)
+    const std::string& selectionReason() const;  // why this back end (auto) / that it was asked for
+    int maxViewWidth() const;                // the largest observer width and height this context renders
+    int maxViewHeight() const;
+
+private:
+    friend struct SessionAccess;  // the library's own tools reach the machinery through core/query
+    Session() = default;
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace synvis

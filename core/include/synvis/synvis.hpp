@@ -1,0 +1,15 @@
+// synvis's public API in one include: sessions, scenes, results, the log and the version.
+#pragma once
+
+#include <synvis/algorithm.hpp>
+#include <synvis/default_scene.hpp>
+#include <synvis/log.hpp>
+#include <synvis/observer.hpp>
+#include <synvis/pixel_rect.hpp>
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/scene.hpp>
+#include <synvis/scene_file.hpp>
+#include <synvis/session.hpp>
+#include <synvis/status.hpp>
+#include <synvis/version.hpp>

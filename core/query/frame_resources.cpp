@@ -1,0 +1,76 @@
+#include "core/query/frame_resources.hpp"
+
+#include "core/rhi/shader_sources.hpp"
+
+namespace synvis {
+
+FrameResources::~FrameResources() {
+    for (const auto& [key, id] : targets_) device_.destroyRenderTarget(id);
+    for (const auto& [key, buffer] : buffers_) device_.destroyStorageBuffer(buffer.first);
+}
+
+Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& desc) {
+    std::string key = desc.label + "/" + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                      (desc.depth ? "/d" : "") + (desc.depth_texture ? "t" : "");
+    for (const rhi::AttachmentDesc& a : desc.colors) key += "/" + std::to_string(int(a.format)) + std::to_string(int(a.role));
+    if (auto it = targets_.find(key); it != targets_.end()) return it->second;
+    auto id = device_.createRenderTarget(desc);
+    if (!id) return id.error();
+    targets_.emplace(key, *id);
+    return *id;
+}
+
+Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& files,
+                                               const std::vector<rhi::ShaderOutput>& outputs) {
+    std::string key, source;
+    for (const std::string& file : files) {
+        const char* text = shaderSource(file.c_str());
+        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
+        key += (key.empty() ? "" : "+") + file;
+        source += text;
+        source += "\n";
+    }
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    auto id = device_.createProgram({key, source, outputs});
+    if (!id) return id.error();
+    programs_.emplace(key, *id);
+    return *id;
+}
+
+Result<rhi::ProgramId> FrameResources::computeProgram(const std::vector<std::string>& files, const std::string& prefix) {
+    std::string name, source = prefix;
+    for (const std::string& file : files) {
+        const char* text = shaderSource(file.c_str());
+        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
+        name += (name.empty() ? "" : "+") + file;
+        source += text;
+        source += "\n";
+    }
+    const std::string key = "compute:" + prefix + ":" + name;
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    auto id = device_.createComputeProgram({name, source});
+    if (!id) return id.error();
+    programs_.emplace(key, *id);
+    return *id;
+}
+
+Result<rhi::BufferId> FrameResources::storageBuffer(const std::string& label, std::size_t bytes) {
+    if (auto it = buffers_.find(label); it != buffers_.end()) {
+        if (it->second.second >= bytes) return it->second.first;
+        device_.destroyStorageBuffer(it->second.first);
+        buffers_.erase(it);
+    }
+    auto id = device_.createStorageBuffer(bytes);
+    if (!id) return id.error();
+    buffers_.emplace(label, std::make_pair(*id, bytes));
+    return *id;
+}
+
+const Status* FrameResources::check(const std::string& name) const {
+    auto it = checks_.find(name);
+    return it == checks_.end() ? nullptr : &it->second;
+}
+
+void FrameResources::rememberCheck(const std::string& name, Status outcome) { checks_[name] = std::move(outcome); }
+
+}  // namespace synvis

@@ -1,0 +1,57 @@
+// The pass planner: from the scene, the observer and the algorithm, the passes and attachments
+// a query needs and nothing else, with each thing left out and why (`synvis run --explain`).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/query/pixel_compare.hpp"
+#include "core/rhi/rhi.hpp"
+#include <synvis/scene.hpp>
+
+namespace synvis {
+
+// Why a target gets no passes. Its counts are then 0 and its status "not_in_view".
+enum class SkipReason { None, OutsideFrustum, BehindEye, NoPixelCentre };
+const char* skipReasonText(SkipReason reason);  // "outside the view frustum", ...
+
+struct PlannedTarget {
+    int object = -1;         // index into Scene::objects
+    int slot = 0;            // position among the scene's targets (its ID is targetId(slot))
+    rhi::Rect rect;          // scissor for its passes; empty when skipped
+    SkipReason skip = SkipReason::None;
+};
+
+struct PassPlan {
+    bool enabled = true;               // false: everything drawn, every target over the whole view
+    // The comparison that runs: the algorithm asked for, except hazy where nothing drawn is
+    // translucent and there is neither fog nor a shadow: no colour can differ where the depth is the
+    // same, so hazy's answer is false-colour's (visible where the target's ID shows, hazy 0).
+    Algorithm compare_as = Algorithm::FalseColor;
+    bool scene_color = false;          // whole-scene shaded colour attachment
+    bool scene_id = false;             // whole-scene ID attachment
+    bool scene_depth_texture = false;  // the scene's depth read by the compare (else a plain depth buffer)
+    bool target_only_pass = false;     // each target alone (colour and/or ID)
+    bool target_only_color = false;
+    bool target_only_depth = false;    // depth test in the target-only pass (self-occlusion matters)
+    bool target_only_depth_texture = false;  // that depth read by the compare (else a plain depth buffer)
+    bool blending = false;             // a translucent pass after the opaque one
+    bool shadows = false;              // a shadow-map pass
+    std::vector<int> scene_draws;      // objects in the whole-scene pass: opaque first, then translucent far to near
+    // The shadow pass's objects: every opaque object, in view or not (a caster outside the frustum
+    // still shades what is in it), in file order; translucent surfaces cast no shadows. Empty
+    // without shadows.
+    std::vector<int> shadow_casters;
+    std::vector<PlannedTarget> targets;
+    std::vector<std::string> left_out;  // "what: why", one line each
+};
+
+struct PlanOptions {
+    bool enabled = true;  // false: the unplanned run, for comparison
+};
+
+PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);
+
+// The plan as `--explain` prints it: passes and attachments, then every thing left out with its reason.
+std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer& observer, Algorithm algorithm);
+
+}  // namespace synvis

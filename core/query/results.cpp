@@ -1,0 +1,90 @@
+#include <synvis/results.hpp>
+
+#include <algorithm>
+#include <cassert>
+
+#include <nlohmann/json.hpp>
+
+namespace synvis {
+
+const char* to_string(TargetStatus status) {
+    switch (status) {
+        case TargetStatus::Ok: return "ok";
+        case TargetStatus::NotInView: return "not_in_view";
+        case TargetStatus::OutOfRange: return "out_of_range";
+        case TargetStatus::DepthAmbiguous: return "depth_ambiguous";
+    }
+    return "?";
+}
+
+std::optional<TargetStatus> parseTargetStatus(const std::string& text) {
+    for (TargetStatus status : {TargetStatus::Ok, TargetStatus::NotInView, TargetStatus::OutOfRange,
+                                TargetStatus::DepthAmbiguous})
+        if (text == to_string(status)) return status;
+    return std::nullopt;
+}
+
+void finaliseCounts(TargetResult& target) {
+    const std::uint64_t classified = target.visible + target.hazy;
+    assert(classified <= target.total && "visible + hazy exceed the target's total");
+    // Clamped so that a counting bug shows as a wrong count, not as 2^64 hidden pixels.
+    target.hidden = classified <= target.total ? target.total - classified : 0;
+    if (target.total == 0) {
+        target.visible_fraction = 0.0;
+        target.hazy_fraction = 0.0;
+        target.status = TargetStatus::NotInView;
+        return;
+    }
+    target.visible_fraction = double(target.visible) / double(target.total);
+    target.hazy_fraction = double(target.hazy) / double(target.total);
+    target.status = TargetStatus::Ok;
+}
+
+namespace {
+
+// ordered_json keeps DESIGN.md's key order, so the output reads like the documented schema.
+nlohmann::ordered_json targetObject(const TargetResult& target) {
+    nlohmann::ordered_json j;
+    j["name"] = target.name;
+    j["total"] = target.total;
+    j["visible"] = target.visible;
+    j["hazy"] = target.hazy;
+    j["hidden"] = target.hidden;
+    j["visible_fraction"] = target.visible_fraction;
+    j["hazy_fraction"] = target.hazy_fraction;
+    j["mean_color_difference"] = target.mean_color_difference;
+    j["status"] = to_string(target.status);
+    return j;
+}
+
+nlohmann::ordered_json resultObject(const QueryResult& result) {
+    nlohmann::ordered_json j;
+    j["observer"] = result.observer;
+    j["algorithm"] = result.algorithm;
+    j["backend"] = result.backend;
+    j["context"] = result.context;
+    j["reduction"] = result.reduction;
+    j["backend_reason"] = result.backend_reason;
+    j["count_encoding"] = result.count_encoding;
+    j["width"] = result.width;
+    j["height"] = result.height;
+    j["targets"] = nlohmann::ordered_json::array();
+    for (const TargetResult& target : result.targets) j["targets"].push_back(targetObject(target));
+    j["timing_ms"] = {{"render", result.timing_ms.render},
+                      {"compare", result.timing_ms.compare},
+                      {"reduce", result.timing_ms.reduce},
+                      {"total", result.timing_ms.total}};
+    return j;
+}
+
+}  // namespace
+
+std::string toJson(const QueryResult& result) { return resultObject(result).dump(2); }
+
+std::string toJsonArray(const std::vector<QueryResult>& results) {
+    nlohmann::ordered_json array = nlohmann::ordered_json::array();
+    for (const QueryResult& result : results) array.push_back(resultObject(result));
+    return array.dump(2);
+}
+
+}  // namespace synvis

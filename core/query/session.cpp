@@ -1,0 +1,180 @@
+#include <synvis/session.hpp>
+
+#include "core/rhi/backend.hpp"
+#include "core/rhi/context.hpp"
+#include "core/query/frame_resources.hpp"
+#include "core/query/pass_planner.hpp"
+#include "core/counting/reduction_choice.hpp"
+#include "core/query/visibility_query.hpp"
+
+#include <optional>
+#include <set>
+
+#include "core/query/session_access.hpp"
+
+namespace synvis {
+namespace {
+
+// "fbo-mrt on egl \u2014 llvmpipe, GL 4.5": what was chosen, in one line (the why is logged at Debug).
+std::string selectionLine(const std::string& backend, const std::string& provider, const Caps& caps) {
+    std::string renderer = caps.renderer.substr(0, caps.renderer.find(" ("));
+    if (renderer.empty()) renderer = "unknown renderer";
+    return backend + " on " + provider + " \u2014 " + renderer + ", GL " + std::to_string(caps.gl_major) + "." +
+           std::to_string(caps.gl_minor);
+}
+
+}  // namespace
+
+struct Session::State {
+    std::unique_ptr<Context> context;
+    Caps caps;
+    std::unique_ptr<rhi::Device> device;
+    std::string reason;
+    std::unique_ptr<FrameResources> resources;
+    std::shared_ptr<const Scene> scene;
+    LogCallback log;
+    // `--reduction auto`: the calibration file, read on the first auto query (a malformed one is a
+    // warning on every auto result, and the default table serves).
+    std::optional<CalibrationFile> calibration;
+    std::string calibration_warning;
+    std::set<std::string> said;  // each choice and warning is logged once
+
+    void say(LogLevel level, const std::string& message) {
+        if (log && said.insert(message).second) log(level, message);
+    }
+
+    ReductionChoice chooseAuto(const Observer& observer, Algorithm algorithm) {
+        if (!calibration) {
+            Result<CalibrationFile> read = readCalibrationFile(calibrationPath());
+            if (!read) calibration_warning = read.error().message + "; using the default table";
+            calibration = read ? *read : CalibrationFile{};
+        }
+        return chooseReduction(*calibration, device->caps(), device->name(), algorithm, observer.width, observer.height);
+    }
+
+    ~State() {
+        // GL objects go before the context that owns them.
+        resources.reset();
+        device.reset();
+        context.reset();
+    }
+};
+
+Session::~Session() = default;
+
+Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) {
+    ContextOptions context_options;
+    context_options.width = options.width;
+    context_options.height = options.height;
+    context_options.log = options.log;
+    // auto walks the providers until one has a back end that can run (say, a drawable for
+    // rtt-copy once FBOs are masked away).
+    context_options.reject_for_auto = [&](Context& candidate) -> std::string {
+        auto caps = queryCaps(candidate, options.disable);
+        if (!caps) return caps.error().message;
+        if (options.backend != "auto") return whyBackendCannotRun(options.backend, *caps);
+        std::string why;
+        for (const BackendInfo& b : backends()) {
+            const std::string missing = whyBackendCannotRun(b.name, *caps);
+            if (missing.empty()) return {};
+            why += (why.empty() ? "" : "; ") + missing;
+        }
+        return "no back end can run: " + why;
+    };
+    auto context = createContext(options.context, context_options);
+    if (!context) return context.error();
+    auto caps = queryCaps(**context, options.disable);
+    if (!caps) return caps.error();
+    auto created = createDevice(options.backend, **context, *caps);
+    if (!created) return created.error();
+
+    std::unique_ptr<Session> session(new Session());
+    session->state_ = std::make_unique<State>();
+    State& s = *session->state_;
+    s.context = std::move(*context);
+    s.caps = *caps;
+    s.device = std::move(created->device);
+    s.reason = std::move(created->reason);
+    s.resources = std::make_unique<FrameResources>(*s.device);
+    s.log = options.log;
+    s.say(LogLevel::Info, selectionLine(s.device->name(), s.context->provider(), s.caps));
+    s.say(LogLevel::Debug, "context: " + s.context->description());
+    s.say(LogLevel::Debug, "back end " + std::string(s.device->name()) + ": " + s.reason);
+    s.say(LogLevel::Debug, s.caps.versionLine());
+    s.say(LogLevel::Debug, "back end choices: " + s.device->choices());
+    return session;
+}
+
+Status Session::setScene(Scene scene) { return setScene(std::make_shared<const Scene>(std::move(scene))); }
+
+Status Session::setScene(std::shared_ptr<const Scene> scene) {
+    State& s = *state_;
+    if (!scene) return badInput("Session::setScene: no scene (a null pointer)");
+    SYNVIS_TRY(s.context->makeCurrent());
+    for (const Object& o : scene->objects)
+        if (o.mesh < 0 || o.mesh >= int(scene->meshes.size()) || o.material < 0 ||
+            o.material >= int(scene->materials.size()))
+            return badInput(scene->source + ": object '" + o.name + "' names a mesh or material that does not exist");
+    // A failed upload leaves no scene: evaluate then says so instead of drawing half of one.
+    s.scene.reset();
+    SYNVIS_TRY(s.device->uploadScene(*scene));
+    s.scene = std::move(scene);
+    return {};
+}
+
+const Scene* Session::scene() const { return state_->scene.get(); }
+
+Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
+    State& s = *state_;
+    if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
+    SYNVIS_TRY(s.context->makeCurrent());
+    // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
+    QueryOptions chosen = options;
+    std::optional<ReductionChoice> choice;
+    if (options.reduction.kind == Reduction::Kind::Auto) {
+        choice = s.chooseAuto(observer, algorithm);
+        chosen.reduction = choice->reduction;
+        s.say(LogLevel::Debug, "reduction auto: " + choice->reason);
+    }
+    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, chosen);
+    if (!result && choice && result.error().kind == ErrorKind::Unavailable) {
+        // A choice the caps allowed but the back end refused: the back end's own default serves.
+        const std::string refused = result.error().message;
+        result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
+        if (result) result->warnings.push_back("reduction auto chose " + choice->reduction.name() + " (" + choice->reason +
+                                               "), which this back end refused (" + refused + "); used " +
+                                               result->reduction);
+    }
+    if (!result) return result.error();
+    if (choice && !s.calibration_warning.empty()) result->warnings.push_back(s.calibration_warning);
+    result->context = s.context->provider();
+    result->backend_reason = s.reason;
+    for (const std::string& warning : result->warnings)
+        s.say(LogLevel::Warning, "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + warning);
+    return result;
+}
+
+std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
+    if (!state_->scene) return "no scene: call Session::setScene first";
+    const PassPlan plan = planPasses(*state_->scene, observer, algorithm, {options.plan});
+    std::string text = explainPlan(plan, *state_->scene, observer, algorithm);
+    if (options.reduction.kind == Reduction::Kind::Auto) {
+        const ReductionChoice choice = state_->chooseAuto(observer, algorithm);
+        text += "reduction auto: " + choice.reduction.name() + " (" + choice.reason + ")\n";
+    }
+    return text;
+}
+
+std::string Session::backendName() const { return state_->device->name(); }
+std::string Session::contextName() const { return state_->context->provider(); }
+std::string Session::contextDescription() const { return state_->context->description(); }
+const std::string& Session::selectionReason() const { return state_->reason; }
+std::string Session::glVersion() const { return state_->caps.versionLine(); }
+std::string Session::implementationChoices() const { return state_->device->choices(); }
+int Session::maxViewWidth() const { return state_->caps.maxTargetWidth(); }
+int Session::maxViewHeight() const { return state_->caps.maxTargetHeight(); }
+
+rhi::Device& SessionAccess::device(Session& session) { return *session.state_->device; }
+const Caps& SessionAccess::caps(const Session& session) { return session.state_->caps; }
+
+}  // namespace synvis

@@ -1,0 +1,19 @@
+// Wavefront OBJ files into MeshData (tinyobjloader), triangulated.
+#pragma once
+#include <string>
+
+#include <synvis/scene.hpp>
+#include <synvis/status.hpp>
+
+namespace synvis {
+
+// All shapes of the file merged into one indexed triangle list; materials (.mtl) are ignored.
+// Normals: the file's where every face has them, otherwise smooth area-weighted normals computed
+// from the positions. uvs: the file's where any face has them (faces without get (0, 0)), else
+// empty. uvs are as in the file, v = 0 at the image's bottom row (OpenGL's convention), while
+// Image rows are top-down: whoever uploads a texture must account for that.
+// Errors are BadInput and name the file: missing, unreadable, malformed, bad index, non-finite
+// number, no triangles.
+Result<MeshData> loadObjMesh(const std::string& path);
+
+}  // namespace synvis

@@ -1,0 +1,742 @@
+// Scene file reader. Keys and their defaults when left out (DESIGN.md "Scene file"):
+//   synvis_scene   required, 1
+//   meshes         {}      name -> exactly one of
+//                          {"obj": "path"} | {"box": [sx, sy, sz]} | {"quad": [w, h]} |
+//                          {"sphere": {"radius": 1, "segments": 32}}   (segments an integer in [4, 1024])
+//   materials      {}      name -> {"color": [0.8, 0.8, 0.8], "alpha": 1, "texture": "path",
+//                                   "alpha_cutoff": 0 (> 0: texels with alpha below it are cut away)}
+//                          (color defaults to [1, 1, 1] when a texture is given: it multiplies the texture)
+//   objects        []      [{"name" required, "mesh" required, "material" required, "target": false,
+//                            "transform": {"translate": [0, 0, 0], "rotate_deg": [0, 0, 0], "scale": 1}}]
+//   lights         ambient [0.3, 0.3, 0.3] + directional [-1, -2, -1] [0.7, 0.7, 0.7] without shadows
+//                          (DESIGN.md's example); an explicit [] means no lights at all.
+//                          {"type": "ambient", "color": [1, 1, 1]}
+//                          {"type": "directional", "direction" required, "color": [1, 1, 1],
+//                           "shadows": false}
+//   fog            {"color": [0.6, 0.7, 0.8], "density": 0}
+//   background     [0.4, 0.6, 0.8]
+//   observers      required, at least one:
+//                          [{"name": "eye", "eye" required, "look_at" required, "up": [0, 1, 0],
+//                            "fov_y_deg": 60, "width": 512, "height": 512, "near": 0.1, "far": 5000}]
+// Colours (material, fog, background) are in [0, 1]; light colours are >= 0 (they may brighten).
+// A directional light's direction is stored normalised.
+#include <synvis/scene_file.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/scene/image_io.hpp"
+#include "core/scene/mesh_primitives.hpp"
+#include "core/scene/obj_loader.hpp"
+
+namespace synvis {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr int kMaxImageSide = 16384;
+constexpr int kMinSphereSegments = 4;
+constexpr int kMaxSphereSegments = 1024;
+
+// Everything ends up in floats: a double past FLT_MAX would become infinity there.
+bool finiteAsFloat(double number) { return std::isfinite(number) && std::isfinite(float(number)); }
+
+std::string member(const std::string& parent, const std::string& key) {
+    return parent.empty() ? key : parent + "." + key;
+}
+
+std::string element(const std::string& parent, std::size_t index) {
+    return parent + "[" + std::to_string(index) + "]";
+}
+
+// What a value is, short enough for one line of an error message.
+std::string describe(const json& value) {
+    if (value.is_number_float() && !std::isfinite(value.get<double>())) return "a non-finite number";
+    std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
+    constexpr std::size_t kMax = 60;
+    if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
+    return text;
+}
+
+// nlohmann keeps the last of two equal keys silently and reports no JSON path on number overflow;
+// this parse callback tracks the path of the value being read and notes the first repeated key.
+class PathTracker {
+public:
+    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start:
+            case json::parse_event_t::array_start:
+                frames_.push_back({event == json::parse_event_t::array_start, currentPath(), "", 0, {}});
+                break;
+            case json::parse_event_t::key: {
+                Frame& top = frames_.back();
+                top.key = parsed.get<std::string>();
+                if (!top.keys.insert(top.key).second && duplicate_.empty())
+                    duplicate_ = member(top.path, top.key);
+                break;
+            }
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                elementDone();
+                break;
+            case json::parse_event_t::value: elementDone(); break;
+        }
+        return true;
+    }
+
+    // The path of the value being read now ("" for the document itself).
+    std::string currentPath() const {
+        if (frames_.empty()) return "";
+        const Frame& top = frames_.back();
+        return top.is_array ? element(top.path, top.index) : member(top.path, top.key);
+    }
+    const std::string& duplicateKeyPath() const { return duplicate_; }
+
+private:
+    struct Frame {
+        bool is_array;
+        std::string path;
+        std::string key;
+        std::size_t index;
+        std::set<std::string> keys;
+    };
+    void elementDone() {
+        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+    }
+    std::vector<Frame> frames_;
+    std::string duplicate_;
+};
+
+// The message after nlohmann's "[json.exception.parse_error.101] parse error at " prefix.
+std::string jsonErrorText(const json::exception& e) {
+    std::string text = e.what();
+    const std::size_t bracket = text.find("] ");
+    if (text.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos)
+        text = text.substr(bracket + 2);
+    const std::string at = "parse error at ";
+    if (text.rfind(at, 0) == 0) text = text.substr(at.size());
+    return text;
+}
+
+// (sin, cos), exact at multiples of 90 degrees, where std::sin and std::cos leave 1e-16 residues.
+glm::dvec2 sinCosDegrees(double degrees) {
+    double turn = std::fmod(degrees, 360.0);
+    if (turn < 0) turn += 360.0;
+    if (turn == 0.0) return {0, 1};
+    if (turn == 90.0) return {1, 0};
+    if (turn == 180.0) return {0, -1};
+    if (turn == 270.0) return {-1, 0};
+    const double radians = degrees * 3.14159265358979323846 / 180.0;
+    return {std::sin(radians), std::cos(radians)};
+}
+
+glm::dmat4 rotationAbout(int axis, double degrees) {
+    const glm::dvec2 sin_cos = sinCosDegrees(degrees);
+    const double s = sin_cos.x, c = sin_cos.y;
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // the plane that turns: (y, z), (z, x), (x, y)
+    glm::dmat4 r(1.0);
+    r[a][a] = c;
+    r[a][b] = s;  // glm is column-major: r[column][row]
+    r[b][a] = -s;
+    r[b][b] = c;
+    return r;
+}
+
+// Reads one scene document. Each read* returns the value or the first error, already worded.
+class SceneReader {
+public:
+    SceneReader(std::string source_name, std::string base_dir)
+        : source_(std::move(source_name)), base_dir_(std::move(base_dir)) {}
+
+    Result<Scene> read(const json& root) {
+        Scene scene;
+        scene.source = source_;
+        if (!root.is_object()) return expected("(document)", "a JSON object", &root);
+        SYNVIS_TRY(readVersion(root));
+        SYNVIS_TRY(checkKeys(
+            root, "",
+            {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers"}));
+        SYNVIS_TRY(readMeshes(root, scene));
+        SYNVIS_TRY(readMaterials(root, scene));
+        SYNVIS_TRY(readObjects(root, scene));
+        SYNVIS_TRY(readLights(root, scene));
+        SYNVIS_TRY(readFog(root, scene));
+        if (const json* background = find(root, "background")) {
+            auto color = readColor(*background, "background");
+            SYNVIS_TRY(color);
+            scene.background = *color;
+        }
+        SYNVIS_TRY(readObservers(root, scene));
+        return scene;
+    }
+
+    Error expected(const std::string& path, const std::string& what, const json* got) const {
+        return badInput(source_ + ": " + path + ": expected " + what + ", " +
+                        (got ? "got " + describe(*got) : std::string("missing")));
+    }
+    Error problem(const std::string& path, const std::string& text) const {
+        return badInput(source_ + ": " + path + ": " + text);
+    }
+
+private:
+    static const json* find(const json& object, const char* key) {
+        const auto it = object.find(key);
+        return it == object.end() ? nullptr : &*it;
+    }
+
+    Status checkKeys(const json& object, const std::string& path,
+                     std::initializer_list<const char*> allowed) const {
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            bool known = false;
+            for (const char* key : allowed) known = known || it.key() == key;
+            if (known) continue;
+            std::string list;
+            for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + key + "\"";
+            return problem(member(path, it.key()), "unknown key (expected one of " + list + ")");
+        }
+        return {};
+    }
+
+    Status readVersion(const json& root) const {
+        const json* version = find(root, "synvis_scene");
+        if (!version || !version->is_number() || version->get<double>() != 1.0)
+            return expected("synvis_scene", "1 (the scene format version)", version);
+        return {};
+    }
+
+    // --- values -----------------------------------------------------------------------------
+
+    Result<double> readNumber(const json& value, const std::string& path, const std::string& what) const {
+        if (!value.is_number()) return expected(path, what, &value);
+        const double number = value.get<double>();
+        if (!finiteAsFloat(number)) return expected(path, what, &value);
+        return number;
+    }
+
+    Result<double> readPositive(const json& value, const std::string& path) const {
+        auto number = readNumber(value, path, "a positive finite number");
+        SYNVIS_TRY(number);
+        if (!(*number > 0.0)) return expected(path, "a positive finite number", &value);
+        return *number;
+    }
+
+    Result<int> readInt(const json& value, const std::string& path, int lo, int hi) const {
+        const std::string what = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (!value.is_number()) return expected(path, what, &value);
+        const double number = value.get<double>();
+        if (!std::isfinite(number) || std::floor(number) != number || number < lo || number > hi)
+            return expected(path, what, &value);
+        return int(number);
+    }
+
+    Result<bool> readBool(const json& value, const std::string& path) const {
+        if (!value.is_boolean()) return expected(path, "true or false", &value);
+        return value.get<bool>();
+    }
+
+    Result<std::string> readName(const json& value, const std::string& path, const std::string& what) const {
+        if (!value.is_string() || value.get<std::string>().empty()) return expected(path, what, &value);
+        return value.get<std::string>();
+    }
+
+    // `n` finite numbers, each at least `lo` (and at most `hi`) when those are given.
+    Result<std::vector<double>> readNumbers(const json& value, const std::string& path, std::size_t n,
+                                            const std::string& what, double lo = -HUGE_VAL,
+                                            double hi = HUGE_VAL, bool lo_exclusive = false) const {
+        if (!value.is_array() || value.size() != n) return expected(path, what, &value);
+        std::vector<double> out;
+        for (std::size_t i = 0; i < n; ++i) {
+            const json& item = value[i];
+            if (!item.is_number()) return expected(element(path, i), what, &item);
+            const double number = item.get<double>();
+            const bool low = lo_exclusive ? !(number > lo) : !(number >= lo);
+            if (!finiteAsFloat(number) || low || number > hi) return expected(element(path, i), what, &item);
+            out.push_back(number);
+        }
+        return out;
+    }
+
+    Result<glm::vec3> readVec3(const json& value, const std::string& path, const std::string& what) const {
+        auto v = readNumbers(value, path, 3, what);
+        SYNVIS_TRY(v);
+        return glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
+    }
+
+    Result<glm::vec3> readColor(const json& value, const std::string& path) const {
+        auto v = readNumbers(value, path, 3, "[r, g, b] with each in [0, 1]", 0.0, 1.0);
+        SYNVIS_TRY(v);
+        return glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
+    }
+
+    Result<glm::vec3> readLightColor(const json& value, const std::string& path) const {
+        auto v = readNumbers(value, path, 3, "[r, g, b] with each a finite number >= 0", 0.0);
+        SYNVIS_TRY(v);
+        return glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
+    }
+
+    std::string resolve(const std::string& file) const {
+        const std::filesystem::path p(file);
+        if (p.is_absolute() || base_dir_.empty()) return p.lexically_normal().string();
+        return (std::filesystem::path(base_dir_) / p).lexically_normal().string();
+    }
+
+    // --- sections ---------------------------------------------------------------------------
+
+    Status readMeshes(const json& root, Scene& scene) {
+        const json* meshes = find(root, "meshes");
+        if (!meshes) return {};
+        if (!meshes->is_object()) return expected("meshes", "an object of mesh name -> mesh", meshes);
+        for (auto it = meshes->begin(); it != meshes->end(); ++it) {
+            const std::string path = member("meshes", it.key());
+            if (it.key().empty()) return problem(path, "expected a non-empty mesh name");
+            auto mesh = readMesh(it.value(), path);
+            SYNVIS_TRY(mesh);
+            mesh->name = it.key();
+            mesh_index_[it.key()] = int(scene.meshes.size());
+            scene.meshes.push_back(std::move(*mesh));
+        }
+        return {};
+    }
+
+    Result<MeshData> readMesh(const json& spec, const std::string& path) const {
+        const char* kinds = "exactly one of \"obj\", \"box\", \"quad\", \"sphere\"";
+        if (!spec.is_object()) return expected(path, std::string("an object with ") + kinds, &spec);
+        SYNVIS_TRY(checkKeys(spec, path, {"obj", "box", "quad", "sphere"}));
+        if (spec.size() != 1) return expected(path, std::string("an object with ") + kinds, &spec);
+        const std::string kind = spec.begin().key();
+        const json& value = spec.begin().value();
+        const std::string value_path = member(path, kind);
+        if (kind == "obj") {
+            if (!value.is_string() || value.get<std::string>().empty())
+                return expected(value_path, "the path of an OBJ file", &value);
+            const std::string file = resolve(value.get<std::string>());
+            auto mesh = loadObjMesh(file);
+            if (!mesh) return problem(value_path, "expected a loadable OBJ file: " + mesh.error().message);
+            return std::move(*mesh);
+        }
+        if (kind == "box") {
+            auto size = readNumbers(value, value_path, 3, "[sx, sy, sz] with each a positive finite number",
+                                    0.0, HUGE_VAL, true);
+            SYNVIS_TRY(size);
+            return makeBox(glm::vec3(float((*size)[0]), float((*size)[1]), float((*size)[2])));
+        }
+        if (kind == "quad") {
+            auto size = readNumbers(value, value_path, 2, "[w, h] with each a positive finite number", 0.0,
+                                    HUGE_VAL, true);
+            SYNVIS_TRY(size);
+            return makeQuad(float((*size)[0]), float((*size)[1]));
+        }
+        // sphere
+        if (!value.is_object())
+            return expected(value_path, "{\"radius\": positive number, \"segments\": integer}", &value);
+        SYNVIS_TRY(checkKeys(value, value_path, {"radius", "segments"}));
+        double radius = 1.0;
+        int segments = 32;
+        if (const json* r = find(value, "radius")) {
+            auto parsed = readPositive(*r, member(value_path, "radius"));
+            SYNVIS_TRY(parsed);
+            radius = *parsed;
+        }
+        if (const json* s = find(value, "segments")) {
+            auto parsed = readInt(*s, member(value_path, "segments"), kMinSphereSegments, kMaxSphereSegments);
+            SYNVIS_TRY(parsed);
+            segments = *parsed;
+        }
+        return makeSphere(float(radius), segments);
+    }
+
+    Status readMaterials(const json& root, Scene& scene) {
+        const json* materials = find(root, "materials");
+        if (!materials) return {};
+        if (!materials->is_object())
+            return expected("materials", "an object of material name -> material", materials);
+        std::map<std::string, int> image_of_file;
+        for (auto it = materials->begin(); it != materials->end(); ++it) {
+            const std::string path = member("materials", it.key());
+            if (it.key().empty()) return problem(path, "expected a non-empty material name");
+            const json& spec = it.value();
+            if (!spec.is_object())
+                return expected(path, "an object with \"color\", \"alpha\", \"texture\"", &spec);
+            SYNVIS_TRY(checkKeys(spec, path, {"color", "alpha", "texture", "alpha_cutoff"}));
+            Material material;
+            material.name = it.key();
+            if (const json* texture = find(spec, "texture")) {
+                const std::string texture_path = member(path, "texture");
+                if (!texture->is_string() || texture->get<std::string>().empty())
+                    return expected(texture_path, "the path of an image file", texture);
+                const std::string file = resolve(texture->get<std::string>());
+                auto known = image_of_file.find(file);
+                if (known == image_of_file.end()) {
+                    auto image = loadImageRgba8(file);
+                    if (!image)
+                        return problem(texture_path, "expected a loadable image: " + image.error().message);
+                    known = image_of_file.emplace(file, int(scene.images.size())).first;
+                    scene.images.push_back(std::move(*image));
+                }
+                material.texture = known->second;
+                material.color = glm::vec3(1.0f);
+            }
+            if (const json* color = find(spec, "color")) {
+                auto parsed = readColor(*color, member(path, "color"));
+                SYNVIS_TRY(parsed);
+                material.color = *parsed;
+            }
+            if (const json* alpha = find(spec, "alpha")) {
+                const std::string alpha_path = member(path, "alpha");
+                auto parsed = readNumber(*alpha, alpha_path, "a number in [0, 1]");
+                SYNVIS_TRY(parsed);
+                if (*parsed < 0.0 || *parsed > 1.0) return expected(alpha_path, "a number in [0, 1]", alpha);
+                material.alpha = float(*parsed);
+            }
+            if (const json* cutoff = find(spec, "alpha_cutoff")) {
+                const std::string cutoff_path = member(path, "alpha_cutoff");
+                auto parsed = readNumber(*cutoff, cutoff_path, "a number in [0, 1]");
+                SYNVIS_TRY(parsed);
+                if (*parsed < 0.0 || *parsed > 1.0) return expected(cutoff_path, "a number in [0, 1]", cutoff);
+                material.alpha_cutoff = float(*parsed);
+            }
+            material_index_[it.key()] = int(scene.materials.size());
+            scene.materials.push_back(std::move(material));
+        }
+        return {};
+    }
+
+    Status readObjects(const json& root, Scene& scene) const {
+        const json* objects = find(root, "objects");
+        if (!objects) return {};
+        if (!objects->is_array()) return expected("objects", "an array of objects", objects);
+        std::map<std::string, std::size_t> first_with_name;
+        for (std::size_t i = 0; i < objects->size(); ++i) {
+            const std::string path = element("objects", i);
+            const json& spec = (*objects)[i];
+            if (!spec.is_object())
+                return expected(path, "an object with \"name\", \"mesh\", \"material\", ...", &spec);
+            SYNVIS_TRY(checkKeys(spec, path, {"name", "mesh", "material", "target", "transform"}));
+            Object object;
+
+            const json* name = find(spec, "name");
+            auto parsed_name =
+                name ? readName(*name, member(path, "name"), "a non-empty string")
+                     : Result<std::string>(expected(member(path, "name"), "a non-empty string", name));
+            SYNVIS_TRY(parsed_name);
+            object.name = *parsed_name;
+            const auto [earlier, fresh] = first_with_name.emplace(object.name, i);
+            if (!fresh)
+                return expected(member(path, "name"),
+                                "a name no other object has (objects[" + std::to_string(earlier->second) +
+                                    "] is already called that)",
+                                name);
+
+            auto mesh = lookUp(spec, path, "mesh", mesh_index_, "meshes");
+            SYNVIS_TRY(mesh);
+            object.mesh = *mesh;
+            auto material = lookUp(spec, path, "material", material_index_, "materials");
+            SYNVIS_TRY(material);
+            object.material = *material;
+
+            if (const json* target = find(spec, "target")) {
+                auto parsed = readBool(*target, member(path, "target"));
+                SYNVIS_TRY(parsed);
+                object.target = *parsed;
+            }
+            if (const json* transform = find(spec, "transform")) {
+                auto model = readTransform(*transform, member(path, "transform"));
+                SYNVIS_TRY(model);
+                object.model = *model;
+            }
+            scene.objects.push_back(std::move(object));
+        }
+        return {};
+    }
+
+    Result<int> lookUp(const json& spec, const std::string& path, const char* key,
+                       const std::map<std::string, int>& index_of, const char* section) const {
+        const std::string key_path = member(path, key);
+        const std::string what = std::string("the name of an entry in \"") + section + "\"";
+        const json* name = find(spec, key);
+        if (!name || !name->is_string()) return expected(key_path, what, name);
+        const auto it = index_of.find(name->get<std::string>());
+        if (it == index_of.end()) return expected(key_path, what, name);
+        return it->second;
+    }
+
+    Result<glm::mat4> readTransform(const json& spec, const std::string& path) const {
+        if (!spec.is_object())
+            return expected(path, "an object with \"translate\", \"rotate_deg\", \"scale\"", &spec);
+        SYNVIS_TRY(checkKeys(spec, path, {"translate", "rotate_deg", "scale"}));
+        glm::vec3 translate(0.0f), rotate_deg(0.0f), scale(1.0f);
+        if (const json* t = find(spec, "translate")) {
+            auto parsed = readVec3(*t, member(path, "translate"), "[x, y, z] of finite numbers");
+            SYNVIS_TRY(parsed);
+            translate = *parsed;
+        }
+        if (const json* r = find(spec, "rotate_deg")) {
+            auto parsed = readVec3(*r, member(path, "rotate_deg"), "[x, y, z] degrees, finite numbers");
+            SYNVIS_TRY(parsed);
+            rotate_deg = *parsed;
+        }
+        if (const json* s = find(spec, "scale")) {
+            const std::string scale_path = member(path, "scale");
+            const char* what = "a positive finite number or [sx, sy, sz]";
+            if (s->is_array()) {
+                auto parsed = readNumbers(*s, scale_path, 3, what, 0.0, HUGE_VAL, true);
+                SYNVIS_TRY(parsed);
+                scale = glm::vec3(float((*parsed)[0]), float((*parsed)[1]), float((*parsed)[2]));
+            } else {
+                auto parsed = readNumber(*s, scale_path, what);
+                SYNVIS_TRY(parsed);
+                if (!(*parsed > 0.0)) return expected(scale_path, what, s);
+                scale = glm::vec3(float(*parsed));
+            }
+            // A positive double can still round to a float 0 (1e-50): a zero scale all the same.
+            if (!(scale.x > 0.0f && scale.y > 0.0f && scale.z > 0.0f)) return expected(scale_path, what, s);
+        }
+        const glm::mat4 model = modelMatrix(translate, rotate_deg, scale);
+        for (int column = 0; column < 4; ++column)
+            for (int row = 0; row < 4; ++row)
+                if (!std::isfinite(model[column][row]))
+                    return expected(path, "a transform whose matrix is finite in float", &spec);
+        return model;
+    }
+
+    Status readLights(const json& root, Scene& scene) const {
+        const json* lights = find(root, "lights");
+        if (!lights) {
+            scene.lights.push_back({Light::Type::Ambient, glm::vec3(0.3f), glm::vec3(0, -1, 0), false});
+            scene.lights.push_back(
+                {Light::Type::Directional, glm::vec3(0.7f), glm::normalize(glm::vec3(-1, -2, -1)), false});
+            return {};
+        }
+        if (!lights->is_array()) return expected("lights", "an array of lights", lights);
+        for (std::size_t i = 0; i < lights->size(); ++i) {
+            const std::string path = element("lights", i);
+            const json& spec = (*lights)[i];
+            const char* types = "\"ambient\" or \"directional\"";
+            if (!spec.is_object())
+                return expected(path, std::string("an object with \"type\": ") + types, &spec);
+            const json* type = find(spec, "type");
+            Light light;
+            if (type && *type == "ambient") {
+                light.type = Light::Type::Ambient;
+                SYNVIS_TRY(checkKeys(spec, path, {"type", "color"}));
+            } else if (type && *type == "directional") {
+                light.type = Light::Type::Directional;
+                SYNVIS_TRY(checkKeys(spec, path, {"type", "direction", "color", "shadows"}));
+                const std::string direction_path = member(path, "direction");
+                const char* what = "[x, y, z], a non-zero vector of finite numbers";
+                const json* direction = find(spec, "direction");
+                if (!direction) return expected(direction_path, what, direction);
+                auto parsed = readNumbers(*direction, direction_path, 3, what);
+                SYNVIS_TRY(parsed);
+                const glm::dvec3 d((*parsed)[0], (*parsed)[1], (*parsed)[2]);
+                const double length = glm::length(d);
+                if (!(length > 0.0) || !std::isfinite(length))
+                    return expected(direction_path, what, direction);
+                light.direction = glm::vec3(d / length);
+                if (const json* shadows = find(spec, "shadows")) {
+                    auto flag = readBool(*shadows, member(path, "shadows"));
+                    SYNVIS_TRY(flag);
+                    light.shadows = *flag;
+                }
+            } else {
+                return expected(member(path, "type"), types, type);
+            }
+            if (const json* color = find(spec, "color")) {
+                auto parsed = readLightColor(*color, member(path, "color"));
+                SYNVIS_TRY(parsed);
+                light.color = *parsed;
+            }
+            scene.lights.push_back(light);
+        }
+        return {};
+    }
+
+    Status readFog(const json& root, Scene& scene) const {
+        const json* fog = find(root, "fog");
+        if (!fog) return {};
+        if (!fog->is_object()) return expected("fog", "an object with \"color\" and \"density\"", fog);
+        SYNVIS_TRY(checkKeys(*fog, "fog", {"color", "density"}));
+        if (const json* color = find(*fog, "color")) {
+            auto parsed = readColor(*color, "fog.color");
+            SYNVIS_TRY(parsed);
+            scene.fog.color = *parsed;
+        }
+        if (const json* density = find(*fog, "density")) {
+            const char* what = "a finite number >= 0";
+            auto parsed = readNumber(*density, "fog.density", what);
+            SYNVIS_TRY(parsed);
+            if (*parsed < 0.0) return expected("fog.density", what, density);
+            scene.fog.density = float(*parsed);
+        }
+        return {};
+    }
+
+    Status readObservers(const json& root, Scene& scene) const {
+        const json* observers = find(root, "observers");
+        const char* what = "a non-empty array of observers (a scene needs at least one eye)";
+        if (!observers || !observers->is_array() || observers->empty())
+            return expected("observers", what, observers);
+        std::map<std::string, std::size_t> first_with_name;
+        for (std::size_t i = 0; i < observers->size(); ++i) {
+            const std::string path = element("observers", i);
+            auto observer = readObserver((*observers)[i], path);
+            SYNVIS_TRY(observer);
+            const auto [earlier, fresh] = first_with_name.emplace(observer->name, i);
+            if (!fresh)
+                return expected(member(path, "name"),
+                                "a name no other observer has (observers[" + std::to_string(earlier->second) +
+                                    "] is already called that)",
+                                find((*observers)[i], "name"));
+            scene.observers.push_back(std::move(*observer));
+        }
+        return {};
+    }
+
+    Result<Observer> readObserver(const json& spec, const std::string& path) const {
+        if (!spec.is_object()) return expected(path, "an object with \"eye\", \"look_at\", ...", &spec);
+        SYNVIS_TRY(checkKeys(
+            spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far"}));
+        Observer observer;
+        if (const json* name = find(spec, "name")) {
+            auto parsed = readName(*name, member(path, "name"), "a non-empty string");
+            SYNVIS_TRY(parsed);
+            observer.name = *parsed;
+        }
+        for (const char* key : {"eye", "look_at"}) {
+            const json* point = find(spec, key);
+            const char* point_what = "[x, y, z] of finite numbers";
+            if (!point) return expected(member(path, key), point_what, point);
+            auto parsed = readVec3(*point, member(path, key), point_what);
+            SYNVIS_TRY(parsed);
+            (std::string(key) == "eye" ? observer.eye : observer.look_at) = *parsed;
+        }
+        const glm::dvec3 view_direction = glm::dvec3(observer.look_at) - glm::dvec3(observer.eye);
+        const double view_length = glm::length(view_direction);
+        if (!(view_length > 1e-6 * std::max(1.0, double(glm::length(observer.eye)))))
+            return expected(member(path, "look_at"), "a point different from eye", find(spec, "look_at"));
+
+        if (const json* up = find(spec, "up")) {
+            auto parsed = readVec3(*up, member(path, "up"), "[x, y, z] of finite numbers");
+            SYNVIS_TRY(parsed);
+            observer.up = *parsed;
+        }
+        // glm::lookAt needs up to have a part across the view direction; parallel up gives NaN.
+        const glm::dvec3 up(observer.up);
+        const double up_length = glm::length(up);
+        if (!(up_length > 0.0) ||
+            !(glm::length(glm::cross(view_direction / view_length, up / up_length)) > 1e-6))
+            return expected(member(path, "up"),
+                            "a non-zero vector not parallel to the view direction (look_at - eye)",
+                            find(spec, "up") ? find(spec, "up") : &kDefaultUp);
+
+        if (const json* fov = find(spec, "fov_y_deg")) {
+            const char* fov_what = "a number of degrees in (0, 180)";
+            auto parsed = readNumber(*fov, member(path, "fov_y_deg"), fov_what);
+            SYNVIS_TRY(parsed);
+            if (!(*parsed > 0.0 && *parsed < 180.0))
+                return expected(member(path, "fov_y_deg"), fov_what, fov);
+            observer.fov_y_deg = float(*parsed);
+        }
+        for (const char* key : {"width", "height"}) {
+            const json* size = find(spec, key);
+            if (!size) continue;
+            auto parsed = readInt(*size, member(path, key), 1, kMaxImageSide);
+            SYNVIS_TRY(parsed);
+            (std::string(key) == "width" ? observer.width : observer.height) = *parsed;
+        }
+        if (const json* near_value = find(spec, "near")) {
+            auto parsed = readPositive(*near_value, member(path, "near"));
+            SYNVIS_TRY(parsed);
+            observer.near_plane = float(*parsed);
+            if (!(observer.near_plane > 0.0f))
+                return expected(member(path, "near"), "a positive finite number", near_value);
+        }
+        const json* far_value = find(spec, "far");
+        if (far_value) {
+            auto parsed = readNumber(*far_value, member(path, "far"), "a finite number");
+            SYNVIS_TRY(parsed);
+            observer.far_plane = float(*parsed);
+        }
+        if (!(observer.far_plane > observer.near_plane) || !std::isfinite(observer.far_plane)) {
+            std::ostringstream what;
+            what << "a finite number greater than near (" << observer.near_plane << ")";
+            const json default_far = observer.far_plane;
+            return expected(member(path, "far"), what.str(), far_value ? far_value : &default_far);
+        }
+        return observer;
+    }
+
+    static const json kDefaultUp;
+
+    std::string source_;
+    std::string base_dir_;
+    std::map<std::string, int> mesh_index_;
+    std::map<std::string, int> material_index_;
+};
+
+const json SceneReader::kDefaultUp = json::array({0, 1, 0});
+
+}  // namespace
+
+glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale) {
+    glm::dmat4 model = glm::translate(glm::dmat4(1.0), glm::dvec3(translate));
+    model = model * rotationAbout(2, rotate_deg.z) * rotationAbout(1, rotate_deg.y) *
+            rotationAbout(0, rotate_deg.x);
+    model = glm::scale(model, glm::dvec3(scale));
+    return glm::mat4(model);
+}
+
+Result<Scene> parseSceneJson(const std::string& json_text, const std::string& base_dir,
+                             const std::string& source_name) {
+    const std::string source = source_name.empty() ? std::string("<scene>") : source_name;
+    try {
+        PathTracker tracker;
+        json root;
+        try {
+            root = json::parse(json_text, std::ref(tracker));
+        } catch (const json::parse_error& e) {
+            const std::string path = tracker.currentPath();
+            return badInput(source + ": " + (path.empty() ? "(document)" : path) +
+                            ": expected valid JSON: " + jsonErrorText(e));
+        } catch (const json::exception& e) {  // e.g. out_of_range 406: "number overflow parsing '1e999'"
+            const std::string path = tracker.currentPath();
+            return badInput(source + ": " + (path.empty() ? "(document)" : path) +
+                            ": expected a finite number: " + jsonErrorText(e));
+        }
+        if (!tracker.duplicateKeyPath().empty())
+            return badInput(source + ": " + tracker.duplicateKeyPath() +
+                            ": duplicate key (expected each key at most once in an object)");
+        return SceneReader(source, base_dir).read(root);
+    } catch (const std::exception& e) {
+        // Nothing above should throw past here; if it does, it is still the scene's fault to report.
+        return badInput(source + ": (document): expected a readable scene: " + e.what());
+    }
+}
+
+Result<Scene> loadSceneFile(const std::string& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::error_code ec;
+    if (!file || std::filesystem::is_directory(path, ec))
+        return badInput(path + ": (document): expected a readable scene file, cannot open it");
+    std::ostringstream text;
+    text << file.rdbuf();
+    if (file.bad()) return badInput(path + ": (document): expected a readable scene file, read failed");
+    std::string base_dir = std::filesystem::path(path).parent_path().string();
+    return parseSceneJson(text.str(), base_dir, path);
+}
+
+}  // namespace synvis

@@ -1,0 +1,30 @@
+# The doctest suites in one binary, each suite its own ctest entry (register_tests.cmake), and the
+# package tests: the README's example built against an installed synvis and as a sub-directory.
+find_package(doctest REQUIRED)
+file(GLOB SYNVIS_TEST_SOURCES CONFIGURE_DEPENDS *.cpp truth/*.cpp)
+if(NOT SYNVIS_WITH_EMBREE)
+  list(FILTER SYNVIS_TEST_SOURCES EXCLUDE REGEX "embree")
+endif()
+add_executable(synvis_tests ${SYNVIS_TEST_SOURCES})
+target_compile_options(synvis_tests PRIVATE ${SYNVIS_WARNINGS})
+target_include_directories(synvis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(synvis_tests PRIVATE synvis_commands doctest::doctest nlohmann_json::nlohmann_json)
+target_compile_definitions(synvis_tests PRIVATE
+  SYNVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SYNVIS_CLI_PATH="$<TARGET_FILE:synvis_cli>")
+add_dependencies(synvis_tests synvis_cli)
+
+include(register_tests.cmake)
+add_test(NAME core COMMAND synvis_tests --test-suite=core --no-intro)
+include(package_tests.cmake)
+
+# No test reads the developer's own calibration cache: `auto` takes the documented default table
+# unless a test writes a calibration of its own.
+get_property(SYNVIS_ALL_TESTS DIRECTORY PROPERTY TESTS)
+foreach(test ${SYNVIS_ALL_TESTS})
+  get_test_property(${test} ENVIRONMENT test_environment)
+  if(NOT test_environment MATCHES "SYNVIS_CALIBRATION=")
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+                 "SYNVIS_CALIBRATION=${PROJECT_BINARY_DIR}/no-calibration-for-tests.json")
+  endif()
+endforeach()
