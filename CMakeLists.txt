@@ -98,10 +98,10 @@ target_compile_definitions(synvis
           $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
           $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>)
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
-# Header-only dependencies stay out of the exported interface.
+# nlohmann_json is header-only and stays out of the exported interface; Debian's stb is a library.
 target_link_libraries(synvis PUBLIC glm::glm
-  PRIVATE PkgConfig::SYNVIS_EGL tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS}
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:PkgConfig::SYNVIS_STB>)
+  PRIVATE PkgConfig::SYNVIS_EGL PkgConfig::SYNVIS_STB tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS}
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 if(SYNVIS_WITH_OSMESA)
   target_link_libraries(synvis PRIVATE PkgConfig::SYNVIS_OSMESA)
 endif()

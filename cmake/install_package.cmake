@@ -24,7 +24,7 @@ install(FILES ${PROJECT_BINARY_DIR}/synvisConfig.cmake ${PROJECT_BINARY_DIR}/syn
         DESTINATION ${SYNVIS_CMAKE_DIR})
 
 # pkg-config: a static library lists what it links privately.
-set(SYNVIS_PC_REQUIRES_PRIVATE "egl")
+set(SYNVIS_PC_REQUIRES_PRIVATE "egl stb")
 set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader ${CMAKE_DL_LIBS}")
 if(SYNVIS_WITH_OSMESA)
   string(APPEND SYNVIS_PC_REQUIRES_PRIVATE " osmesa")
@@ -38,5 +38,6 @@ endif()
 if(CMAKE_DL_LIBS)
   set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader -l${CMAKE_DL_LIBS}")
 endif()
+file(RELATIVE_PATH SYNVIS_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/synvis.pc.in ${PROJECT_BINARY_DIR}/synvis.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/synvis.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
