@@ -1,6 +1,6 @@
 // The compute reduction's main (after shaders/encode_atomic.glsl and a compare shader): one
 // invocation per pixel of the target's rectangle classifies it; each 16x16 group (kComputeTile in
-// core/compute_counting.cpp) then adds its tally to the target's slot of the histogram.
+// core/counting/compute_counting.cpp) then adds its tally to the target's slot of the histogram.
 // A slot is 8 uint32 words: the low words of covered, visible, hazy and the colour-difference sum,
 // then their high words. A carry out of a low word goes to its high word, so every count is exact
 // to 2^64 - 1 (a group adds at most 256 * 255, far below 2^32, so one carry per add suffices).

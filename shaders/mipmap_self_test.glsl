@@ -1,5 +1,5 @@
 // The mipmap self-test's known pattern, inside a u_rect_size rectangle of a padded power-of-two
-// texture (zero outside). core/mipmap_counting.cpp computes the same sums exactly on the CPU;
+// texture (zero outside). core/counting/mipmap_counting.cpp computes the same sums exactly on the CPU;
 // channel 3 takes every value 0..255, as the colour difference may.
 uniform ivec2 u_rect_size;
 uniform float u_with_difference;  // 0: channel 3 stays 0, as for algorithms without a colour difference

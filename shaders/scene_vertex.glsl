@@ -1,6 +1,6 @@
 // Whole-scene and target-only passes share this exact vertex code, so a target's pixels and
 // depths agree bit for bit between the two renders. Lighting is per vertex (Gouraud), as in
-// fixed-function GL and the CPU model of core/lighting.cpp: Lambert from ambient and directional
+// fixed-function GL and the CPU model of core/query/lighting.cpp: Lambert from ambient and directional
 // lights with the normal turned toward the eye (two-sided surfaces), then exponential fog. The
 // shadowing light's term is kept apart, for the fragment's shadow-map lookup to gate.
 SV_ATTRIBUTE vec3 a_position;

@@ -264,6 +264,8 @@ TEST_CASE("a full scene file loads with every field") {
          {"material", "camo"},
          {"target", true},
          {"transform", {{"translate", {1, 2, 3}}, {"rotate_deg", {0, 90, 0}}, {"scale", {2, 3, 4}}}}});
+    // Only what objects use is built: the second textured material gets an object of its own.
+    j["objects"].push_back({{"name", "sign2"}, {"mesh", "square"}, {"material", "camo2"}});
     j["observers"].push_back({{"name", "side"},
                               {"eye", {50, 10, 0}},
                               {"look_at", {0, 0, 0}},
@@ -318,7 +320,7 @@ TEST_CASE("a full scene file loads with every field") {
         }
     }
 
-    REQUIRE(scene.objects.size() == 4);
+    REQUIRE(scene.objects.size() == 5);
     CHECK(scene.objects[0].name == "ground");
     CHECK(scene.materials[std::size_t(scene.objects[0].material)].name == "olive");
     CHECK(scene.meshes[std::size_t(scene.objects[0].mesh)].name == "ground");
@@ -698,9 +700,9 @@ TEST_CASE("bad input: names that do not exist, missing or broken files") {
     expectBadWithout("/objects/1/name", "objects[1].name", "missing");
     expectBadValue("/meshes/figure", {{"obj", "models/missing.obj"}}, "meshes.figure.obj", "missing.obj");
     expectBadValue("/meshes/figure", {{"obj", "models/missing.obj"}}, "meshes.figure.obj", "OBJ");
-    expectBadValue("/materials/camo", {{"texture", "models/missing.png"}}, "materials.camo.texture",
+    expectBadValue("/materials/olive", {{"texture", "models/missing.png"}}, "materials.olive.texture",
                    "missing.png");
-    expectBadValue("/materials/camo", {{"texture", "models/missing.png"}}, "materials.camo.texture", "image");
+    expectBadValue("/materials/olive", {{"texture", "models/missing.png"}}, "materials.olive.texture", "image");
 
     // OBJ files beside the scene that exist but are no use.
     TempDir dir;
@@ -710,8 +712,9 @@ TEST_CASE("bad input: names that do not exist, missing or broken files") {
     auto expectBadFileScene = [&](const std::string& mesh_file, const std::string& texture_file,
                                   const std::string& json_path, const std::string& word) {
         json j = baseScene();
-        if (!mesh_file.empty()) j["meshes"]["figure"] = {{"obj", mesh_file}};
-        if (!texture_file.empty()) j["materials"]["camo"] = {{"texture", texture_file}};
+        // A mesh and a material the objects use: only those are loaded.
+        if (!mesh_file.empty()) j["meshes"]["ball"] = {{"obj", mesh_file}};
+        if (!texture_file.empty()) j["materials"]["olive"] = {{"texture", texture_file}};
         const std::string file = dir.write("broken_scene.json", j.dump());
         const Result<Scene> scene = loadSceneFile(file);
         REQUIRE_FALSE(scene.ok());
@@ -721,9 +724,9 @@ TEST_CASE("bad input: names that do not exist, missing or broken files") {
         CHECK(scene.error().message.find(json_path) != std::string::npos);
         CHECK(scene.error().message.find(word) != std::string::npos);
     };
-    expectBadFileScene("models/points.obj", "", "meshes.figure.obj", "no triangles");
-    expectBadFileScene("models/bad_index.obj", "", "meshes.figure.obj", "bad_index.obj");
-    expectBadFileScene("", "models/not_a.png", "materials.camo.texture", "not_a.png");
+    expectBadFileScene("models/points.obj", "", "meshes.ball.obj", "no triangles");
+    expectBadFileScene("models/bad_index.obj", "", "meshes.ball.obj", "bad_index.obj");
+    expectBadFileScene("", "models/not_a.png", "materials.olive.texture", "not_a.png");
 }
 
 TEST_CASE("bad input: non-finite numbers anywhere") {

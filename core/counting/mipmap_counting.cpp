@@ -1,4 +1,5 @@
 #include "core/counting/mipmap_counting.hpp"
+#include "core/util/clock.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -6,9 +7,6 @@
 
 namespace synvis {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 constexpr std::uint64_t kFloatExactLimit = std::uint64_t(1) << 24;  // fp32 integers are exact to here
 

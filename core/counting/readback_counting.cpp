@@ -1,17 +1,12 @@
 #include "core/counting/readback_counting.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <vector>
 
+#include "core/util/clock.hpp"
+
 namespace synvis {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-}  // namespace
 
 void sumUint32Texels(const std::uint8_t* bytes, std::size_t size, std::uint64_t sums[4]) {
     // Blocks of words copied out first keep the loop free of aliasing and alignment questions.
@@ -37,7 +32,7 @@ void sumUint32Texels(const std::uint8_t* bytes, std::size_t size, std::uint64_t 
 
 Result<PendingReadBack> beginClassReadBack(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                            CountTimes& times) {
-    const CountEncoding encoding = chooseCountEncoding(device.caps());
+    const CountEncoding encoding = classBufferEncoding(device);
     if (passesPerComparison(encoding) != 1)
         return internalError("a deferred class read-back needs a one-pass count encoding, not " +
                              std::string(countEncodingName(encoding)));

@@ -1,9 +1,8 @@
 #include "core/scene/image_io.hpp"
 
-#include <cerrno>
+#include "core/scene/input_limits.hpp"
+
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -28,20 +27,36 @@ Status checkSize(const std::string& path, int width, int height, const void* pix
 
 }  // namespace
 
-Result<Image> loadImageRgba8(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) return badInput(path + ": cannot open image file: " + std::strerror(errno));
-    const std::vector<unsigned char> bytes{std::istreambuf_iterator<char>(file),
-                                           std::istreambuf_iterator<char>()};
-    if (bytes.empty()) return badInput(path + ": image file is empty");
-    if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
-        return badInput(path + ": image file too large");
+Result<Image> loadImageRgba8(const std::string& path, const SceneLimits& limits) {
+    Result<std::string> read =
+        readWholeFile(path, "texture", limits.max_texture_file_bytes, "SceneLimits::max_texture_file_bytes");
+    if (!read) return read.error();
+    const std::string& file = *read;
+    if (file.empty()) return badInput(path + ": image file is empty");
+    const auto* bytes = reinterpret_cast<const stbi_uc*>(file.data());
+    if (file.size() > std::size_t(std::numeric_limits<int>::max()))
+        return badInput(path + ": image file too large for the image decoder (2 GiB at most)");
+    const int size = int(file.size());
+
+    // The header's size is checked before anything is decoded: a small PNG may claim 65536 x 65536.
+    int width = 0, height = 0, channels_in_file = 0;
+    if (!stbi_info_from_memory(bytes, size, &width, &height, &channels_in_file)) {
+        const char* why = stbi_failure_reason();
+        return badInput(path + ": not a readable image: " + (why ? why : "unknown error"));
+    }
+    const std::uint64_t decoded = std::uint64_t(width) * std::uint64_t(height) * 4u;
+    if (width > limits.max_texture_side || height > limits.max_texture_side)
+        return badInput(path + ": the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                        "; textures have at most " + std::to_string(limits.max_texture_side) +
+                        " texels a side (SceneLimits::max_texture_side)");
+    if (decoded > limits.max_texture_bytes)
+        return badInput(path + ": the image is " + std::to_string(width) + "x" + std::to_string(height) + ", " +
+                        std::to_string(decoded) + " bytes decoded; the limit is " +
+                        std::to_string(limits.max_texture_bytes) + " (SceneLimits::max_texture_bytes)");
 
     // Another part of the program may have asked stb for bottom-up loading; rows here are top-down.
     stbi_set_flip_vertically_on_load_thread(0);
-    int width = 0, height = 0, channels_in_file = 0;
-    stbi_uc* pixels =
-        stbi_load_from_memory(bytes.data(), int(bytes.size()), &width, &height, &channels_in_file, 4);
+    stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels_in_file, 4);
     if (!pixels) {
         const char* why = stbi_failure_reason();
         return badInput(path + ": not a readable image: " + (why ? why : "unknown error"));

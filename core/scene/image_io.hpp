@@ -4,13 +4,15 @@
 #include <string>
 
 #include <synvis/scene.hpp>
+#include <synvis/scene_file.hpp>
 #include <synvis/status.hpp>
 
 namespace synvis {
 
 // Any format stb_image reads, converted to RGBA8, rows top-down as in the file. BadInput naming the
 // path when the file is missing or not a readable image.
-Result<Image> loadImageRgba8(const std::string& path);
+// Limits default to SceneLimits' and are checked before decoding (the header's size first).
+Result<Image> loadImageRgba8(const std::string& path, const SceneLimits& limits = {});
 
 // width * height * 4 bytes, rows bottom-up as glReadPixels returns them, tightly packed (RGBA8 rows
 // are 4-byte aligned, so GL's default GL_PACK_ALIGNMENT gives exactly that); the PNG comes out upright.

@@ -1,9 +1,10 @@
 #include "core/scene/obj_loader.hpp"
 
+#include "core/scene/input_limits.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <tuple>
 
@@ -48,20 +49,17 @@ std::vector<glm::vec3> smoothNormals(const MeshData& mesh, const std::vector<std
 
 }  // namespace
 
-Result<MeshData> loadObjMesh(const std::string& path) {
-    {
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec))
-            return badInput(path + ": OBJ file not found (or not a regular file)");
-        std::ifstream probe(path);
-        if (!probe) return badInput(path + ": cannot open OBJ file for reading");
-    }
+Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_bytes) {
+    Result<std::string> text = readWholeFile(path, "OBJ file", max_file_bytes, "SceneLimits::max_obj_file_bytes");
+    if (!text) return text.error();
 
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
+    // From the text with an empty material library: an `mtllib` line opens no file at all (synvis
+    // draws the scene file's materials), so no path inside an OBJ can reach outside its folder.
+    if (!reader.ParseFromString(*text, std::string(), config)) {
         std::string why = reader.Error();
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
         return badInput(path + ": cannot parse OBJ file: " + (why.empty() ? "unknown error" : why));

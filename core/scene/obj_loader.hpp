@@ -1,8 +1,10 @@
 // Wavefront OBJ files into MeshData (tinyobjloader), triangulated.
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include <synvis/scene.hpp>
+#include <synvis/scene_file.hpp>
 #include <synvis/status.hpp>
 
 namespace synvis {
@@ -14,6 +16,7 @@ namespace synvis {
 // Image rows are top-down: whoever uploads a texture must account for that.
 // Errors are BadInput and name the file: missing, unreadable, malformed, bad index, non-finite
 // number, no triangles.
-Result<MeshData> loadObjMesh(const std::string& path);
+// The file must be a regular file of at most `max_file_bytes`; its material libraries are never opened.
+Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_bytes = SceneLimits{}.max_obj_file_bytes);
 
 }  // namespace synvis

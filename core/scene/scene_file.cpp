@@ -39,37 +39,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene/image_io.hpp"
+#include "core/scene/input_limits.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace synvis {
 namespace {
 
 using json = nlohmann::json;
 
-constexpr int kMaxImageSide = 16384;
+constexpr int kMaxObserverSide = 16384;  // an observer's width and height; the context may allow less
 constexpr int kMinSphereSegments = 4;
 constexpr int kMaxSphereSegments = 1024;
-
-// Everything ends up in floats: a double past FLT_MAX would become infinity there.
-bool finiteAsFloat(double number) { return std::isfinite(number) && std::isfinite(float(number)); }
-
-std::string member(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-}
-
-std::string element(const std::string& parent, std::size_t index) {
-    return parent + "[" + std::to_string(index) + "]";
-}
-
-// What a value is, short enough for one line of an error message.
-std::string describe(const json& value) {
-    if (value.is_number_float() && !std::isfinite(value.get<double>())) return "a non-finite number";
-    std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-    constexpr std::size_t kMax = 60;
-    if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
-    return text;
-}
 
 // nlohmann keeps the last of two equal keys silently and reports no JSON path on number overflow;
 // this parse callback tracks the path of the value being read and notes the first repeated key.
@@ -85,7 +67,7 @@ public:
                 Frame& top = frames_.back();
                 top.key = parsed.get<std::string>();
                 if (!top.keys.insert(top.key).second && duplicate_.empty())
-                    duplicate_ = member(top.path, top.key);
+                    duplicate_ = jsonMember(top.path, top.key);
                 break;
             }
             case json::parse_event_t::object_end:
@@ -102,7 +84,7 @@ public:
     std::string currentPath() const {
         if (frames_.empty()) return "";
         const Frame& top = frames_.back();
-        return top.is_array ? element(top.path, top.index) : member(top.path, top.key);
+        return top.is_array ? jsonElement(top.path, top.index) : jsonMember(top.path, top.key);
     }
     const std::string& duplicateKeyPath() const { return duplicate_; }
 
@@ -157,19 +139,20 @@ glm::dmat4 rotationAbout(int axis, double degrees) {
 }
 
 // Reads one scene document. Each read* returns the value or the first error, already worded.
-class SceneReader {
+class SceneReader : private JsonReader<json> {
 public:
-    SceneReader(std::string source_name, std::string base_dir)
-        : source_(std::move(source_name)), base_dir_(std::move(base_dir)) {}
+    SceneReader(std::string source_name, std::string base_dir, const SceneLimits& limits)
+        : JsonReader<json>(std::move(source_name)), base_dir_(std::move(base_dir)), limits_(limits) {}
 
     Result<Scene> read(const json& root) {
         Scene scene;
-        scene.source = source_;
+        scene.source = source();
         if (!root.is_object()) return expected("(document)", "a JSON object", &root);
         SYNVIS_TRY(readVersion(root));
         SYNVIS_TRY(checkKeys(
             root, "",
             {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers"}));
+        noteWhatObjectsUse(root);
         SYNVIS_TRY(readMeshes(root, scene));
         SYNVIS_TRY(readMaterials(root, scene));
         SYNVIS_TRY(readObjects(root, scene));
@@ -184,30 +167,32 @@ public:
         return scene;
     }
 
-    Error expected(const std::string& path, const std::string& what, const json* got) const {
-        return badInput(source_ + ": " + path + ": expected " + what + ", " +
-                        (got ? "got " + describe(*got) : std::string("missing")));
-    }
-    Error problem(const std::string& path, const std::string& text) const {
-        return badInput(source_ + ": " + path + ": " + text);
-    }
-
 private:
-    static const json* find(const json& object, const char* key) {
-        const auto it = object.find(key);
-        return it == object.end() ? nullptr : &*it;
+    // Names the objects give for meshes and materials: only those are built (a malformed object is
+    // reported later, where the objects are read).
+    void noteWhatObjectsUse(const json& root) {
+        const json* objects = find(root, "objects");
+        if (!objects || !objects->is_array()) return;
+        for (const json& object : *objects) {
+            if (!object.is_object()) continue;
+            if (const json* mesh = find(object, "mesh"); mesh && mesh->is_string()) used_meshes_.insert(*mesh);
+            if (const json* material = find(object, "material"); material && material->is_string())
+                used_materials_.insert(*material);
+        }
     }
 
-    Status checkKeys(const json& object, const std::string& path,
-                     std::initializer_list<const char*> allowed) const {
-        for (auto it = object.begin(); it != object.end(); ++it) {
-            bool known = false;
-            for (const char* key : allowed) known = known || it.key() == key;
-            if (known) continue;
-            std::string list;
-            for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + key + "\"";
-            return problem(member(path, it.key()), "unknown key (expected one of " + list + ")");
-        }
+    // The scene's budget, over what its objects use; each mesh is counted before it is built where its
+    // size is known from the file (primitives), else right after (OBJ, bounded by its file size).
+    Status spend(const std::string& path, std::uint64_t vertices, std::uint64_t triangles) {
+        vertices_ += vertices;
+        triangles_ += triangles;
+        if (vertices_ > limits_.max_vertices)
+            return problem(path, "the scene's meshes reach " + std::to_string(vertices_) + " vertices, over the limit of " +
+                                     std::to_string(limits_.max_vertices) + " (SceneLimits::max_vertices)");
+        if (triangles_ > limits_.max_triangles)
+            return problem(path, "the scene's meshes reach " + std::to_string(triangles_) +
+                                     " triangles, over the limit of " + std::to_string(limits_.max_triangles) +
+                                     " (SceneLimits::max_triangles)");
         return {};
     }
 
@@ -220,37 +205,11 @@ private:
 
     // --- values -----------------------------------------------------------------------------
 
-    Result<double> readNumber(const json& value, const std::string& path, const std::string& what) const {
-        if (!value.is_number()) return expected(path, what, &value);
-        const double number = value.get<double>();
-        if (!finiteAsFloat(number)) return expected(path, what, &value);
-        return number;
-    }
-
     Result<double> readPositive(const json& value, const std::string& path) const {
         auto number = readNumber(value, path, "a positive finite number");
         SYNVIS_TRY(number);
         if (!(*number > 0.0)) return expected(path, "a positive finite number", &value);
         return *number;
-    }
-
-    Result<int> readInt(const json& value, const std::string& path, int lo, int hi) const {
-        const std::string what = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        if (!value.is_number()) return expected(path, what, &value);
-        const double number = value.get<double>();
-        if (!std::isfinite(number) || std::floor(number) != number || number < lo || number > hi)
-            return expected(path, what, &value);
-        return int(number);
-    }
-
-    Result<bool> readBool(const json& value, const std::string& path) const {
-        if (!value.is_boolean()) return expected(path, "true or false", &value);
-        return value.get<bool>();
-    }
-
-    Result<std::string> readName(const json& value, const std::string& path, const std::string& what) const {
-        if (!value.is_string() || value.get<std::string>().empty()) return expected(path, what, &value);
-        return value.get<std::string>();
     }
 
     // `n` finite numbers, each at least `lo` (and at most `hi`) when those are given.
@@ -261,10 +220,10 @@ private:
         std::vector<double> out;
         for (std::size_t i = 0; i < n; ++i) {
             const json& item = value[i];
-            if (!item.is_number()) return expected(element(path, i), what, &item);
+            if (!item.is_number()) return expected(jsonElement(path, i), what, &item);
             const double number = item.get<double>();
             const bool low = lo_exclusive ? !(number > lo) : !(number >= lo);
-            if (!finiteAsFloat(number) || low || number > hi) return expected(element(path, i), what, &item);
+            if (!finiteAsFloat(number) || low || number > hi) return expected(jsonElement(path, i), what, &item);
             out.push_back(number);
         }
         return out;
@@ -301,10 +260,12 @@ private:
         if (!meshes) return {};
         if (!meshes->is_object()) return expected("meshes", "an object of mesh name -> mesh", meshes);
         for (auto it = meshes->begin(); it != meshes->end(); ++it) {
-            const std::string path = member("meshes", it.key());
+            const std::string path = jsonMember("meshes", it.key());
             if (it.key().empty()) return problem(path, "expected a non-empty mesh name");
-            auto mesh = readMesh(it.value(), path);
+            const bool used = used_meshes_.count(it.key()) > 0;
+            auto mesh = readMesh(it.value(), path, used);
             SYNVIS_TRY(mesh);
+            if (!used) continue;
             mesh->name = it.key();
             mesh_index_[it.key()] = int(scene.meshes.size());
             scene.meshes.push_back(std::move(*mesh));
@@ -312,32 +273,45 @@ private:
         return {};
     }
 
-    Result<MeshData> readMesh(const json& spec, const std::string& path) const {
+    // `build` false: the form is checked, nothing is made or loaded (an empty mesh comes back).
+    Result<MeshData> readMesh(const json& spec, const std::string& path, bool build) {
         const char* kinds = "exactly one of \"obj\", \"box\", \"quad\", \"sphere\"";
         if (!spec.is_object()) return expected(path, std::string("an object with ") + kinds, &spec);
         SYNVIS_TRY(checkKeys(spec, path, {"obj", "box", "quad", "sphere"}));
         if (spec.size() != 1) return expected(path, std::string("an object with ") + kinds, &spec);
         const std::string kind = spec.begin().key();
         const json& value = spec.begin().value();
-        const std::string value_path = member(path, kind);
+        const std::string value_path = jsonMember(path, kind);
         if (kind == "obj") {
             if (!value.is_string() || value.get<std::string>().empty())
                 return expected(value_path, "the path of an OBJ file", &value);
             const std::string file = resolve(value.get<std::string>());
-            auto mesh = loadObjMesh(file);
+            if (!build) {
+                // Not loaded, but a path that cannot be read is still a mistake worth a message.
+                Status readable = checkReadableFile(file, "OBJ file", limits_.max_obj_file_bytes,
+                                                    "SceneLimits::max_obj_file_bytes");
+                if (!readable) return problem(value_path, "expected a loadable OBJ file: " + readable.error().message);
+                return MeshData{};
+            }
+            auto mesh = loadObjMesh(file, limits_.max_obj_file_bytes);
             if (!mesh) return problem(value_path, "expected a loadable OBJ file: " + mesh.error().message);
+            SYNVIS_TRY(spend(path, mesh->positions.size(), mesh->triangleCount()));
             return std::move(*mesh);
         }
         if (kind == "box") {
             auto size = readNumbers(value, value_path, 3, "[sx, sy, sz] with each a positive finite number",
                                     0.0, HUGE_VAL, true);
             SYNVIS_TRY(size);
+            if (!build) return MeshData{};
+            SYNVIS_TRY(spend(path, 24, 12));  // a box: 4 vertices and 2 triangles a face
             return makeBox(glm::vec3(float((*size)[0]), float((*size)[1]), float((*size)[2])));
         }
         if (kind == "quad") {
             auto size = readNumbers(value, value_path, 2, "[w, h] with each a positive finite number", 0.0,
                                     HUGE_VAL, true);
             SYNVIS_TRY(size);
+            if (!build) return MeshData{};
+            SYNVIS_TRY(spend(path, 4, 2));
             return makeQuad(float((*size)[0]), float((*size)[1]));
         }
         // sphere
@@ -347,15 +321,19 @@ private:
         double radius = 1.0;
         int segments = 32;
         if (const json* r = find(value, "radius")) {
-            auto parsed = readPositive(*r, member(value_path, "radius"));
+            auto parsed = readPositive(*r, jsonMember(value_path, "radius"));
             SYNVIS_TRY(parsed);
             radius = *parsed;
         }
         if (const json* s = find(value, "segments")) {
-            auto parsed = readInt(*s, member(value_path, "segments"), kMinSphereSegments, kMaxSphereSegments);
+            auto parsed = readInt(*s, jsonMember(value_path, "segments"), kMinSphereSegments, kMaxSphereSegments);
             SYNVIS_TRY(parsed);
             segments = *parsed;
         }
+        if (!build) return MeshData{};
+        // Counted before it is built: 1024 segments make a million triangles.
+        const std::uint64_t rings = std::uint64_t(segments) / 2;
+        SYNVIS_TRY(spend(path, (std::uint64_t(segments) + 1) * (rings + 1), std::uint64_t(segments) * rings * 2));
         return makeSphere(float(radius), segments);
     }
 
@@ -366,7 +344,7 @@ private:
             return expected("materials", "an object of material name -> material", materials);
         std::map<std::string, int> image_of_file;
         for (auto it = materials->begin(); it != materials->end(); ++it) {
-            const std::string path = member("materials", it.key());
+            const std::string path = jsonMember("materials", it.key());
             if (it.key().empty()) return problem(path, "expected a non-empty material name");
             const json& spec = it.value();
             if (!spec.is_object())
@@ -374,41 +352,55 @@ private:
             SYNVIS_TRY(checkKeys(spec, path, {"color", "alpha", "texture", "alpha_cutoff"}));
             Material material;
             material.name = it.key();
+            const bool used = used_materials_.count(it.key()) > 0;
             if (const json* texture = find(spec, "texture")) {
-                const std::string texture_path = member(path, "texture");
+                const std::string texture_path = jsonMember(path, "texture");
                 if (!texture->is_string() || texture->get<std::string>().empty())
                     return expected(texture_path, "the path of an image file", texture);
                 const std::string file = resolve(texture->get<std::string>());
                 auto known = image_of_file.find(file);
-                if (known == image_of_file.end()) {
-                    auto image = loadImageRgba8(file);
+                if (!used) {
+                    // An image no object shows is never decoded; its path must still be readable.
+                    Status readable = checkReadableFile(file, "texture", limits_.max_texture_file_bytes,
+                                                        "SceneLimits::max_texture_file_bytes");
+                    if (!readable)
+                        return problem(texture_path, "expected a loadable image: " + readable.error().message);
+                } else if (known == image_of_file.end()) {
+                    auto image = loadImageRgba8(file, limits_);
                     if (!image)
                         return problem(texture_path, "expected a loadable image: " + image.error().message);
+                    texture_bytes_ += image->rgba.size();
+                    if (texture_bytes_ > limits_.max_texture_bytes)
+                        return problem(texture_path, "the scene's textures reach " + std::to_string(texture_bytes_) +
+                                                         " bytes decoded, over the limit of " +
+                                                         std::to_string(limits_.max_texture_bytes) +
+                                                         " (SceneLimits::max_texture_bytes)");
                     known = image_of_file.emplace(file, int(scene.images.size())).first;
                     scene.images.push_back(std::move(*image));
                 }
-                material.texture = known->second;
+                if (used) material.texture = known->second;
                 material.color = glm::vec3(1.0f);
             }
             if (const json* color = find(spec, "color")) {
-                auto parsed = readColor(*color, member(path, "color"));
+                auto parsed = readColor(*color, jsonMember(path, "color"));
                 SYNVIS_TRY(parsed);
                 material.color = *parsed;
             }
             if (const json* alpha = find(spec, "alpha")) {
-                const std::string alpha_path = member(path, "alpha");
+                const std::string alpha_path = jsonMember(path, "alpha");
                 auto parsed = readNumber(*alpha, alpha_path, "a number in [0, 1]");
                 SYNVIS_TRY(parsed);
                 if (*parsed < 0.0 || *parsed > 1.0) return expected(alpha_path, "a number in [0, 1]", alpha);
                 material.alpha = float(*parsed);
             }
             if (const json* cutoff = find(spec, "alpha_cutoff")) {
-                const std::string cutoff_path = member(path, "alpha_cutoff");
+                const std::string cutoff_path = jsonMember(path, "alpha_cutoff");
                 auto parsed = readNumber(*cutoff, cutoff_path, "a number in [0, 1]");
                 SYNVIS_TRY(parsed);
                 if (*parsed < 0.0 || *parsed > 1.0) return expected(cutoff_path, "a number in [0, 1]", cutoff);
                 material.alpha_cutoff = float(*parsed);
             }
+            if (!used) continue;
             material_index_[it.key()] = int(scene.materials.size());
             scene.materials.push_back(std::move(material));
         }
@@ -421,7 +413,7 @@ private:
         if (!objects->is_array()) return expected("objects", "an array of objects", objects);
         std::map<std::string, std::size_t> first_with_name;
         for (std::size_t i = 0; i < objects->size(); ++i) {
-            const std::string path = element("objects", i);
+            const std::string path = jsonElement("objects", i);
             const json& spec = (*objects)[i];
             if (!spec.is_object())
                 return expected(path, "an object with \"name\", \"mesh\", \"material\", ...", &spec);
@@ -430,13 +422,13 @@ private:
 
             const json* name = find(spec, "name");
             auto parsed_name =
-                name ? readName(*name, member(path, "name"), "a non-empty string")
-                     : Result<std::string>(expected(member(path, "name"), "a non-empty string", name));
+                name ? readString(*name, jsonMember(path, "name"), "a non-empty string")
+                     : Result<std::string>(expected(jsonMember(path, "name"), "a non-empty string", name));
             SYNVIS_TRY(parsed_name);
             object.name = *parsed_name;
             const auto [earlier, fresh] = first_with_name.emplace(object.name, i);
             if (!fresh)
-                return expected(member(path, "name"),
+                return expected(jsonMember(path, "name"),
                                 "a name no other object has (objects[" + std::to_string(earlier->second) +
                                     "] is already called that)",
                                 name);
@@ -449,12 +441,12 @@ private:
             object.material = *material;
 
             if (const json* target = find(spec, "target")) {
-                auto parsed = readBool(*target, member(path, "target"));
+                auto parsed = readBool(*target, jsonMember(path, "target"));
                 SYNVIS_TRY(parsed);
                 object.target = *parsed;
             }
             if (const json* transform = find(spec, "transform")) {
-                auto model = readTransform(*transform, member(path, "transform"));
+                auto model = readTransform(*transform, jsonMember(path, "transform"));
                 SYNVIS_TRY(model);
                 object.model = *model;
             }
@@ -465,7 +457,7 @@ private:
 
     Result<int> lookUp(const json& spec, const std::string& path, const char* key,
                        const std::map<std::string, int>& index_of, const char* section) const {
-        const std::string key_path = member(path, key);
+        const std::string key_path = jsonMember(path, key);
         const std::string what = std::string("the name of an entry in \"") + section + "\"";
         const json* name = find(spec, key);
         if (!name || !name->is_string()) return expected(key_path, what, name);
@@ -480,17 +472,17 @@ private:
         SYNVIS_TRY(checkKeys(spec, path, {"translate", "rotate_deg", "scale"}));
         glm::vec3 translate(0.0f), rotate_deg(0.0f), scale(1.0f);
         if (const json* t = find(spec, "translate")) {
-            auto parsed = readVec3(*t, member(path, "translate"), "[x, y, z] of finite numbers");
+            auto parsed = readVec3(*t, jsonMember(path, "translate"), "[x, y, z] of finite numbers");
             SYNVIS_TRY(parsed);
             translate = *parsed;
         }
         if (const json* r = find(spec, "rotate_deg")) {
-            auto parsed = readVec3(*r, member(path, "rotate_deg"), "[x, y, z] degrees, finite numbers");
+            auto parsed = readVec3(*r, jsonMember(path, "rotate_deg"), "[x, y, z] degrees, finite numbers");
             SYNVIS_TRY(parsed);
             rotate_deg = *parsed;
         }
         if (const json* s = find(spec, "scale")) {
-            const std::string scale_path = member(path, "scale");
+            const std::string scale_path = jsonMember(path, "scale");
             const char* what = "a positive finite number or [sx, sy, sz]";
             if (s->is_array()) {
                 auto parsed = readNumbers(*s, scale_path, 3, what, 0.0, HUGE_VAL, true);
@@ -523,7 +515,7 @@ private:
         }
         if (!lights->is_array()) return expected("lights", "an array of lights", lights);
         for (std::size_t i = 0; i < lights->size(); ++i) {
-            const std::string path = element("lights", i);
+            const std::string path = jsonElement("lights", i);
             const json& spec = (*lights)[i];
             const char* types = "\"ambient\" or \"directional\"";
             if (!spec.is_object())
@@ -536,7 +528,7 @@ private:
             } else if (type && *type == "directional") {
                 light.type = Light::Type::Directional;
                 SYNVIS_TRY(checkKeys(spec, path, {"type", "direction", "color", "shadows"}));
-                const std::string direction_path = member(path, "direction");
+                const std::string direction_path = jsonMember(path, "direction");
                 const char* what = "[x, y, z], a non-zero vector of finite numbers";
                 const json* direction = find(spec, "direction");
                 if (!direction) return expected(direction_path, what, direction);
@@ -548,15 +540,15 @@ private:
                     return expected(direction_path, what, direction);
                 light.direction = glm::vec3(d / length);
                 if (const json* shadows = find(spec, "shadows")) {
-                    auto flag = readBool(*shadows, member(path, "shadows"));
+                    auto flag = readBool(*shadows, jsonMember(path, "shadows"));
                     SYNVIS_TRY(flag);
                     light.shadows = *flag;
                 }
             } else {
-                return expected(member(path, "type"), types, type);
+                return expected(jsonMember(path, "type"), types, type);
             }
             if (const json* color = find(spec, "color")) {
-                auto parsed = readLightColor(*color, member(path, "color"));
+                auto parsed = readLightColor(*color, jsonMember(path, "color"));
                 SYNVIS_TRY(parsed);
                 light.color = *parsed;
             }
@@ -592,12 +584,12 @@ private:
             return expected("observers", what, observers);
         std::map<std::string, std::size_t> first_with_name;
         for (std::size_t i = 0; i < observers->size(); ++i) {
-            const std::string path = element("observers", i);
+            const std::string path = jsonElement("observers", i);
             auto observer = readObserver((*observers)[i], path);
             SYNVIS_TRY(observer);
             const auto [earlier, fresh] = first_with_name.emplace(observer->name, i);
             if (!fresh)
-                return expected(member(path, "name"),
+                return expected(jsonMember(path, "name"),
                                 "a name no other observer has (observers[" + std::to_string(earlier->second) +
                                     "] is already called that)",
                                 find((*observers)[i], "name"));
@@ -612,25 +604,25 @@ private:
             spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far"}));
         Observer observer;
         if (const json* name = find(spec, "name")) {
-            auto parsed = readName(*name, member(path, "name"), "a non-empty string");
+            auto parsed = readString(*name, jsonMember(path, "name"), "a non-empty string");
             SYNVIS_TRY(parsed);
             observer.name = *parsed;
         }
         for (const char* key : {"eye", "look_at"}) {
             const json* point = find(spec, key);
             const char* point_what = "[x, y, z] of finite numbers";
-            if (!point) return expected(member(path, key), point_what, point);
-            auto parsed = readVec3(*point, member(path, key), point_what);
+            if (!point) return expected(jsonMember(path, key), point_what, point);
+            auto parsed = readVec3(*point, jsonMember(path, key), point_what);
             SYNVIS_TRY(parsed);
             (std::string(key) == "eye" ? observer.eye : observer.look_at) = *parsed;
         }
         const glm::dvec3 view_direction = glm::dvec3(observer.look_at) - glm::dvec3(observer.eye);
         const double view_length = glm::length(view_direction);
         if (!(view_length > 1e-6 * std::max(1.0, double(glm::length(observer.eye)))))
-            return expected(member(path, "look_at"), "a point different from eye", find(spec, "look_at"));
+            return expected(jsonMember(path, "look_at"), "a point different from eye", find(spec, "look_at"));
 
         if (const json* up = find(spec, "up")) {
-            auto parsed = readVec3(*up, member(path, "up"), "[x, y, z] of finite numbers");
+            auto parsed = readVec3(*up, jsonMember(path, "up"), "[x, y, z] of finite numbers");
             SYNVIS_TRY(parsed);
             observer.up = *parsed;
         }
@@ -639,35 +631,35 @@ private:
         const double up_length = glm::length(up);
         if (!(up_length > 0.0) ||
             !(glm::length(glm::cross(view_direction / view_length, up / up_length)) > 1e-6))
-            return expected(member(path, "up"),
+            return expected(jsonMember(path, "up"),
                             "a non-zero vector not parallel to the view direction (look_at - eye)",
                             find(spec, "up") ? find(spec, "up") : &kDefaultUp);
 
         if (const json* fov = find(spec, "fov_y_deg")) {
             const char* fov_what = "a number of degrees in (0, 180)";
-            auto parsed = readNumber(*fov, member(path, "fov_y_deg"), fov_what);
+            auto parsed = readNumber(*fov, jsonMember(path, "fov_y_deg"), fov_what);
             SYNVIS_TRY(parsed);
             if (!(*parsed > 0.0 && *parsed < 180.0))
-                return expected(member(path, "fov_y_deg"), fov_what, fov);
+                return expected(jsonMember(path, "fov_y_deg"), fov_what, fov);
             observer.fov_y_deg = float(*parsed);
         }
         for (const char* key : {"width", "height"}) {
             const json* size = find(spec, key);
             if (!size) continue;
-            auto parsed = readInt(*size, member(path, key), 1, kMaxImageSide);
+            auto parsed = readInt(*size, jsonMember(path, key), 1, kMaxObserverSide);
             SYNVIS_TRY(parsed);
             (std::string(key) == "width" ? observer.width : observer.height) = *parsed;
         }
         if (const json* near_value = find(spec, "near")) {
-            auto parsed = readPositive(*near_value, member(path, "near"));
+            auto parsed = readPositive(*near_value, jsonMember(path, "near"));
             SYNVIS_TRY(parsed);
             observer.near_plane = float(*parsed);
             if (!(observer.near_plane > 0.0f))
-                return expected(member(path, "near"), "a positive finite number", near_value);
+                return expected(jsonMember(path, "near"), "a positive finite number", near_value);
         }
         const json* far_value = find(spec, "far");
         if (far_value) {
-            auto parsed = readNumber(*far_value, member(path, "far"), "a finite number");
+            auto parsed = readNumber(*far_value, jsonMember(path, "far"), "a finite number");
             SYNVIS_TRY(parsed);
             observer.far_plane = float(*parsed);
         }
@@ -675,17 +667,19 @@ private:
             std::ostringstream what;
             what << "a finite number greater than near (" << observer.near_plane << ")";
             const json default_far = observer.far_plane;
-            return expected(member(path, "far"), what.str(), far_value ? far_value : &default_far);
+            return expected(jsonMember(path, "far"), what.str(), far_value ? far_value : &default_far);
         }
         return observer;
     }
 
     static const json kDefaultUp;
 
-    std::string source_;
     std::string base_dir_;
     std::map<std::string, int> mesh_index_;
     std::map<std::string, int> material_index_;
+    SceneLimits limits_;
+    std::set<std::string> used_meshes_, used_materials_;
+    std::uint64_t vertices_ = 0, triangles_ = 0, texture_bytes_ = 0;
 };
 
 const json SceneReader::kDefaultUp = json::array({0, 1, 0});
@@ -701,8 +695,11 @@ glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale
 }
 
 Result<Scene> parseSceneJson(const std::string& json_text, const std::string& base_dir,
-                             const std::string& source_name) {
+                             const std::string& source_name, const SceneLimits& limits) {
     const std::string source = source_name.empty() ? std::string("<scene>") : source_name;
+    if (const int depth = jsonNestingDepth(json_text); depth > kMaxJsonNesting)
+        return badInput(source + ": (document): arrays and objects nest " + std::to_string(depth) +
+                        " deep; a scene nests at most " + std::to_string(kMaxJsonNesting) + " deep");
     try {
         PathTracker tracker;
         json root;
@@ -720,23 +717,23 @@ Result<Scene> parseSceneJson(const std::string& json_text, const std::string& ba
         if (!tracker.duplicateKeyPath().empty())
             return badInput(source + ": " + tracker.duplicateKeyPath() +
                             ": duplicate key (expected each key at most once in an object)");
-        return SceneReader(source, base_dir).read(root);
+        return SceneReader(source, base_dir, limits).read(root);
     } catch (const std::exception& e) {
         // Nothing above should throw past here; if it does, it is still the scene's fault to report.
         return badInput(source + ": (document): expected a readable scene: " + e.what());
     }
 }
 
-Result<Scene> loadSceneFile(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
-    std::error_code ec;
-    if (!file || std::filesystem::is_directory(path, ec))
-        return badInput(path + ": (document): expected a readable scene file, cannot open it");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) return badInput(path + ": (document): expected a readable scene file, read failed");
+Result<Scene> loadSceneFile(const std::string& path, const SceneLimits& limits) {
+    Result<std::string> text = readWholeFile(path, "scene file", limits.max_file_bytes, "SceneLimits::max_file_bytes");
+    if (!text) {
+        // The reason comes prefixed with the path, which this message already starts with.
+        std::string reason = text.error().message;
+        if (reason.rfind(path + ": ", 0) == 0) reason = reason.substr(path.size() + 2);
+        return badInput(path + ": (document): expected a readable scene file: " + reason);
+    }
     std::string base_dir = std::filesystem::path(path).parent_path().string();
-    return parseSceneJson(text.str(), base_dir, path);
+    return parseSceneJson(*text, base_dir, path, limits);
 }
 
 }  // namespace synvis
