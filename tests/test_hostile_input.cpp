@@ -122,6 +122,19 @@ TEST_CASE("an OBJ's mtllib opens no file, wherever it points") {
     CHECK(mesh->triangleCount() == 1);
 }
 
+TEST_CASE("OBJ statements synvis does not draw never reach the parser") {
+    ScratchDir dir;
+    // `vw` with a weight past INT_MAX made the parser convert a float to int out of range (undefined
+    // behaviour); curves, surfaces and their parameters are no part of a drawn mesh.
+    const std::string obj = dir.write("curvy.obj", std::string("vw 0 3e33 1\nvp 1e300 2\ncstype bspline\ndeg 3\n") +
+                                                       "curv 0 1 1 2 3\nend\n# a comment\n" + kTriangleObj +
+                                                       "  f 1 3 2\r\n");
+    const Result<MeshData> mesh = loadObjMesh(obj);
+    REQUIRE_MESSAGE(mesh.ok(), mesh.error().message);
+    CHECK(mesh->triangleCount() == 2);  // indented and CRLF lines count too
+    CHECK(mesh->positions.size() == 3);
+}
+
 TEST_CASE("JSON nested deeper than a scene needs is refused in one linear pass") {
     const std::string deep = std::string(30000, '[') + std::string(30000, ']');
     const Result<Scene> scene = parseSceneJson(deep, "", "deep.json");

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <string>
 #include <tuple>
 
 #include <tiny_obj_loader.h>
@@ -47,6 +48,29 @@ std::vector<glm::vec3> smoothNormals(const MeshData& mesh, const std::vector<std
     return normals;
 }
 
+// The lines synvis draws from (positions, normals, texture coordinates, faces, and the grouping lines
+// that carry no numbers); every other statement is dropped before parsing. Material libraries are
+// never opened, and statements synvis has no use for (free-form curves: `vw 0 3e33 1` overflows
+// inside the parser) never reach it.
+std::string drawableStatements(const std::string& text) {
+    std::string kept;
+    kept.reserve(text.size());
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        std::size_t first = start;
+        while (first < end && (text[first] == ' ' || text[first] == '\t')) ++first;
+        std::size_t word_end = first;
+        while (word_end < end && text[word_end] != ' ' && text[word_end] != '\t' && text[word_end] != '\r') ++word_end;
+        const std::string word = text.substr(first, word_end - first);
+        if (word == "v" || word == "vn" || word == "vt" || word == "f" || word == "o" || word == "g" || word == "s")
+            kept.append(text, start, end - start).push_back('\n');
+        start = end + 1;
+    }
+    return kept;
+}
+
 }  // namespace
 
 Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_bytes) {
@@ -57,9 +81,9 @@ Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_byt
     config.triangulate = true;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    // From the text with an empty material library: an `mtllib` line opens no file at all (synvis
-    // draws the scene file's materials), so no path inside an OBJ can reach outside its folder.
-    if (!reader.ParseFromString(*text, std::string(), config)) {
+    // From the text with an empty material library: no path inside an OBJ can reach outside its
+    // folder (synvis draws the scene file's materials).
+    if (!reader.ParseFromString(drawableStatements(*text), std::string(), config)) {
         std::string why = reader.Error();
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
         return badInput(path + ": cannot parse OBJ file: " + (why.empty() ? "unknown error" : why));
