@@ -18,14 +18,14 @@ struct BackendRow {
 const BackendRow kBackendRows[] = {
     {{"fbo-mrt", "framebuffer objects with multiple render targets; GPU compare and ping-pong reduction",
       "GL 3.3 core features: GLSL 3.30, FBOs, integer textures, 2 draw buffers"},
-     fboMrtMissing, createFboMrtDevice},
+     &FboMrtDevice::missing, &gl::DeviceBase::create<FboMrtDevice>},
     {{"rtt-copy", "GL 2.1 render-to-texture: draw into the drawable, glCopyTexSubImage2D into textures, "
                   "copy-back reductions",
       "GLSL 1.10, ARB_depth_texture and a drawable (pbuffer, OSMesa buffer or window); no FBO"},
-     rttCopyMissing, createRttCopyDevice},
+     &RttCopyDevice::missing, &gl::DeviceBase::create<RttCopyDevice>},
     {{"cpu-readback", "fixed-function passes read back with glReadPixels; compare and count on the CPU",
       "GL 1.1 fixed function (compatibility context), and FBOs or a drawable"},
-     cpuReadbackMissing, createCpuReadbackDevice},
+     &CpuReadbackDevice::missing, &gl::DeviceBase::create<CpuReadbackDevice>},
 };
 
 const BackendRow* findRow(const std::string& name) {

@@ -3,12 +3,27 @@
 #include <algorithm>
 #include <cstring>
 
-#include "backends/gl/scene_shader.hpp"
+#include "backends/gl/pixel_rows.hpp"
 #include <synvis/scene.hpp>
 
 namespace synvis {
+namespace {
 
-std::string cpuReadbackMissing(const Caps& c) {
+// No shader passes: every pass is read back and compared on the CPU, so `cpu` is the only
+// reduction and no class buffer needs an encoding. Its surface is an FBO where there is one.
+rhi::DeviceDeclaration cpuReadbackDeclaration(const Caps& caps) {
+    rhi::DeviceDeclaration d;
+    d.targets = rhi::TargetStorage::CpuMemory;
+    d.compares_on_cpu = true;
+    d.reductions = {Reduction::Kind::Cpu};
+    d.needs_drawable = !caps.framebuffer_object;
+    d.mrt = rhi::MrtSupport::Emulated;
+    return d;
+}
+
+}  // namespace
+
+std::string CpuReadbackDevice::missing(const Caps& c) {
     if (!c.fixed_function)
         return "cpu-readback needs a compatibility context with the fixed-function pipeline; this context has " +
                c.versionLine() +
@@ -19,45 +34,24 @@ std::string cpuReadbackMissing(const Caps& c) {
     return {};
 }
 
-Result<std::unique_ptr<rhi::Device>> createCpuReadbackDevice(Context& context, const Caps& caps) {
-    if (std::string why = cpuReadbackMissing(caps); !why.empty()) return unavailable(why);
-    auto device = std::make_unique<CpuReadbackDevice>(context, caps);
-    SYNVIS_TRY(device->init());
-    return std::unique_ptr<rhi::Device>(std::move(device));
-}
-
-CpuReadbackDevice::CpuReadbackDevice(Context& context, const Caps& caps) : context_(context), caps_(caps) {
-    // What this device offers the algorithms: no shader passes, so they compare on the CPU.
-    caps_.shaders = false;
-    caps_.glsl_330 = false;
-    caps_.compute_shader = false;
-    caps_.texture_integer = false;
-    caps_.max_draw_buffers = 1;
-}
+CpuReadbackDevice::CpuReadbackDevice(Context& context, const Caps& caps)
+    : DeviceBase("cpu-readback", context, caps, cpuReadbackDeclaration(caps), gl::MeshStorage::ClientArrays) {}
 
 Status CpuReadbackDevice::init() {
-    SYNVIS_TRY(context_.makeCurrent());
-    gl_.load(context_);
+    SYNVIS_TRY(loadFunctions());
     use_fbo_ = caps_.framebuffer_object;
+    choices_ = std::string("drawing: fixed function, per-vertex Lambert computed on the CPU; MRT: emulated, one pass "
+                           "per attachment; surface: ") +
+               (use_fbo_ ? "a framebuffer object" : "the context's own drawable") +
+               "; compare and count: on the CPU after glReadPixels" +
+               (caps_.pixel_buffer_object ? " into a pixel buffer object"
+                                          : " straight into memory (no pixel buffer objects)");
     return checkErrors("cpu-readback: creating the device");
 }
 
 CpuReadbackDevice::~CpuReadbackDevice() {
     if (!context_.makeCurrent()) return;
     releaseSurface();
-    timer_.release(gl_);
-    pixel_reads_.release(gl_);
-    if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
-    for (rhi::TextureId slot : shadow_slots_)
-        if (slot) gl_.DeleteTextures(1, &textures_[slot].shadow_map);
-}
-
-std::string CpuReadbackDevice::choices() const {
-    return std::string("drawing: fixed function, per-vertex Lambert computed on the CPU; MRT: emulated, one pass per "
-                       "attachment; surface: ") +
-           (use_fbo_ ? "a framebuffer object" : "the context's own drawable") +
-           "; compare and count: on the CPU after glReadPixels" +
-           (caps_.pixel_buffer_object ? " into a pixel buffer object" : " straight into memory (no pixel buffer objects)");
 }
 
 void CpuReadbackDevice::releaseSurface() {
@@ -102,51 +96,28 @@ Status CpuReadbackDevice::bindSurface(int width, int height) {
     return {};
 }
 
-Status CpuReadbackDevice::uploadScene(const Scene& scene) {
-    SYNVIS_TRY(context_.makeCurrent());
-    if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
-    scene_textures_.clear();
-    scene_textures_ = gl::uploadSceneTextures(gl_, scene);
-    scene_ = &scene;
-    lighting_ = lightingOf(scene);
-    return checkErrors("cpu-readback: uploading the scene's textures");
-}
-
 Result<rhi::RenderTargetId> CpuReadbackDevice::createRenderTarget(const rhi::RenderTargetDesc& desc) {
-    SYNVIS_TRY(checkRenderTargetSize("cpu-readback", desc, caps_));
-    TargetRecord rt;
-    rt.width = desc.width;
-    rt.height = desc.height;
-    rt.colors = desc.colors;
-    rt.depth = desc.depth;
-    rt.live = true;
-    for (const rhi::AttachmentDesc& a : desc.colors) {
+    for (const rhi::AttachmentDesc& a : desc.colors)
         if (a.format != rhi::TextureFormat::RGBA8)
             return unavailable("cpu-readback: only RGBA8 attachments exist here (no integer textures on GL 1.x)");
-        rt.textures.push_back(newCpuTexture(desc.width, desc.height));
-    }
-    if (desc.depth && desc.depth_texture) rt.depth_texture = newCpuTexture(desc.width, desc.height);
-    targets_.push_back(std::move(rt));
-    return rhi::RenderTargetId(targets_.size() - 1);
+    return keepRenderTarget(desc, [&](int w, int h, rhi::TextureFormat f) -> Result<rhi::TextureId> {
+        return newMemoryTexture(w, h, f);
+    });
 }
 
-rhi::TextureId CpuReadbackDevice::newCpuTexture(int width, int height) {
-    CpuTexture t;
+rhi::TextureId CpuReadbackDevice::newMemoryTexture(int width, int height, rhi::TextureFormat format) {
+    gl::TextureRecord t;
+    t.format = format;  // RGBA8, or Depth24 read back as one uint32 per pixel: 4 bytes either way
     t.width = width;
     t.height = height;
-    t.rgba.assign(std::size_t(width) * std::size_t(height) * 4, 0);
-    textures_.push_back(std::move(t));
-    return rhi::TextureId(textures_.size() - 1);
+    t.bytes.assign(std::size_t(width) * std::size_t(height) * rhi::bytesPerPixel(format), 0);
+    return keepTexture(std::move(t));
 }
 
-// glReadPixels of the drawing surface's region into the same region of a CPU texture.
-void CpuReadbackDevice::readRegionInto(rhi::TextureId texture, const rhi::Rect& region, GLenum format, GLenum type) {
-    CpuTexture& t = textures_[texture];
-    const auto copyRows = [&](const std::uint8_t* block) {
-        for (int row = 0; row < region.height; ++row)
-            std::memcpy(&t.rgba[(std::size_t(region.y + row) * std::size_t(t.width) + std::size_t(region.x)) * 4],
-                        &block[std::size_t(row) * std::size_t(region.width) * 4], std::size_t(region.width) * 4);
-    };
+// glReadPixels of the drawing surface's region into the same region of a texture in memory.
+void CpuReadbackDevice::readRegionInto(rhi::TextureId texture_id, const rhi::Rect& region, GLenum format, GLenum type) {
+    gl::TextureRecord& t = *texture(texture_id);
+    const auto copyRows = [&](const std::uint8_t* block) { gl::copyRectIn(block, region, 4, t.bytes.data(), t.width); };
     counters_.pixels_read_back += region.area();
     const std::size_t bytes = std::size_t(region.area()) * 4;
     if (caps_.pixel_buffer_object) {
@@ -162,24 +133,6 @@ void CpuReadbackDevice::readRegionInto(rhi::TextureId texture, const rhi::Rect& 
     block.resize(bytes);
     gl_.ReadPixels(region.x, region.y, region.width, region.height, format, type, block.data());
     copyRows(block.data());
-}
-
-void CpuReadbackDevice::destroyRenderTarget(rhi::RenderTargetId id) {
-    if (id == 0 || id >= targets_.size() || !targets_[id].live) return;
-    for (rhi::TextureId t : targets_[id].textures) textures_[t] = {};
-    if (targets_[id].depth_texture) textures_[targets_[id].depth_texture] = {};
-    targets_[id] = {};
-}
-
-rhi::TextureId CpuReadbackDevice::attachment(rhi::RenderTargetId id, int index) const {
-    if (id == 0 || id >= targets_.size() || !targets_[id].live) return 0;
-    const auto& t = targets_[id].textures;
-    return (index >= 0 && index < int(t.size())) ? t[std::size_t(index)] : 0;
-}
-
-rhi::TextureId CpuReadbackDevice::depthAttachment(rhi::RenderTargetId id) const {
-    if (id == 0 || id >= targets_.size() || !targets_[id].live) return 0;
-    return targets_[id].depth_texture;
 }
 
 void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::AttachmentRole role,
@@ -260,23 +213,13 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
 }
 
 Status CpuReadbackDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
-    if (id == 0 || id >= targets_.size() || !targets_[id].live || !scene_)
-        return internalError("cpu-readback: scene pass '" + pass.label + "' without a target or scene");
-    SYNVIS_TRY(bindSurface(targets_[id].width, targets_[id].height));
-    const TargetRecord& rt = targets_[id];
-    const rhi::Rect region = pass.scissor.value_or(rhi::Rect{0, 0, rt.width, rt.height});
-    gl_.Viewport(0, 0, rt.width, rt.height);
-    gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(region.x, region.y, region.width, region.height);
+    auto passes = beginAttachmentPasses(id, pass, [&](int w, int h) { return bindSurface(w, h); });
+    if (!passes) return passes.error();
+    const gl::TargetRecord& rt = *passes->target;
+    const rhi::Rect region = passes->region;
     gl_.Disable(GL_BLEND);
     gl_.Disable(GL_LIGHTING);
     gl_.Disable(GL_CULL_FACE);
-    gl_.DepthMask(GL_TRUE);
-    gl_.DepthFunc(GL_LESS);
-    if (rt.depth)
-        gl_.Enable(GL_DEPTH_TEST);
-    else
-        gl_.Disable(GL_DEPTH_TEST);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     // MRT emulated: the same draws once per attachment, each read back into CPU memory.
     for (std::size_t i = 0; i < rt.colors.size(); ++i) {
@@ -305,29 +248,13 @@ void CpuReadbackDevice::clearSurface(const glm::vec4& color) {
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-Result<rhi::ProgramId> CpuReadbackDevice::createProgram(const rhi::ProgramDesc& desc) {
-    return unavailable("cpu-readback runs no shaders (program '" + desc.name + "'): it compares on the CPU");
-}
-
-Status CpuReadbackDevice::drawFullscreen(rhi::RenderTargetId, const rhi::FullscreenPassDesc& pass) {
-    return unavailable("cpu-readback runs no shaders (pass '" + pass.label + "'): it compares on the CPU");
-}
-
 Status CpuReadbackDevice::readTexture(rhi::TextureId id, rhi::Rect rect, void* dst, std::size_t dst_bytes) {
-    if (id == 0 || id >= textures_.size() || textures_[id].rgba.empty())
-        return internalError("cpu-readback: read-back of a dead texture");
-    const CpuTexture& t = textures_[id];
-    SYNVIS_TRY(rhi::checkReadBack("cpu-readback", rect, t.width, t.height, 4, dst_bytes));
-    auto* out = static_cast<std::uint8_t*>(dst);
-    for (int row = 0; row < rect.height; ++row)
-        std::memcpy(out + std::size_t(row) * std::size_t(rect.width) * 4,
-                    &t.rgba[(std::size_t(rect.y + row) * std::size_t(t.width) + std::size_t(rect.x)) * 4],
-                    std::size_t(rect.width) * 4);
+    auto found = textureToRead(id, rect, dst_bytes);
+    if (!found) return found.error();
+    const gl::TextureRecord& t = **found;
+    if (t.bytes.empty()) return internalError("cpu-readback: read-back of a shadow map, which lives on the GPU");
+    gl::copyRectOut(t.bytes.data(), t.width, rect, 4, static_cast<std::uint8_t*>(dst));
     return {};
 }
-
-void CpuReadbackDevice::finish() { gl_.Finish(); }
-
-Status CpuReadbackDevice::checkErrors(const char* where) { return gl::errorStatus(gl_, where); }
 
 }  // namespace synvis

@@ -15,29 +15,8 @@
 namespace synvis {
 
 Result<rhi::TextureId> CpuReadbackDevice::drawShadowMap(const rhi::ShadowMapPassDesc& pass) {
-    if (pass.slot < 0 || pass.slot > 1 || pass.size < 1 || !scene_)
-        return internalError("cpu-readback: shadow-map pass '" + pass.label + "' without a scene, slot or size");
-    if (!caps_.depth_texture)
-        return unavailable("cpu-readback: shadows need depth textures (GL 1.4 / ARB_depth_texture), which this "
-                           "context lacks; set \"shadows\": false to render without them");
-    for (const rhi::ObjectDraw& draw : pass.casters)
-        if (draw.object < 0 || draw.object >= int(scene_->objects.size()))
-            return internalError("cpu-readback: shadow-map pass '" + pass.label + "' draws a missing object");
-    rhi::TextureId& slot = shadow_slots_[pass.slot];
-    if (slot && textures_[slot].width != pass.size) {
-        gl_.DeleteTextures(1, &textures_[slot].shadow_map);
-        textures_[slot] = {};
-        slot = 0;
-    }
-    if (!slot) {
-        auto name = gl::createShadowMapTexture(gl_, pass.size, "cpu-readback");
-        if (!name) return name.error();
-        CpuTexture t;
-        t.width = t.height = pass.size;
-        t.shadow_map = *name;
-        textures_.push_back(std::move(t));
-        slot = rhi::TextureId(textures_.size() - 1);
-    }
+    auto slot = shadowSlotFor(pass);
+    if (!slot) return slot.error();
     SYNVIS_TRY(bindSurface(pass.size, pass.size));
     gl_.Disable(GL_LIGHTING);
     gl_.Disable(GL_CULL_FACE);
@@ -48,15 +27,11 @@ Result<rhi::TextureId> CpuReadbackDevice::drawShadowMap(const rhi::ShadowMapPass
     depth_only.draws = pass.casters;
     drawObjects(depth_only, rhi::AttachmentRole::ObjectId, lighting_);
     gl::endShadowMapPass(gl_);
-    gl_.BindTexture(GL_TEXTURE_2D, textures_[slot].shadow_map);
+    gl_.BindTexture(GL_TEXTURE_2D, shadowTextureName((*slot)->texture));
     const rhi::Rect r = pass.scissor.value_or(rhi::Rect{0, 0, pass.size, pass.size});
     gl_.CopyTexSubImage2D(GL_TEXTURE_2D, 0, r.x, r.y, r.x, r.y, r.width, r.height);
     gl_.BindTexture(GL_TEXTURE_2D, 0);
-    counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)pass.size * pass.size;
-    ++counters_.passes;
-    ++counters_.shadow_maps;
-    SYNVIS_TRY(checkErrors(pass.label.c_str()));
-    return slot;
+    return finishShadowMapPass(pass, **slot);
 }
 
 void CpuReadbackDevice::drawLitMask(const rhi::ScenePassDesc& pass, GLuint shadow_map) {
@@ -98,9 +73,10 @@ void CpuReadbackDevice::drawLitMask(const rhi::ScenePassDesc& pass, GLuint shado
     gl_.ActiveTexture(GL_TEXTURE0);
 }
 
-Status CpuReadbackDevice::drawShadowedColor(const rhi::ScenePassDesc& pass, rhi::TextureId texture,
+Status CpuReadbackDevice::drawShadowedColor(const rhi::ScenePassDesc& pass, rhi::TextureId color_texture,
                                             const rhi::Rect& region, bool keep_depth, rhi::TextureId depth_texture) {
-    if (pass.shadow_map >= textures_.size() || !textures_[pass.shadow_map].shadow_map)
+    const GLuint shadow_map = shadowTextureName(pass.shadow_map);
+    if (!shadow_map)
         return internalError("cpu-readback: scene pass '" + pass.label + "' names a shadow map that does not exist");
     const std::size_t bytes = std::size_t(region.area()) * 4;
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -113,25 +89,25 @@ Status CpuReadbackDevice::drawShadowedColor(const rhi::ScenePassDesc& pass, rhi:
 
     clearSurface(pass.clear_color);
     drawObjects(pass, rhi::AttachmentRole::ShadedColor, lighting_);
-    readRegionInto(texture, region, GL_RGBA, GL_UNSIGNED_BYTE);
+    readRegionInto(color_texture, region, GL_RGBA, GL_UNSIGNED_BYTE);
     if (keep_depth) readRegionInto(depth_texture, region, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
 
     clearSurface(glm::vec4(1.0f));  // where no opaque surface is, nothing is in shadow
-    drawLitMask(pass, textures_[pass.shadow_map].shadow_map);
+    drawLitMask(pass, shadow_map);
     mask_scratch_.resize(bytes);
     gl_.ReadPixels(region.x, region.y, region.width, region.height, GL_RGBA, GL_UNSIGNED_BYTE, mask_scratch_.data());
     counters_.pixels_read_back += 2 * region.area();
     counters_.passes += 2;
     counters_.pixels_touched += 2 * region.area();
 
-    CpuTexture& t = textures_[texture];
+    gl::TextureRecord& t = *texture(color_texture);
     for (int row = 0; row < region.height; ++row) {
         for (int column = 0; column < region.width; ++column) {
             const std::size_t i = (std::size_t(row) * std::size_t(region.width) + std::size_t(column)) * 4;
             if (mask_scratch_[i] >= 128) continue;
             const std::size_t o =
                 ((std::size_t(region.y + row) * std::size_t(t.width)) + std::size_t(region.x + column)) * 4;
-            std::memcpy(&t.rgba[o], &shadowed_scratch_[i], 4);
+            std::memcpy(&t.bytes[o], &shadowed_scratch_[i], 4);
         }
     }
     return checkErrors(pass.label.c_str());

@@ -15,11 +15,12 @@ Result<rhi::ProgramId> FboMrtDevice::createComputeProgram(const rhi::ComputeProg
                            "' needs compute shaders (GL 4.3 / ARB_compute_shader); this context has " +
                            caps_.versionLine());
     SYNVIS_TRY(context_.makeCurrent());
-    auto program = gl::buildComputeProgram(
-        gl_, desc.name, gl::glslPreamble(gl::GlslDialect::Glsl430, gl::ShaderStage::Compute, {}), desc.source);
-    if (!program) return program.error();
-    programs_.push_back(*program);
-    return rhi::ProgramId(programs_.size() - 1);
+    return keepProgram(gl::buildComputeProgram(
+        gl_, desc.name, gl::glslPreamble(gl::GlslDialect::Glsl430, gl::ShaderStage::Compute, {}), desc.source));
+}
+
+const FboMrtDevice::StorageRecord* FboMrtDevice::storageBuffer(rhi::BufferId id) const {
+    return (id > 0 && id < storage_buffers_.size() && storage_buffers_[id].name) ? &storage_buffers_[id] : nullptr;
 }
 
 Result<rhi::BufferId> FboMrtDevice::createStorageBuffer(std::size_t bytes) {
@@ -40,57 +41,45 @@ Result<rhi::BufferId> FboMrtDevice::createStorageBuffer(std::size_t bytes) {
 }
 
 void FboMrtDevice::destroyStorageBuffer(rhi::BufferId id) {
-    if (id == 0 || id >= storage_buffers_.size() || !storage_buffers_[id].name) return;
+    if (!storageBuffer(id)) return;
     gl_.DeleteBuffers(1, &storage_buffers_[id].name);
     storage_buffers_[id] = {};
 }
 
 Status FboMrtDevice::clearStorageBuffer(rhi::BufferId id) {
-    if (id == 0 || id >= storage_buffers_.size() || !storage_buffers_[id].name)
-        return internalError("fbo-mrt: clearing a dead storage buffer");
-    const StorageRecord& b = storage_buffers_[id];
-    const std::vector<std::uint8_t> zeros(b.bytes, 0);  // a few bytes per target
-    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, b.name);
-    gl_.BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(b.bytes), zeros.data());
+    const StorageRecord* b = storageBuffer(id);
+    if (!b) return internalError("fbo-mrt: clearing a dead storage buffer");
+    const std::vector<std::uint8_t> zeros(b->bytes, 0);  // a few bytes per target
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, b->name);
+    gl_.BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(b->bytes), zeros.data());
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     return checkErrors("fbo-mrt: clearing a storage buffer");
 }
 
 Status FboMrtDevice::dispatchCompute(const rhi::ComputePassDesc& pass) {
-    if (pass.program == 0 || pass.program >= programs_.size())
-        return internalError("fbo-mrt: compute pass '" + pass.label + "' names no live program");
-    const GLuint program = programs_[pass.program];
+    const GLuint program = programName(pass.program);
+    if (!program) return internalError("fbo-mrt: compute pass '" + pass.label + "' names no live program");
     gl_.UseProgram(program);
-    for (std::size_t unit = 0; unit < pass.textures.size(); ++unit) {
-        const rhi::TextureId t = pass.textures[unit].texture;
-        if (t == 0 || t >= textures_.size() || !textures_[t].name)
-            return internalError("fbo-mrt: compute pass '" + pass.label + "' binds a dead texture to " +
-                                 pass.textures[unit].sampler);
-        gl_.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
-        gl_.BindTexture(GL_TEXTURE_2D, textures_[t].name);
-        gl_.Uniform1i(gl_.GetUniformLocation(program, pass.textures[unit].sampler.c_str()), GLint(unit));
-    }
+    SYNVIS_TRY(bindPassTextures(program, pass.label, pass.textures));
     for (const rhi::Uniform& u : pass.uniforms) gl::setUniform(gl_, program, u);
     for (const rhi::StorageBinding& b : pass.buffers) {
-        if (b.buffer == 0 || b.buffer >= storage_buffers_.size() || !storage_buffers_[b.buffer].name)
-            return internalError("fbo-mrt: compute pass '" + pass.label + "' binds a dead storage buffer");
-        gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b.binding), storage_buffers_[b.buffer].name);
+        const StorageRecord* buffer = storageBuffer(b.buffer);
+        if (!buffer) return internalError("fbo-mrt: compute pass '" + pass.label + "' binds a dead storage buffer");
+        gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b.binding), buffer->name);
     }
     gl_.DispatchCompute(GLuint(pass.groups_x), GLuint(pass.groups_y), 1);
-    gl_.ActiveTexture(GL_TEXTURE0);
     counters_.pixels_touched += pass.pixels;
     ++counters_.passes;
     return checkErrors(pass.label.c_str());
 }
 
 Status FboMrtDevice::readStorageBuffer(rhi::BufferId id, std::size_t offset, void* dst, std::size_t bytes) {
-    if (id == 0 || id >= storage_buffers_.size() || !storage_buffers_[id].name)
-        return internalError("fbo-mrt: reading a dead storage buffer");
-    const StorageRecord& b = storage_buffers_[id];
-    if (offset + bytes > b.bytes) return internalError("fbo-mrt: storage buffer read past its end");
+    const StorageRecord* b = storageBuffer(id);
+    if (!b) return internalError("fbo-mrt: reading a dead storage buffer");
+    if (offset + bytes > b->bytes) return internalError("fbo-mrt: storage buffer read past its end");
     // Shader writes to a buffer reach glGetBufferSubData only after this barrier.
     gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, b.name);
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, b->name);
     gl_.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(offset), GLsizeiptr(bytes), dst);
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     return checkErrors("fbo-mrt: reading a storage buffer back");

@@ -70,14 +70,18 @@ Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char*
     return *name;
 }
 
-void beginShadowMapPass(const Functions& gl, const rhi::ShadowMapPassDesc& pass) {
-    gl.Viewport(0, 0, pass.size, pass.size);
-    if (pass.scissor) {
+void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor) {
+    if (scissor) {
         gl.Enable(GL_SCISSOR_TEST);
-        gl.Scissor(pass.scissor->x, pass.scissor->y, pass.scissor->width, pass.scissor->height);
+        gl.Scissor(scissor->x, scissor->y, scissor->width, scissor->height);
     } else {
         gl.Disable(GL_SCISSOR_TEST);
     }
+}
+
+void beginShadowMapPass(const Functions& gl, const rhi::ShadowMapPassDesc& pass) {
+    gl.Viewport(0, 0, pass.size, pass.size);
+    scissorTo(gl, pass.scissor);
     gl.Disable(GL_BLEND);
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl.Enable(GL_DEPTH_TEST);
@@ -112,10 +116,6 @@ std::vector<GLuint> uploadSceneTextures(const Functions& gl, const Scene& scene)
         textures.push_back(t);
     }
     return textures;
-}
-
-std::vector<glm::vec2> uvsOrZeros(const MeshData& mesh) {
-    return mesh.uvs.size() == mesh.positions.size() ? mesh.uvs : std::vector<glm::vec2>(mesh.positions.size());
 }
 
 }  // namespace synvis::gl

@@ -1,6 +1,7 @@
 // What the shader back ends share about drawing a scene with shaders/scene_*.glsl: its uniforms,
-// set per pass and per object, and the scene's textures and vertex buffers.
+// set per pass and per object, the scene's textures and the shadow-map pass (meshes: mesh_buffers.hpp).
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "backends/gl/gl_functions.hpp"
@@ -34,23 +35,14 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
 // A square depth texture that compares on lookup (LEQUAL, nearest) and is lit beyond its edges.
 Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char* device);
 
+// The scissor test on, limited to `scissor`, or off where there is none.
+void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor);
+
 // Depth-only drawing state of a shadow-map pass (colour writes off, slope-scaled offset), and back.
 void beginShadowMapPass(const Functions& gl, const rhi::ShadowMapPassDesc& pass);
 void endShadowMapPass(const Functions& gl);
 
 // The scene's images as RGBA8 textures (linear, repeating, rows bottom-up as OBJ's v expects).
 std::vector<GLuint> uploadSceneTextures(const Functions& gl, const Scene& scene);
-
-template <class T>
-GLuint uploadBuffer(const Functions& gl, GLenum target, const std::vector<T>& data) {
-    GLuint buffer = 0;
-    gl.GenBuffers(1, &buffer);
-    gl.BindBuffer(target, buffer);
-    gl.BufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
-    return buffer;
-}
-
-// A mesh's texture coordinates, or zeros where it has none, so one vertex layout serves all.
-std::vector<glm::vec2> uvsOrZeros(const MeshData& mesh);
 
 }  // namespace synvis::gl

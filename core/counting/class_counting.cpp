@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/counting/count_encoding.hpp"
+#include "core/rhi/device_declaration.hpp"
 
 namespace synvis {
 namespace {
@@ -16,7 +17,25 @@ rhi::RenderTargetDesc countTarget(const char* label, int w, int h, rhi::TextureF
     return {label, w, h, {{format, rhi::AttachmentRole::ShaderOutput}}, false};
 }
 
+// Whether the context can render and compile what an encoding's class buffer needs (the same
+// tests as chooseCountEncoding, one encoding at a time).
+bool capsAllow(CountEncoding encoding, const Caps& caps) {
+    switch (encoding) {
+        case CountEncoding::Uint32: return caps.texture_integer && caps.glsl_330;
+        case CountEncoding::Float32: return caps.texture_float;
+        case CountEncoding::Rgba8Digits: return true;
+    }
+    return false;
+}
+
 }  // namespace
+
+CountEncoding classBufferEncoding(const rhi::Device& device) {
+    const rhi::DeviceDeclaration& declared = device.declaration();
+    for (CountEncoding e : {CountEncoding::Uint32, CountEncoding::Float32, CountEncoding::Rgba8Digits})
+        if (declared.holds(e) && capsAllow(e, device.caps())) return e;
+    return CountEncoding::Rgba8Digits;  // needs nothing: where a device declares none, nothing reads it
+}
 
 rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId program, int pass_class,
                                     const std::string& label) {
@@ -42,7 +61,7 @@ rhi::FullscreenPassDesc comparePass(const CompareInputs& in, rhi::ProgramId prog
 
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes) {
-    const CountEncoding encoding = chooseCountEncoding(device.caps());
+    const CountEncoding encoding = classBufferEncoding(device);
     const AlgorithmNeeds needs = needsOf(in.algorithm);
     const std::string out_type = countOutputType(encoding);
     auto compare = resources.program({encodeShaderName(encoding), needs.compare_shader}, {{out_type, "o_counts"}});

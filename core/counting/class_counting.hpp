@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/counting/count_encoding.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/query/frame_resources.hpp"
 #include <synvis/reduction.hpp>
@@ -35,7 +36,11 @@ struct CountTimes {
 // (for --dump-images).
 using ClassImage = std::vector<PixelClass>;
 
-// The GPU way: compare shader into an RGBA32UI class buffer, then PingPong or Cpu reduction.
+// The encoding of the device's class buffer: the best the context's caps allow (integer, then
+// float, then RGBA8 digits) among those the device declares it holds.
+CountEncoding classBufferEncoding(const rhi::Device& device);
+
+// The GPU way: compare shader into the class buffer, then PingPong, CopyReduce or Cpu reduction.
 Result<ClassCounts> countOnGpu(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
                                const Reduction& reduction, CountTimes& times, ClassImage* classes);
 

@@ -6,6 +6,7 @@
 #include "core/counting/count_encoding.hpp"
 #include "core/counting/mipmap_counting.hpp"
 #include "core/counting/readback_counting.hpp"
+#include "core/rhi/device_declaration.hpp"
 
 namespace synvis {
 namespace {
@@ -55,8 +56,8 @@ Result<std::size_t> FrameCounting::add(const CompareInputs& in, CountTimes& time
         return Result<std::size_t>(ticket);
     };
     rhi::Device& device = device_;
-    if (!device.caps().shaders) return ready(countOnCpu(device, in, times, classes));
-    const bool one_pass_encoding = passesPerComparison(chooseCountEncoding(device.caps())) == 1;
+    if (device.declaration().compares_on_cpu) return ready(countOnCpu(device, in, times, classes));
+    const bool one_pass_encoding = passesPerComparison(classBufferEncoding(device)) == 1;
     const bool gives_classes = reduction_.kind == Kind::PingPong || reduction_.kind == Kind::CopyReduce ||
                                reduction_.kind == Kind::Cpu;
     if (classes && !gives_classes) {

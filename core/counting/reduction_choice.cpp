@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/counting/reduction_support.hpp"
+
 namespace synvis {
 namespace {
 
@@ -24,26 +26,36 @@ constexpr int kCalibrationVersion = 1;
 // compare buffer back is nearly free, so `cpu` (compare on the GPU, read back, add on the CPU) wins on
 // fbo-mrt at every size (1.00-1.19 of the fastest; compute and part-way ping-pong 1.1-2.2); on
 // rtt-copy `cpu` wins up to 512 and occlusion queries from 1000 to 3000 (1.01-1.14 of the fastest), the
-// two tying at 4096. A row whose strategy the caps lack (occlusion masked away) takes its fallback.
+// two tying at 4096. Rows are keyed by how a device renders (DeviceDeclaration::targets), not by its
+// name; devicesOf says which back end each row's figures were measured on. A row whose strategy does
+// not run here (occlusion masked away) takes its fallback.
 struct DefaultRow {
-    const char* backend;
-    int max_side;           // the view's larger side at most this
-    const char* reduction;  // what to use there
-    const char* fallback;   // where the caps lack it
+    rhi::TargetStorage targets;  // the devices the row is for
+    int max_side;                // the view's larger side at most this
+    const char* reduction;       // what to use there
+    const char* fallback;        // where that does not run
 };
 
 constexpr int kAnySize = std::numeric_limits<int>::max();
 constexpr DefaultRow kDefaultTable[] = {
-    {"fbo-mrt", kAnySize, "cpu", "cpu"},
-    {"rtt-copy", 512, "cpu", "cpu"},
-    {"rtt-copy", kAnySize, "occlusion", "cpu"},
-    {"cpu-readback", kAnySize, "cpu", "cpu"},
+    {rhi::TargetStorage::FramebufferObjects, kAnySize, "cpu", "cpu"},
+    {rhi::TargetStorage::DrawableCopies, 512, "cpu", "cpu"},
+    {rhi::TargetStorage::DrawableCopies, kAnySize, "occlusion", "cpu"},
+    {rhi::TargetStorage::CpuMemory, kAnySize, "cpu", "cpu"},
 };
 
-// Where neither a calibration nor a table row fits: the GPU's own full reduction, or the CPU.
-Reduction classicChoice(const Caps& caps) {
-    if (!caps.shaders) return Reduction{Reduction::Kind::Cpu, 1};
-    return Reduction{caps.framebuffer_object ? Reduction::Kind::PingPong : Reduction::Kind::CopyReduce, 1};
+// The devices a row is for, in words, with the back end its figures were measured on.
+const char* devicesOf(rhi::TargetStorage targets) {
+    switch (targets) {
+        case rhi::TargetStorage::FramebufferObjects: return "back ends that render through framebuffer objects (fbo-mrt)";
+        case rhi::TargetStorage::DrawableCopies: return "back ends that copy from their drawable (rtt-copy)";
+        case rhi::TargetStorage::CpuMemory: return "back ends that compare on the CPU (cpu-readback)";
+    }
+    return "?";
+}
+
+bool runsOn(const Reduction& reduction, const Caps& caps, const rhi::DeviceDeclaration& device) {
+    return resolveReduction(reduction, caps, device).ok();
 }
 
 std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -148,8 +160,8 @@ std::string calibrationPath() {
     return std::string(home && *home ? home : ".") + "/.cache/synvis/calibration.json";
 }
 
-CalibrationKey calibrationKey(const Caps& device_caps, const std::string& backend) {
-    return {device_caps.renderer, device_caps.version, backend, joined(device_caps.disabled)};
+CalibrationKey calibrationKey(const Caps& caps, const std::string& backend) {
+    return {caps.renderer, caps.version, backend, joined(caps.disabled)};
 }
 
 Result<CalibrationFile> readCalibrationFile(const std::string& path) {
@@ -219,46 +231,33 @@ void replaceCalibration(CalibrationFile& file, Calibration calibration) {
     file.calibrations.push_back(std::move(calibration));
 }
 
-bool reductionFitsCaps(const Reduction& reduction, const Caps& caps) {
-    using Kind = Reduction::Kind;
-    switch (reduction.kind) {
-        case Kind::Auto:
-        case Kind::Cpu: return true;
-        case Kind::PingPong: return caps.shaders && caps.framebuffer_object;
-        case Kind::CopyReduce: return caps.shaders && !caps.framebuffer_object;
-        case Kind::Occlusion: return caps.shaders && caps.occlusion_query;
-        case Kind::Compute: return caps.shaders && caps.compute_shader;
-        case Kind::Mipmap: return caps.shaders;
-    }
-    return false;
-}
-
-ReductionChoice defaultTableChoice(const Caps& caps, const std::string& backend, Algorithm algorithm, int width,
-                                   int height) {
+ReductionChoice defaultTableChoice(const Caps& caps, const rhi::DeviceDeclaration& device, Algorithm algorithm,
+                                   int width, int height) {
     (void)algorithm;  // one row serves every algorithm: their best strategies agreed in the sweep
     const int side = std::max(width, height);
     for (const DefaultRow& row : kDefaultTable) {
-        if (backend != row.backend || side > row.max_side) continue;
-        const std::string where = " for " + backend + (row.max_side == kAnySize ? std::string(" at any size")
-                                                                               : " up to " + std::to_string(row.max_side) +
-                                                                                     " pixels a side");
+        if (device.targets != row.targets || side > row.max_side) continue;
+        const std::string where = std::string(" for ") + devicesOf(row.targets) +
+                                  (row.max_side == kAnySize ? std::string(" at any size")
+                                                            : " up to " + std::to_string(row.max_side) + " pixels a side");
         const char* note = " (measured on llvmpipe; `synvis calibrate` measures this machine)";
         const auto reduction = parseReduction(row.reduction);
-        if (reduction && reductionFitsCaps(*reduction, caps))
+        if (reduction && runsOn(*reduction, caps, device))
             return {*reduction, std::string("default table: ") + row.reduction + where + note};
         const auto fallback = parseReduction(row.fallback);
-        if (fallback && reductionFitsCaps(*fallback, caps))
+        if (fallback && runsOn(*fallback, caps, device))
             return {*fallback, std::string("default table: ") + row.fallback + where + " (" + row.reduction +
-                                   " needs what these caps lack)" + note};
+                                   " does not run here)" + note};
         break;
     }
-    const Reduction classic = classicChoice(caps);
-    return {classic, "default table: no row for " + backend + " at " + sizeText(width, height) +
+    // Where no row fits: the device's own full reduction (resolveReduction's `auto`).
+    const Reduction classic = *resolveReduction(Reduction{}, caps, device);
+    return {classic, "default table: no row for this back end at " + sizeText(width, height) +
                          " on these capabilities; the classic " + classic.name()};
 }
 
-ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, const std::string& backend,
-                                Algorithm algorithm, int width, int height) {
+ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, const rhi::DeviceDeclaration& device,
+                                const std::string& backend, Algorithm algorithm, int width, int height) {
     const CalibrationKey key = calibrationKey(caps, backend);
     const double pixels = double(width) * double(height);
     for (const Calibration& c : file.calibrations) {
@@ -271,7 +270,7 @@ ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, c
             for (const CalibrationEntry& e : c.entries) {
                 if ((e.algorithm == algorithmName(algorithm)) != same_algorithm) continue;
                 const auto reduction = parseReduction(e.reduction);
-                if (!reduction || !reductionFitsCaps(*reduction, caps)) continue;
+                if (!reduction || !runsOn(*reduction, caps, device)) continue;
                 const double distance = std::fabs(std::log(double(e.width) * double(e.height) / pixels));
                 if (distance < best_distance) best = &e, best_distance = distance;
             }
@@ -281,7 +280,7 @@ ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, c
                             sizeText(best->width, best->height) + " on " + backend + " (" + calibrationPath() + ")"};
         }
     }
-    return defaultTableChoice(caps, backend, algorithm, width, height);
+    return defaultTableChoice(caps, device, algorithm, width, height);
 }
 
 }  // namespace synvis

@@ -1,4 +1,4 @@
-// How `--reduction auto` becomes one strategy: from this machine's calibration (`synvis calibrate`)
+// How reduction `auto` becomes one strategy: from this machine's calibration (`synvis calibrate`)
 // where one was measured for this GL renderer and back end, else from a default table measured on
 // Mesa llvmpipe (reduction_choice.cpp says where its figures come from).
 #pragma once
@@ -8,6 +8,7 @@
 
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/caps.hpp"
+#include "core/rhi/device_declaration.hpp"
 #include <synvis/reduction.hpp>
 #include <synvis/status.hpp>
 
@@ -45,8 +46,8 @@ struct CalibrationFile {
 // $SYNVIS_CALIBRATION, else $XDG_CACHE_HOME/synvis/calibration.json, else ~/.cache/synvis/calibration.json.
 std::string calibrationPath();
 
-// `device_caps` are the back end's own (rtt-copy reports no framebuffer objects, say).
-CalibrationKey calibrationKey(const Caps& device_caps, const std::string& backend);
+// `caps` are the context's, after the capability mask (its `disabled` list is part of the key).
+CalibrationKey calibrationKey(const Caps& caps, const std::string& backend);
 
 // A missing file is an empty calibration; anything else unreadable is a BadInput error naming the
 // file and what is wrong with it.
@@ -56,20 +57,17 @@ Status writeCalibrationFile(const std::string& path, const CalibrationFile& file
 // Puts `calibration` in the file, replacing one with the same key.
 void replaceCalibration(CalibrationFile& file, Calibration calibration);
 
-// Whether a device with these caps can run `reduction` (as far as caps tell: an Unavailable error
-// from the query itself is still possible for strategies still being built).
-bool reductionFitsCaps(const Reduction& reduction, const Caps& device_caps);
-
 struct ReductionChoice {
     Reduction reduction;
     std::string reason;  // "calibrated: ..." or "default table: ..."
 };
 
-// The calibrated entry nearest in pixel count for this key and algorithm, where one fits the caps;
-// else the default table's row.
-ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& device_caps, const std::string& backend,
-                                Algorithm algorithm, int width, int height);
-ReductionChoice defaultTableChoice(const Caps& device_caps, const std::string& backend, Algorithm algorithm,
+// The calibrated entry nearest in pixel count for this key and algorithm, where one runs on the
+// device (resolveReduction in core/counting/reduction_support.hpp says); else the default table's row.
+ReductionChoice chooseReduction(const CalibrationFile& file, const Caps& caps, const rhi::DeviceDeclaration& device,
+                                const std::string& backend, Algorithm algorithm, int width, int height);
+// The default table's row for a device of this kind (its declaration, not its name) at this size.
+ReductionChoice defaultTableChoice(const Caps& caps, const rhi::DeviceDeclaration& device, Algorithm algorithm,
                                    int width, int height);
 
 }  // namespace synvis

@@ -49,7 +49,8 @@ struct Session::State {
             if (!read) calibration_warning = read.error().message + "; using the default table";
             calibration = read ? *read : CalibrationFile{};
         }
-        return chooseReduction(*calibration, device->caps(), device->name(), algorithm, observer.width, observer.height);
+        return chooseReduction(*calibration, device->caps(), device->declaration(), device->name(), algorithm,
+                               observer.width, observer.height);
     }
 
     ~State() {
@@ -136,15 +137,8 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
         chosen.reduction = choice->reduction;
         s.say(LogLevel::Debug, "reduction auto: " + choice->reason);
     }
+    // Auto chooses only what resolveReduction lets run on this device: nothing to retry.
     auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, chosen);
-    if (!result && choice && result.error().kind == ErrorKind::Unavailable) {
-        // A choice the caps allowed but the back end refused: the back end's own default serves.
-        const std::string refused = result.error().message;
-        result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, options);
-        if (result) result->warnings.push_back("reduction auto chose " + choice->reduction.name() + " (" + choice->reason +
-                                               "), which this back end refused (" + refused + "); used " +
-                                               result->reduction);
-    }
     if (!result) return result.error();
     if (choice && !s.calibration_warning.empty()) result->warnings.push_back(s.calibration_warning);
     result->context = s.context->provider();

@@ -8,6 +8,7 @@
 #include "core/query/shadow_projection.hpp"
 #include "core/counting/count_encoding.hpp"
 #include "core/counting/frame_counting.hpp"
+#include "core/counting/reduction_support.hpp"
 #include "core/query/pass_images.hpp"
 #include "core/query/pass_planner.hpp"
 
@@ -17,11 +18,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-Status checkSize(const Observer& o, const Caps& caps) {
-    if (o.width < 1 || o.height < 1 || o.width > caps.maxTargetWidth() || o.height > caps.maxTargetHeight())
+Status checkSize(const Observer& o, const rhi::DeviceDeclaration& device) {
+    const int max_w = device.max_target_width, max_h = device.max_target_height;
+    if (o.width < 1 || o.height < 1 || o.width > max_w || o.height > max_h)
         return badInput("observer '" + o.name + "': size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                        " is outside what this context supports (1.." + std::to_string(caps.maxTargetWidth()) +
-                        " x 1.." + std::to_string(caps.maxTargetHeight()) + ")");
+                        " is outside what this context supports (1.." + std::to_string(max_w) + " x 1.." +
+                        std::to_string(max_h) + ")");
     return {};
 }
 
@@ -47,50 +49,6 @@ rhi::TextureId attachmentWithRole(rhi::Device& device, rhi::RenderTargetId targe
     for (std::size_t i = 0; i < desc.colors.size(); ++i)
         if (desc.colors[i].role == role) return device.attachment(target, int(i));
     return 0;
-}
-
-Result<Reduction> resolveReduction(const Reduction& asked, const Caps& caps) {
-    using Kind = Reduction::Kind;
-    if (!caps.shaders) {
-        if (asked.kind != Kind::Auto && asked.kind != Kind::Cpu)
-            return unavailable("reduction " + asked.name() +
-                               " needs shaders; this back end compares and counts on the CPU (reductions that run here: cpu)");
-        return Reduction{Kind::Cpu, 1};
-    }
-    // The GPU steps render into textures: through FBOs (pingpong) or through the drawable (copy-reduce).
-    const Kind gpu_steps = caps.framebuffer_object ? Kind::PingPong : Kind::CopyReduce;
-    if (asked.kind == Kind::Auto) return Reduction{gpu_steps, 1};
-    if (asked.kind == Kind::Occlusion && !caps.occlusion_query)
-        return unavailable("reduction occlusion needs occlusion queries (GL 1.5 / ARB_occlusion_query)");
-    if (asked.kind == Kind::Occlusion) return asked;
-    if (asked.kind == Kind::Compute) {
-        // Compute shaders, SSBOs and atomics are GL 4.3 / GLSL 4.30 together.
-        const bool glsl_430 = caps.glsl_major > 4 || (caps.glsl_major == 4 && caps.glsl_minor >= 30);
-        if (!caps.compute_shader || !glsl_430)
-            return unavailable(std::string("reduction compute needs compute shaders (GL 4.3 / ARB_compute_shader, "
-                                           "GLSL 4.30)") +
-                               (caps.compute_shader ? "" : ", which this context lacks or the capability mask removed") +
-                               "; this context has " + caps.versionLine() +
-                               " (reductions that run here: pingpong:K, occlusion or cpu)");
-        return asked;
-    }
-    if (asked.kind == Kind::Mipmap) {
-        // Averaging needs float render targets; the exactness self-test runs when first used.
-        if (!caps.framebuffer_object || !caps.texture_float)
-            return unavailable(std::string("reduction mipmap needs ") +
-                               (!caps.framebuffer_object ? "framebuffer objects (GL 3.0 / ARB_framebuffer_object)"
-                                                         : "float textures (GL 3.0 / ARB_texture_float)") +
-                               " to average an RGBA32F class texture; this context has " + caps.versionLine() +
-                               (caps.disabled.empty() ? "" : " (capability mask applied)") +
-                               " (reductions that run here: " + (caps.framebuffer_object ? "pingpong:K" : "copy-reduce:K") +
-                               " or cpu)");
-        return asked;
-    }
-    if (asked.kind != Kind::Cpu && asked.kind != gpu_steps)
-        return unavailable("reduction " + asked.name() + " does not exist on this back end: it renders into textures " +
-                           (caps.framebuffer_object ? "through framebuffer objects (use pingpong:K)"
-                                                    : "by copying the drawable (use copy-reduce:K)"));
-    return asked;
 }
 
 // Shadows need depth textures and a shadowing light among the first kMaxDirectionalLights.
@@ -120,17 +78,17 @@ Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, co
 // The shadow map's projection where the plan has a shadow pass and the context can draw one; why
 // not, in `warnings`, where it cannot.
 ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, const Observer& observer,
-                                     const Caps& caps, std::vector<std::string>& warnings) {
+                                     const rhi::Device& device, std::vector<std::string>& warnings) {
     if (!plan.shadows) return {};
     if (shadowingLightCount(scene) > 1)
         warnings.push_back("more than one directional light has \"shadows\": true; only the first casts them");
     const Lighting lighting = lightingOf(scene);
-    if (Status usable = shadowsUsable(caps, lighting); !usable) {
+    if (Status usable = shadowsUsable(device.caps(), lighting); !usable) {
         warnings.push_back(usable.error().message);
         return {};
     }
     return fitShadowProjection(scene, observer, plan.shadow_casters, lighting.to_light[lighting.shadow_light],
-                               std::min(caps.maxTargetWidth(), caps.maxTargetHeight()));
+                               std::min(device.declaration().max_target_width, device.declaration().max_target_height));
 }
 
 // One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
@@ -179,14 +137,15 @@ private:
 Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& resources, const Scene& scene,
                                        const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
     const auto t_start = Clock::now();
-    SYNVIS_TRY(checkSize(observer, device.caps()));
-    auto reduction = resolveReduction(options.reduction, device.caps());
+    const rhi::DeviceDeclaration& declared = device.declaration();
+    SYNVIS_TRY(checkSize(observer, declared));
+    auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
     const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;
     SYNVIS_TRY(prepareReduction(device, resources, *reduction, compared));
-    const bool on_gpu = device.caps().shaders;
+    const bool on_gpu = !declared.compares_on_cpu;
     const int w = observer.width, h = observer.height;
     const AlgorithmNeeds needs = needsOf(compared);
     PassImages images(options.dump_images_dir, observer.name, algorithmName(algorithm));
@@ -200,12 +159,12 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
                             : reduction->kind == Reduction::Kind::Occlusion ? "samples-passed"
                             : reduction->kind == Reduction::Kind::Compute   ? "atomic-uint64"
                             : reduction->kind == Reduction::Kind::Mipmap    ? "float32-mipmap"
-                                                                            : countEncodingName(chooseCountEncoding(device.caps()));
+                                                                            : countEncodingName(classBufferEncoding(device));
     result.width = w;
     result.height = h;
 
     GpuTimerScope gpu_timer(device);
-    const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device.caps(), result.warnings);
+    const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device, result.warnings);
 
     // Whole scene, as planned: targets in their own IDs, everything else "other".
     const std::vector<int> targets = scene.targetIndices();

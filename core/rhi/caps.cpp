@@ -5,18 +5,22 @@
 
 namespace synvis {
 
+int Caps::maxTextureTargetWidth() const {
+    return max_viewport_width > 0 ? std::min(max_texture_size, max_viewport_width) : max_texture_size;
+}
+
+int Caps::maxTextureTargetHeight() const {
+    return max_viewport_height > 0 ? std::min(max_texture_size, max_viewport_height) : max_texture_size;
+}
+
 int Caps::maxTargetWidth() const {
-    int m = max_texture_size;
-    if (max_viewport_width > 0) m = std::min(m, max_viewport_width);
-    if (framebuffer_object && max_renderbuffer_size > 0) m = std::min(m, max_renderbuffer_size);
-    return m;
+    const int m = maxTextureTargetWidth();
+    return framebuffer_object && max_renderbuffer_size > 0 ? std::min(m, max_renderbuffer_size) : m;
 }
 
 int Caps::maxTargetHeight() const {
-    int m = max_texture_size;
-    if (max_viewport_height > 0) m = std::min(m, max_viewport_height);
-    if (framebuffer_object && max_renderbuffer_size > 0) m = std::min(m, max_renderbuffer_size);
-    return m;
+    const int m = maxTextureTargetHeight();
+    return framebuffer_object && max_renderbuffer_size > 0 ? std::min(m, max_renderbuffer_size) : m;
 }
 
 std::string Caps::versionLine() const {

@@ -35,9 +35,12 @@ struct Caps {
 
     std::vector<std::string> disabled;  // removed by the capability mask (SYNVIS_DISABLE)
 
-    // Largest W and H a render target may have here.
+    // Largest W and H a render target may have here (renderbuffers' limit included where there are FBOs).
     int maxTargetWidth() const;
     int maxTargetHeight() const;
+    // The same for a device that draws into no renderbuffer (the drawable, copied into textures).
+    int maxTextureTargetWidth() const;
+    int maxTextureTargetHeight() const;
     std::string versionLine() const;  // "GL 4.5 (compat), GLSL 4.50, llvmpipe"
 };
 

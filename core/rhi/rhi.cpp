@@ -1,5 +1,7 @@
 #include "core/rhi/rhi.hpp"
 
+#include "core/rhi/device_declaration.hpp"
+
 namespace synvis::rhi {
 
 std::size_t bytesPerPixel(TextureFormat format) {
@@ -12,12 +14,12 @@ std::size_t bytesPerPixel(TextureFormat format) {
     return 0;
 }
 
-Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const Caps& caps) {
-    if (desc.width > 0 && desc.height > 0 && desc.width <= caps.maxTargetWidth() && desc.height <= caps.maxTargetHeight())
-        return {};
+Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const DeviceDeclaration& declaration) {
+    const int max_w = declaration.max_target_width, max_h = declaration.max_target_height;
+    if (desc.width > 0 && desc.height > 0 && desc.width <= max_w && desc.height <= max_h) return {};
     return badInput(std::string(device) + ": render target '" + desc.label + "' of " + std::to_string(desc.width) +
-                    "x" + std::to_string(desc.height) + " is outside 1.." + std::to_string(caps.maxTargetWidth()) +
-                    " x 1.." + std::to_string(caps.maxTargetHeight()));
+                    "x" + std::to_string(desc.height) + " is outside 1.." + std::to_string(max_w) + " x 1.." +
+                    std::to_string(max_h));
 }
 
 Status checkReadBack(const char* device, Rect rect, int width, int height, std::size_t bytes_per_pixel,

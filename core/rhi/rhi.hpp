@@ -23,6 +23,8 @@ struct Scene;
 
 namespace synvis::rhi {
 
+struct DeviceDeclaration;  // core/rhi/device_declaration.hpp
+
 using TextureId = std::uint32_t;
 using RenderTargetId = std::uint32_t;
 using ProgramId = std::uint32_t;
@@ -168,8 +170,9 @@ struct Counters {
     long long shadow_maps = 0;     // drawShadowMap passes (also counted in passes)
 };
 
-// Bad input (with the limits) when the target is empty or larger than the context allows.
-Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const Caps& caps);
+// Bad input (with the limits) when the target is empty or larger than the device makes
+// (DeviceDeclaration::max_target_width / max_target_height).
+Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const DeviceDeclaration& declaration);
 
 // Misuse (an internal error) when `rect` leaves a width x height texture or dst is too small.
 Status checkReadBack(const char* device, Rect rect, int width, int height, std::size_t bytes_per_pixel,
@@ -180,7 +183,12 @@ public:
     virtual ~Device() = default;
 
     virtual const char* name() const = 0;  // "fbo-mrt", "cpu-readback", ...
+    // The context's capabilities, after the capability mask, as the device was given them: a
+    // device never edits them. What it does with them is its declaration.
     virtual const Caps& caps() const = 0;
+    // What it runs (reductions, count encodings), where it compares, how it renders: filled once
+    // at creation; core reads this, never the back end's name.
+    virtual const DeviceDeclaration& declaration() const = 0;
     // Implementation choices made at creation ("MRT: native; read-back: glReadPixels").
     virtual std::string choices() const = 0;
 
@@ -203,7 +211,7 @@ public:
     // the slot is drawn again. Needs caps().depth_texture.
     virtual Result<TextureId> drawShadowMap(const ShadowMapPassDesc& pass) = 0;
 
-    // Full-screen passes need caps().shaders.
+    // Full-screen passes need shaders: none where declaration().compares_on_cpu.
     virtual Result<ProgramId> createProgram(const ProgramDesc& desc) = 0;
     virtual Status drawFullscreen(RenderTargetId target, const FullscreenPassDesc& pass) = 0;
 

@@ -32,6 +32,7 @@
 #include "raycast/line_of_sight.hpp"
 #include "raycast/pixel_rays.hpp"
 #include "core/query/session_access.hpp"
+#include "core/util/clock.hpp"
 #endif
 
 namespace synvis::cli {
@@ -144,10 +145,6 @@ double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     const std::size_t n = values.size();
     return n == 0 ? 0.0 : n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-double msSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 // One line on stderr every few seconds while the work is long.

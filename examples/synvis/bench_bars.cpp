@@ -24,6 +24,7 @@
 #include "raycast/embree_scene.hpp"
 #include "raycast/pixel_rays.hpp"
 #include "core/query/session_access.hpp"
+#include "core/util/clock.hpp"
 #endif
 
 namespace synvis::cli {
@@ -36,9 +37,6 @@ struct BarsOptions {
 };
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 struct Bar {
     std::string text;

@@ -1,6 +1,6 @@
 // `synvis calibrate`: measures the reduction strategies briefly on this context, per back end, size
 // and algorithm, and writes the fastest of each into the calibration cache that `--reduction auto`
-// reads (core/reduction_choice.hpp), keyed by the GL renderer and version and the back end.
+// reads (core/counting/reduction_choice.hpp), keyed by the GL renderer and version and the back end.
 #include <ctime>
 #include <iostream>
 #include <memory>
