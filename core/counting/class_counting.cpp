@@ -6,12 +6,11 @@
 
 #include "core/counting/count_encoding.hpp"
 #include "core/rhi/device_declaration.hpp"
+#include "core/util/clock.hpp"
 
 namespace synvis {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 rhi::RenderTargetDesc countTarget(const char* label, int w, int h, rhi::TextureFormat format) {
     return {label, w, h, {{format, rhi::AttachmentRole::ShaderOutput}}, false};
@@ -185,17 +184,6 @@ Result<ClassCounts> answerOcclusionQueries(rhi::Device& device, const PendingOcc
         else if (pass_class == 2) counts.hazy = *samples;
         else counts.difference_sum += *samples << (pass_class - 3);
     }
-    return counts;
-}
-
-Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
-                                              CountTimes& times) {
-    const auto t0 = Clock::now();
-    auto pending = issueOcclusionQueries(device, resources, in);
-    if (!pending) return pending.error();
-    auto counts = answerOcclusionQueries(device, *pending);
-    // The compare and its count are one pass here: all of it is booked as compare.
-    times.compare_ms += msSince(t0);
     return counts;
 }
 

@@ -57,11 +57,6 @@ struct PendingOcclusion {
 Result<PendingOcclusion> issueOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in);
 Result<ClassCounts> answerOcclusionQueries(rhi::Device& device, const PendingOcclusion& pending);
 
-// Occlusion queries: one compare pass per class that discards what is not counted; the samples
-// that pass are the count. No pixel is read back.
-Result<ClassCounts> countWithOcclusionQueries(rhi::Device& device, FrameResources& resources, const CompareInputs& in,
-                                              CountTimes& times);
-
 // The CPU way, for devices without shaders: read the renders back and classify each pixel.
 Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, CountTimes& times, ClassImage* classes);
 

@@ -1,20 +1,13 @@
 #include "core/counting/frame_counting.hpp"
 
-#include <chrono>
-
 #include "core/counting/compute_counting.hpp"
 #include "core/counting/count_encoding.hpp"
 #include "core/counting/mipmap_counting.hpp"
 #include "core/counting/readback_counting.hpp"
 #include "core/rhi/device_declaration.hpp"
+#include "core/util/clock.hpp"
 
 namespace synvis {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-}  // namespace
 
 Status prepareReduction(rhi::Device& device, FrameResources& resources, const Reduction& reduction,
                         Algorithm algorithm) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/counting/reduction_support.hpp"
+#include "core/util/json_reader.hpp"
 
 namespace synvis {
 namespace {
@@ -72,82 +73,108 @@ std::string joined(const std::vector<std::string>& names) {
 
 using Json = nlohmann::ordered_json;  // keeps the order of "candidates", so a file round-trips
 
-// The value at `key` of `object` with the expected type, or an error naming the JSON path.
-struct Reader {
-    std::string path;
-    std::string problem;
+// A calibration read with the JSON-path reader every synvis file uses; a file that does not read
+// is one `synvis calibrate` writes anew, and the message says so.
+class CalibrationReader : private JsonReader<Json> {
+public:
+    explicit CalibrationReader(const std::string& path) : JsonReader<Json>("calibration file " + path) {}
 
-    const Json* field(const Json& object, const char* key, const std::string& where, Json::value_t type) {
-        if (!problem.empty()) return nullptr;
-        const auto it = object.find(key);
-        const bool number = type == Json::value_t::number_float;
-        if (it == object.end()) {
-            problem = where + "." + key + " is missing";
-            return nullptr;
-        }
-        const bool ok = number ? it->is_number() : type == Json::value_t::number_unsigned ? it->is_number_integer()
-                                                                                           : it->type() == type;
-        if (!ok) {
-            problem = where + "." + key + " has the wrong type";
-            return nullptr;
-        }
-        return &*it;
+    Result<CalibrationFile> read(const Json& root) const {
+        auto file = readFile(root);
+        if (!file) return withHint(file.error());
+        return file;
     }
-    std::string text(const Json& o, const char* key, const std::string& where) {
-        const Json* v = field(o, key, where, Json::value_t::string);
-        return v ? v->get<std::string>() : std::string();
+
+private:
+    static Error withHint(Error error) {
+        error.message += " (`synvis calibrate` writes the file anew)";
+        return error;
+    }
+
+    Result<CalibrationFile> readFile(const Json& root) const {
+        if (!root.is_object()) return expected("", "a JSON object", &root);
+        const Json* version = find(root, "synvis_calibration");
+        if (!version || *version != kCalibrationVersion)
+            return expected("synvis_calibration", std::to_string(kCalibrationVersion) + " (the file format version)",
+                            version);
+        auto calibrations = require(root, "", "calibrations", "an array of calibrations");
+        SYNVIS_TRY(calibrations);
+        if (!(*calibrations)->is_array()) return expected("calibrations", "an array of calibrations", *calibrations);
+        CalibrationFile file;
+        for (std::size_t i = 0; i < (*calibrations)->size(); ++i) {
+            auto calibration = readCalibration((**calibrations)[i], jsonElement("calibrations", i));
+            SYNVIS_TRY(calibration);
+            file.calibrations.push_back(std::move(*calibration));
+        }
+        return file;
+    }
+
+    Result<std::string> text(const Json& object, const std::string& path, const char* key) const {
+        auto value = require(object, path, key, "a string");
+        SYNVIS_TRY(value);
+        return readString(**value, jsonMember(path, key), "a string", /*may_be_empty=*/true);
+    }
+
+    Result<Calibration> readCalibration(const Json& c, const std::string& path) const {
+        if (!c.is_object()) return expected(path, "an object", &c);
+        Calibration calibration;
+        auto renderer = text(c, path, "renderer");
+        SYNVIS_TRY(renderer);
+        auto version = text(c, path, "version");
+        SYNVIS_TRY(version);
+        auto backend = text(c, path, "backend");
+        SYNVIS_TRY(backend);
+        auto disabled = text(c, path, "disabled");
+        SYNVIS_TRY(disabled);
+        calibration.key = {*renderer, *version, *backend, *disabled};
+        // For the reader only: kept when they are there.
+        if (const Json* context = find(c, "context"); context && context->is_string()) calibration.context = *context;
+        if (const Json* measured = find(c, "measured"); measured && measured->is_string())
+            calibration.measured = *measured;
+        auto entries = require(c, path, "entries", "an array of entries");
+        SYNVIS_TRY(entries);
+        const std::string entries_path = jsonMember(path, "entries");
+        if (!(*entries)->is_array()) return expected(entries_path, "an array of entries", *entries);
+        for (std::size_t j = 0; j < (*entries)->size(); ++j) {
+            auto entry = readEntry((**entries)[j], jsonElement(entries_path, j));
+            SYNVIS_TRY(entry);
+            calibration.entries.push_back(std::move(*entry));
+        }
+        return calibration;
+    }
+
+    Result<CalibrationEntry> readEntry(const Json& e, const std::string& path) const {
+        if (!e.is_object()) return expected(path, "an object", &e);
+        CalibrationEntry entry;
+        auto algorithm = text(e, path, "algorithm");
+        SYNVIS_TRY(algorithm);
+        if (!parseAlgorithm(*algorithm))
+            return expected(jsonMember(path, "algorithm"), "an algorithm (color, false-color, hazy)", find(e, "algorithm"));
+        entry.algorithm = *algorithm;
+        for (const char* key : {"width", "height"}) {
+            auto size = require(e, path, key, "a positive integer");
+            SYNVIS_TRY(size);
+            auto parsed = readInt(**size, jsonMember(path, key), 1, std::numeric_limits<int>::max());
+            SYNVIS_TRY(parsed);
+            (std::string(key) == "width" ? entry.width : entry.height) = *parsed;
+        }
+        auto reduction = text(e, path, "reduction");
+        SYNVIS_TRY(reduction);
+        const auto parsed_reduction = parseReduction(*reduction);
+        if (!parsed_reduction || parsed_reduction->kind == Reduction::Kind::Auto)
+            return expected(jsonMember(path, "reduction"), "a reduction strategy (not auto)", find(e, "reduction"));
+        entry.reduction = *reduction;
+        auto ms = require(e, path, "count_ms", "a number of milliseconds");
+        SYNVIS_TRY(ms);
+        auto count_ms = readNumber(**ms, jsonMember(path, "count_ms"), "a number of milliseconds");
+        SYNVIS_TRY(count_ms);
+        entry.count_ms = *count_ms;
+        if (const Json* candidates = find(e, "candidates"); candidates && candidates->is_object())
+            for (const auto& [name, value] : candidates->items())
+                if (value.is_number()) entry.candidates.emplace_back(name, value.template get<double>());
+        return entry;
     }
 };
-
-Result<CalibrationFile> parseCalibration(const Json& root, const std::string& path) {
-    const auto bad = [&](const std::string& what) {
-        return badInput("calibration file " + path + ": " + what + " (run `synvis calibrate` to write it anew)");
-    };
-    if (!root.is_object()) return bad("expected a JSON object");
-    if (!root.contains("synvis_calibration") || root["synvis_calibration"] != kCalibrationVersion)
-        return bad("expected \"synvis_calibration\": " + std::to_string(kCalibrationVersion));
-    if (!root.contains("calibrations") || !root["calibrations"].is_array()) return bad("expected a \"calibrations\" array");
-    Reader r{path, {}};
-    CalibrationFile file;
-    for (std::size_t i = 0; i < root["calibrations"].size(); ++i) {
-        const Json& c = root["calibrations"][i];
-        const std::string where = "calibrations[" + std::to_string(i) + "]";
-        if (!c.is_object()) return bad(where + " is not an object");
-        Calibration calibration;
-        calibration.key = {r.text(c, "renderer", where), r.text(c, "version", where), r.text(c, "backend", where),
-                           r.text(c, "disabled", where)};
-        if (c.contains("context") && c["context"].is_string()) calibration.context = c["context"];
-        if (c.contains("measured") && c["measured"].is_string()) calibration.measured = c["measured"];
-        const Json* entries = r.field(c, "entries", where, Json::value_t::array);
-        if (!r.problem.empty()) return bad(r.problem);
-        for (std::size_t j = 0; j < entries->size(); ++j) {
-            const Json& e = (*entries)[j];
-            const std::string at = where + ".entries[" + std::to_string(j) + "]";
-            if (!e.is_object()) return bad(at + " is not an object");
-            CalibrationEntry entry;
-            entry.algorithm = r.text(e, "algorithm", at);
-            const Json* w = r.field(e, "width", at, Json::value_t::number_unsigned);
-            const Json* h = r.field(e, "height", at, Json::value_t::number_unsigned);
-            entry.reduction = r.text(e, "reduction", at);
-            const Json* ms = r.field(e, "count_ms", at, Json::value_t::number_float);
-            if (!r.problem.empty()) return bad(r.problem);
-            entry.width = w->get<int>();
-            entry.height = h->get<int>();
-            entry.count_ms = ms->get<double>();
-            if (entry.width < 1 || entry.height < 1) return bad(at + ": width and height must be positive");
-            if (!parseAlgorithm(entry.algorithm)) return bad(at + ".algorithm: '" + entry.algorithm + "' is not an algorithm");
-            const auto reduction = parseReduction(entry.reduction);
-            if (!reduction || reduction->kind == Reduction::Kind::Auto)
-                return bad(at + ".reduction: '" + entry.reduction + "' is not a strategy");
-            if (e.contains("candidates") && e["candidates"].is_object())
-                for (const auto& [name, value] : e["candidates"].items())
-                    if (value.is_number()) entry.candidates.emplace_back(name, value.get<double>());
-            calibration.entries.push_back(std::move(entry));
-        }
-        file.calibrations.push_back(std::move(calibration));
-    }
-    return file;
-}
 
 }  // namespace
 
@@ -172,8 +199,9 @@ Result<CalibrationFile> readCalibrationFile(const std::string& path) {
     std::ostringstream text;
     text << in.rdbuf();
     const Json root = Json::parse(text.str(), nullptr, false);
-    if (root.is_discarded()) return badInput("calibration file " + path + ": not valid JSON (run `synvis calibrate` to write it anew)");
-    return parseCalibration(root, path);
+    if (root.is_discarded())
+        return badInput("calibration file " + path + ": not valid JSON (`synvis calibrate` writes the file anew)");
+    return CalibrationReader(path).read(root);
 }
 
 std::string calibrationToJson(const CalibrationFile& file) {

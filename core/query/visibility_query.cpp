@@ -11,12 +11,11 @@
 #include "core/counting/reduction_support.hpp"
 #include "core/query/pass_images.hpp"
 #include "core/query/pass_planner.hpp"
+#include "core/util/clock.hpp"
 
 namespace synvis {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 Status checkSize(const Observer& o, const rhi::DeviceDeclaration& device) {
     const int max_w = device.max_target_width, max_h = device.max_target_height;
