@@ -143,8 +143,15 @@ public:
         }
         width_ = width;
         height_ = height;
-        // Mesa re-reads a drawable's size when the context is bound again: rebind if bound.
-        if (glfwGetCurrentContext() == window_) return makeCurrent();
+        // Mesa's software GLX keeps the old buffer size until the drawable is swapped: a rebind alone
+        // leaves it, and everything drawn beyond the old size is lost (a 1024-texel shadow map drawn
+        // into a window that was 512 wide). A swap makes it re-read the window's geometry.
+        GLFWwindow* const previous = glfwGetCurrentContext();
+        glfwMakeContextCurrent(window_);
+        glfwSwapBuffers(window_);
+        glfwMakeContextCurrent(nullptr);
+        if (previous == window_) return makeCurrent();
+        if (previous != nullptr) glfwMakeContextCurrent(previous);
         return {};
     }
 
