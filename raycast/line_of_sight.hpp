@@ -19,6 +19,7 @@
 
 #include <synvis/observer.hpp>
 #include <synvis/status.hpp>
+
 #include "raycast/embree_scene.hpp"
 
 namespace synvis::raycast {

@@ -7,6 +7,7 @@
 
 #include <synvis/observer.hpp>
 #include <synvis/status.hpp>
+
 #include "raycast/embree_scene.hpp"
 
 namespace synvis::raycast {

@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include <synvis/observer.hpp>
+
 #include "raycast/embree_scene.hpp"
 
 namespace synvis::raycast {

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cstring>
 
-#include "backends/gl/pixel_rows.hpp"
 #include <synvis/scene.hpp>
+
+#include "backends/gl/pixel_rows.hpp"
 
 namespace synvis {
 namespace {

@@ -8,9 +8,10 @@
 #include <algorithm>
 #include <cstring>
 
+#include <synvis/scene.hpp>
+
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/gl/scene_shader.hpp"
-#include <synvis/scene.hpp>
 
 namespace synvis {
 

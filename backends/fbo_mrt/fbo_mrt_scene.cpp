@@ -2,8 +2,9 @@
 // depth, through the target's framebuffer object. Meshes live in vertex arrays (DeviceBase).
 #include <glm/gtc/type_ptr.hpp>
 
-#include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include <synvis/scene.hpp>
+
+#include "backends/fbo_mrt/fbo_mrt_device.hpp"
 
 namespace synvis {
 

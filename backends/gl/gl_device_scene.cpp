@@ -1,7 +1,8 @@
 // DeviceBase's scene: the upload (meshes as the device keeps them, textures, lighting), the checks
 // every scene pass starts with, and the two shadow-map slots.
-#include "backends/gl/gl_device_base.hpp"
 #include <synvis/scene.hpp>
+
+#include "backends/gl/gl_device_base.hpp"
 
 namespace synvis::gl {
 

@@ -1,8 +1,9 @@
 // The GL formats behind each RHI texture format, and the textures passes read, for the GL back ends.
 #pragma once
+#include <synvis/status.hpp>
+
 #include "backends/gl/gl_functions.hpp"
 #include "core/rhi/rhi.hpp"
-#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

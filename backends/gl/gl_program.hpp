@@ -4,9 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <synvis/status.hpp>
+
 #include "backends/gl/gl_functions.hpp"
 #include "core/rhi/rhi.hpp"
-#include <synvis/status.hpp>
 
 namespace synvis::gl {
 

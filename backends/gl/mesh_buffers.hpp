@@ -1,8 +1,9 @@
 // A scene mesh in GL buffers, at the attribute locations the scene shaders bind (0 positions,
 // 1 normals, 2 texture coordinates), drawn as indexed triangles.
 #pragma once
-#include "backends/gl/gl_functions.hpp"
 #include <synvis/scene.hpp>
+
+#include "backends/gl/gl_functions.hpp"
 
 namespace synvis::gl {
 

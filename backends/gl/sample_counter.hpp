@@ -3,8 +3,9 @@
 #include <cstdint>
 #include <functional>
 
-#include "backends/gl/gl_functions.hpp"
 #include <synvis/status.hpp>
+
+#include "backends/gl/gl_functions.hpp"
 
 namespace synvis::gl {
 

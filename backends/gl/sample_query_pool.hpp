@@ -5,8 +5,9 @@
 #include <functional>
 #include <vector>
 
-#include "backends/gl/gl_functions.hpp"
 #include <synvis/status.hpp>
+
+#include "backends/gl/gl_functions.hpp"
 
 namespace synvis::gl {
 

@@ -4,10 +4,11 @@
 #include <optional>
 #include <vector>
 
+#include <synvis/scene.hpp>
+
 #include "backends/gl/gl_functions.hpp"
 #include "core/query/lighting.hpp"
 #include "core/rhi/rhi.hpp"
-#include <synvis/scene.hpp>
 
 namespace synvis::gl {
 

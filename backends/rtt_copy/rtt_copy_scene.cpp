@@ -1,8 +1,9 @@
 // rtt-copy's scene: meshes in vertex buffers (GL 1.5, DeviceBase), drawn with the GLSL 1.10 scene
 // shader into the drawable once per attachment, each copied into its texture; shadow maps the same
 // way, depth only, copied into depth textures.
-#include "backends/rtt_copy/rtt_copy_device.hpp"
 #include <synvis/scene.hpp>
+
+#include "backends/rtt_copy/rtt_copy_device.hpp"
 
 namespace synvis {
 

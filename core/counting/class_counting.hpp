@@ -5,10 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <synvis/reduction.hpp>
+
 #include "core/counting/count_encoding.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/query/frame_resources.hpp"
-#include <synvis/reduction.hpp>
 #include "core/rhi/rhi.hpp"
 
 namespace synvis {

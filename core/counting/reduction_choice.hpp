@@ -6,11 +6,12 @@
 #include <utility>
 #include <vector>
 
+#include <synvis/reduction.hpp>
+#include <synvis/status.hpp>
+
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/caps.hpp"
 #include "core/rhi/device_declaration.hpp"
-#include <synvis/reduction.hpp>
-#include <synvis/status.hpp>
 
 namespace synvis {
 

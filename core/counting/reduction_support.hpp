@@ -2,10 +2,11 @@
 // counts, and the default table and the calibration ask here before `auto` picks, so what `auto`
 // picks is never refused afterwards.
 #pragma once
-#include "core/rhi/caps.hpp"
-#include "core/rhi/device_declaration.hpp"
 #include <synvis/reduction.hpp>
 #include <synvis/status.hpp>
+
+#include "core/rhi/caps.hpp"
+#include "core/rhi/device_declaration.hpp"
 
 namespace synvis {
 

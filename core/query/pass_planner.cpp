@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <synvis/observer.hpp>
+
 #include "core/query/screen_rect.hpp"
 
 namespace synvis {

@@ -4,9 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <synvis/scene.hpp>
+
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/rhi.hpp"
-#include <synvis/scene.hpp>
 
 namespace synvis {
 

@@ -8,6 +8,7 @@
 
 #include <synvis/observer.hpp>
 #include <synvis/scene.hpp>
+
 #include "core/query/screen_rect.hpp"
 
 namespace synvis {

@@ -1,10 +1,11 @@
 // One (observer, algorithm) query over the uploaded scene: the passes, in order.
 #pragma once
-#include "core/query/pixel_compare.hpp"
-#include "core/query/frame_resources.hpp"
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/session.hpp>
+
+#include "core/query/pixel_compare.hpp"
+#include "core/query/frame_resources.hpp"
 
 namespace synvis {
 

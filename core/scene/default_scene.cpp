@@ -1,7 +1,8 @@
 #include <synvis/default_scene.hpp>
 
-#include "core/scene/mesh_primitives.hpp"
 #include <synvis/scene_file.hpp>
+
+#include "core/scene/mesh_primitives.hpp"
 
 // Where the figure is hidden. The wall spans x in [2, 14], y in [-7, 7], z in [-41, -39]; the
 // figure x in [-2.825, 2.825], y in [-9, 9], z in [-0.975, 0.975]. A figure point (x, y, 0) seen

@@ -5,10 +5,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <synvis/default_scene.hpp>
+#include <synvis/scene_file.hpp>
+
 #include "core/scene/image_io.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
-#include <synvis/scene_file.hpp>
 #include "core/query/screen_rect.hpp"
 
 namespace synvis::cli {

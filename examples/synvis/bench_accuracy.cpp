@@ -16,11 +16,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/reduction.hpp>
+#include <synvis/session.hpp>
+
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
-#include <synvis/reduction.hpp>
-#include <synvis/session.hpp>
 #include "examples/synvis/accuracy_report.hpp"
 #include "examples/synvis/accuracy_suite.hpp"
 #include "examples/synvis/bench_commands.hpp"

@@ -8,11 +8,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/observer.hpp>
+#include <synvis/session.hpp>
+
 #include "core/scene/bench_scenes.hpp"
 #include "core/rhi/context.hpp"
-#include <synvis/observer.hpp>
 #include "core/rhi/rhi.hpp"
-#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"

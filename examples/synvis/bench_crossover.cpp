@@ -11,9 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/session.hpp>
+
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
-#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"

@@ -4,9 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/default_scene.hpp>
+
 #include "core/rhi/backend.hpp"
 #include "core/scene/bench_scenes.hpp"
-#include <synvis/default_scene.hpp>
 #include "examples/synvis/cli_options.hpp"
 
 namespace synvis::cli {

@@ -4,8 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "core/query/pixel_compare.hpp"
 #include <synvis/scene.hpp>
+
+#include "core/query/pixel_compare.hpp"
 
 namespace CLI {
 class Validator;

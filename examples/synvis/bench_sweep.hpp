@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "core/query/pixel_compare.hpp"
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
 #include <synvis/session.hpp>
+
+#include "core/query/pixel_compare.hpp"
 #include "examples/synvis/bench_timing.hpp"
 
 namespace synvis::cli {

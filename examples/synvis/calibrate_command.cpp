@@ -7,10 +7,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/session.hpp>
+
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
 #include "core/counting/reduction_choice.hpp"
-#include <synvis/session.hpp>
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"

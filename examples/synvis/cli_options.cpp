@@ -5,11 +5,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <synvis/reduction.hpp>
+
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/rhi/caps.hpp"
 #include "core/rhi/context.hpp"
-#include <synvis/reduction.hpp>
 
 namespace synvis::cli {
 

@@ -1,4 +1,5 @@
 #include <synvis/version.hpp>
+
 #include "examples/synvis/info_command.hpp"
 #include "examples/synvis/cli_report.hpp"
 

@@ -10,13 +10,14 @@
 #include <system_error>
 #include <vector>
 
-#include "core/query/pixel_compare.hpp"
 #include <synvis/default_scene.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/scene_file.hpp>
 #include <synvis/session.hpp>
+
+#include "core/query/pixel_compare.hpp"
 #include "examples/synvis/cli_report.hpp"
 #include "examples/synvis/cli_table.hpp"
 #include "examples/synvis/cli_output.hpp"
