@@ -1,5 +1,6 @@
-# The doctest suites in one binary, each suite its own ctest entry (register_tests.cmake), and the
-# package tests: the README's example built against an installed synvis and as a sub-directory.
+# The doctest suites in one binary, each suite its own ctest entry labelled with its tier, unit or gl
+# (register_tests.cmake), and the package tests: the README's example built against an installed
+# synvis and as a sub-directory.
 find_package(doctest REQUIRED)
 file(GLOB SYNVIS_TEST_SOURCES CONFIGURE_DEPENDS *.cpp truth/*.cpp)
 if(NOT SYNVIS_WITH_EMBREE)
@@ -15,16 +16,24 @@ target_compile_definitions(synvis_tests PRIVATE
 add_dependencies(synvis_tests synvis_cli)
 
 include(register_tests.cmake)
-add_test(NAME core COMMAND synvis_tests --test-suite=core --no-intro)
 include(package_tests.cmake)
 
 # No test reads the developer's own calibration cache: `auto` takes the documented default table
 # unless a test writes a calibration of its own.
+# Every entry says its tier, unit or gl (register_tests.cmake), and a run that only skipped is a skip.
 get_property(SYNVIS_ALL_TESTS DIRECTORY PROPERTY TESTS)
 foreach(test ${SYNVIS_ALL_TESTS})
   get_test_property(${test} ENVIRONMENT test_environment)
   if(NOT test_environment MATCHES "SYNVIS_CALIBRATION=")
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
                  "SYNVIS_CALIBRATION=${PROJECT_BINARY_DIR}/no-calibration-for-tests.json")
+  endif()
+  get_test_property(${test} LABELS test_labels)
+  if(NOT "unit" IN_LIST test_labels AND NOT "gl" IN_LIST test_labels)
+    message(FATAL_ERROR "ctest entry ${test} has neither label unit nor gl (labels: ${test_labels})")
+  endif()
+  get_test_property(${test} SKIP_RETURN_CODE test_skip_code)
+  if(NOT test_skip_code)
+    set_tests_properties(${test} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()

@@ -63,9 +63,7 @@ std::vector<BackendUnderTest> backendsWithContexts() {
 }
 
 std::unique_ptr<Session> openSession(const BackendUnderTest& b, int width, int height) {
-    Result<std::unique_ptr<Session>> s = Session::create(sessionOptions(b.context, b.backend, width, height));
-    REQUIRE_MESSAGE(s.ok(), b.context, "/", b.backend, ": ", (s ? std::string() : s.error().message));
-    return std::move(*s);
+    return requireSession(b.context, b.backend, width, height);
 }
 
 Evaluation evaluateWith(Session& session, const BackendUnderTest& b, const Observer& observer, Algorithm algorithm,
@@ -90,14 +88,35 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 
 }  // namespace
 
+// The scene and the commands' bad input, no GL: suite "bench". The rest: suite "bench-gl".
 TEST_SUITE("bench") {
 
-TEST_CASE("the many-target scene: 16 figures, as many targets as asked, some hidden and some in part") {
+TEST_CASE("the many-target scene: 16 figures, as many targets as asked") {
     const Scene sixteen = manyTargetScene(16), one = manyTargetScene(1);
     CHECK(sixteen.targetIndices().size() == 16);
     CHECK(one.targetIndices().size() == 1);
     CHECK(sixteen.objects.size() == one.objects.size());
+}
+
+TEST_CASE("synvis bench crossover: bad lists are exit 2 with a message") {
+    for (const std::string& args : {std::string("--sizes 64,0"), std::string("--sizes 64,,128"),
+                                    std::string("--backends fbo-mrt,vulkan"), std::string("--algorithms magic"),
+                                    std::string("--scenes moon")}) {
+        const CliRun run = runCli("bench crossover --quick --out " + shellQuoted((scratchDir() / "bad").string()) + " " + args);
+        INFO(args, ": ", run.err);
+        CHECK(run.exit_code == 2);
+        CHECK(contains(run.err, "synvis: "));
+    }
+    CHECK(runCli("calibrate --sizes x12").exit_code == 2);
+}
+
+}  // TEST_SUITE("bench")
+
+TEST_SUITE("bench-gl") {
+
+TEST_CASE("the many-target scene: some figures hidden and some in part") {
     SKIP_WITHOUT_GL();
+    const Scene sixteen = manyTargetScene(16);
     const BackendUnderTest b{"egl", "cpu-readback"};
     auto session = openSession(b, 256, 256);
     REQUIRE(session->setScene(sixteen).ok());
@@ -130,8 +149,9 @@ TEST_CASE("auto without a calibration takes the default table's choice, valid on
             const Observer& observer = c.scene.observers.front();
             for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color}) {
                 INFO(b.backend, " ", c.name, " ", algorithmName(algorithm));
-                const ReductionChoice expected = defaultTableChoice(synvis::SessionAccess::device(*session).caps(), session->backendName(),
-                                                                    algorithm, observer.width, observer.height);
+                const rhi::Device& device = synvis::SessionAccess::device(*session);
+                const ReductionChoice expected = defaultTableChoice(device.caps(), device.declaration(), algorithm,
+                                                                    observer.width, observer.height);
                 std::vector<Evaluation> runs = {evaluateWith(*session, b, observer, algorithm, "auto"),
                                                 evaluateWith(*session, b, observer, algorithm, "cpu")};
                 CHECK(runs[0].result.reduction == expected.reduction.name());
@@ -216,7 +236,9 @@ TEST_CASE("a malformed calibration file is a warning, and the default table coun
         CHECK(contains(runs[0].result.warnings[0], path.string()));
         CHECK(contains(runs[0].result.warnings[0], "default table"));
         CHECK(runs[0].result.reduction ==
-              defaultTableChoice(synvis::SessionAccess::device(*session).caps(), "fbo-mrt", Algorithm::FalseColor, 128, 96).reduction.name());
+              defaultTableChoice(synvis::SessionAccess::device(*session).caps(),
+                                 synvis::SessionAccess::device(*session).declaration(), Algorithm::FalseColor, 128, 96)
+                  .reduction.name());
         checkAgainstTruth(runs, c.truth);
         checkIdenticalAcrossCombinations(runs);
     }
@@ -279,18 +301,6 @@ TEST_CASE("synvis bench crossover --quick writes the CSV, every strategy countin
     CHECK(rows > 18);
 }
 
-TEST_CASE("synvis bench crossover: bad lists are exit 2 with a message") {
-    for (const std::string& args : {std::string("--sizes 64,0"), std::string("--sizes 64,,128"),
-                                    std::string("--backends fbo-mrt,vulkan"), std::string("--algorithms magic"),
-                                    std::string("--scenes moon")}) {
-        const CliRun run = runCli("bench crossover --quick --out " + shellQuoted((scratchDir() / "bad").string()) + " " + args);
-        INFO(args, ": ", run.err);
-        CHECK(run.exit_code == 2);
-        CHECK(contains(run.err, "synvis: "));
-    }
-    CHECK(runCli("calibrate --sizes x12").exit_code == 2);
-}
-
 TEST_CASE("synvis bench bars --quick prints every bar") {
     SKIP_WITHOUT_GL();
     const CalibrationPathScope scope(scratchDir() / "no-calibration-here.json");
@@ -313,4 +323,4 @@ TEST_CASE("synvis bench bars --quick prints every bar") {
 #endif
 }
 
-}  // TEST_SUITE("bench")
+}  // TEST_SUITE("bench-gl")

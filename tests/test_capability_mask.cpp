@@ -24,10 +24,10 @@
 #include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_test_fixtures.hpp"
+#include "core/query/session_access.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
-#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -150,6 +150,7 @@ std::vector<TargetResult> unmaskedCliCounts(Algorithm algorithm) {
 TEST_SUITE("capability-mask") {
 
 TEST_CASE("disable framebuffer_object,texture_float: auto picks rtt-copy with RGBA8 digits, same counts") {
+    SKIP_WITHOUT_GL();
     const std::vector<TruthScene> scenes = truthScenes();
     std::vector<std::vector<Evaluation>> evaluations(scenes.size());
     evaluatePath({"osmesa", "auto", "", {"pingpong:1", "cpu"}, "fbo-mrt", "uint32"}, scenes, evaluations);
@@ -175,6 +176,7 @@ TEST_CASE("disable framebuffer_object,texture_float: auto picks rtt-copy with RG
 }
 
 TEST_CASE("fbo-mrt: uint32, float32 (no texture_integer) and RGBA8 digits (neither) give identical counts") {
+    SKIP_WITHOUT_GL();
     const std::vector<TruthScene> scenes = truthScenes();
     std::vector<std::vector<Evaluation>> evaluations(scenes.size());
     const std::vector<std::string> reductions = {"pingpong:1", "pingpong:8", "cpu"};
@@ -186,6 +188,7 @@ TEST_CASE("fbo-mrt: uint32, float32 (no texture_integer) and RGBA8 digits (neith
 }
 
 TEST_CASE("an unknown capability name is BadInput naming it") {
+    SKIP_WITHOUT_GL();
     SessionOptions options;
     options.context = "osmesa";
     options.disable = "texture_float,warp_drive";
@@ -198,6 +201,7 @@ TEST_CASE("an unknown capability name is BadInput naming it") {
 }
 
 TEST_CASE("rtt-copy asked for by name runs on each context with a drawable") {
+    SKIP_WITHOUT_GL();
     const std::vector<TruthScene> scenes = truthScenes();
     const std::vector<std::string> contexts = drawableContextsUnderTest();  // glx last
 
@@ -217,6 +221,7 @@ TEST_CASE("rtt-copy asked for by name runs on each context with a drawable") {
 
 // Run by the ctest entry "capability-mask-env" only, with SYNVIS_DISABLE=framebuffer_object,texture_float.
 TEST_CASE("SYNVIS_DISABLE in the environment masks as SessionOptions::disable does" * doctest::skip()) {
+    SKIP_WITHOUT_GL();
     const char* env = std::getenv("SYNVIS_DISABLE");
     REQUIRE_MESSAGE((env != nullptr && std::string(env) == kLegacyMask),
                     "needs SYNVIS_DISABLE=", kLegacyMask, " (ctest -R capability-mask-env sets it)");

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <synvis/results.hpp>
+#include <synvis/version.hpp>
 #include "examples/synvis/cli_table.hpp"
 #include "tests/support/gl_test_fixtures.hpp"
 
@@ -50,6 +51,27 @@ bool backendRunsSomewhere(const std::string& backend) {
 
 bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
+}
+
+struct ContextBackend {
+    std::string context, backend;
+};
+
+// Every (context, back end) that `synvis info --json` says works here.
+std::vector<ContextBackend> workingPairs() {
+    const CliRun info = runCli("info --json");
+    INFO("synvis info --json: exit ", info.exit_code, "; stderr: ", info.err);
+    REQUIRE(info.exit_code == 0);
+    const nlohmann::json report = nlohmann::json::parse(info.out, nullptr, false);
+    REQUIRE(report.is_object());
+    REQUIRE(report["contexts"].is_array());
+    std::vector<ContextBackend> pairs;
+    for (const nlohmann::json& context : report["contexts"]) {
+        if (context.value("works", false) != true) continue;
+        for (const nlohmann::json& verdict : context["backends"])
+            if (verdict["can_run"] == true) pairs.push_back({context["name"], verdict["name"]});
+    }
+    return pairs;
 }
 
 // Every line on stderr is a "synvis: " message.
@@ -176,11 +198,24 @@ std::vector<std::string> linesOf(const std::string& text) {
     return lines;
 }
 
+// The lines of `text` that start with `prefix`.
+std::size_t linesStartingWith(const std::string& text, const std::string& prefix) {
+    std::size_t n = 0;
+    for (const std::string& line : linesOf(text)) n += line.rfind(prefix, 0) == 0;
+    return n;
+}
+
+// A --json document with the timings taken out: what two runs of the same query must agree on.
+nlohmann::json withoutTimings(nlohmann::json results) {
+    for (nlohmann::json& result : results) result.erase("timing_ms");
+    return results;
+}
+
 }  // namespace
 
 TEST_SUITE_BEGIN("cli");
 
-// ---- the renderings, on hand-made results (no GL) ----
+// ---- no GL: the renderings, on hand-made results ----
 
 TEST_CASE("finaliseCounts fills hidden, the fractions and the status") {
     synvis::TargetResult target;
@@ -304,12 +339,14 @@ TEST_CASE("printTable with no targets says so") {
     CHECK(contains(out.str(), "(no targets)"));
 }
 
-// ---- the command line ----
+
+// ---- the command line, before any context is made ----
 
 TEST_CASE("synvis --version and --help") {
     const CliRun version = runCli("--version");
     CHECK(version.exit_code == 0);
-    CHECK(version.out.rfind("synvis ", 0) == 0);
+    // The version <synvis/version.hpp> was generated with, from project() in CMakeLists.txt.
+    CHECK(version.out == std::string("synvis ") + SYNVIS_VERSION_STRING + "\n");
     const CliRun help = runCli("run --help");
     CHECK(help.exit_code == 0);
     for (const char* option : {"--algorithm", "--backend", "--context", "--reduction", "--size", "--observer",
@@ -324,6 +361,101 @@ TEST_CASE("synvis without or with an unknown subcommand is bad input") {
     const CliRun unknown = runCli("frobnicate");
     checkBadInput(unknown, {"frobnicate", "run, info, bench or calibrate"});
 }
+
+TEST_CASE("a valid scene file is not bad input") {
+    // Scene and options are checked before any context is made. With no context to be had (glx and
+    // no X display) a valid scene is exit 3, where a bad one would be exit 2.
+    const fs::path scene = writeFile("valid-check.json", validScene());
+    const CliRun run = runCli("run --context glx --algorithm false-color " + shellQuoted(scene.string()), "env -u DISPLAY ");
+    INFO("stderr: " << run.err);
+    CHECK(run.exit_code == 3);
+    CHECK(run.out.empty());
+    checkMessageLines(run);
+    CHECK(contains(run.err, "glx"));
+}
+
+TEST_CASE("bad scene files are exit 2 with file, JSON path and what was expected") {
+    SUBCASE("malformed JSON") {
+        const std::string text = validScene();
+        const fs::path scene = writeFile("malformed.json", text.substr(0, text.size() / 2));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string()});
+    }
+    SUBCASE("a missing mesh file") {
+        const fs::path scene =
+            writeFile("missing-mesh.json", validScene(R"(, "figure": {"obj": "models/nosuch.obj"})"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "meshes.figure", "nosuch.obj", "expected"});
+    }
+    SUBCASE("an infinite number in a transform") {
+        const fs::path scene = writeFile("infinite.json", validScene("", "[0, 1e999, 0]"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "objects[1].transform.translate", "expected"});
+    }
+    SUBCASE("near >= far") {
+        const fs::path scene =
+            writeFile("near-far.json", validScene("", "[0, 0, 0]", "\"near\": 10, \"far\": 5"));
+        checkBadInput(runCli("run " + shellQuoted(scene.string())),
+                      {scene.string(), "observers[0]", "far", "expected"});
+    }
+    SUBCASE("a scene file that does not exist") {
+        const std::string missing = (scratchDir() / "no-such-scene.json").string();
+        checkBadInput(runCli("run " + shellQuoted(missing)), {missing});
+    }
+}
+
+TEST_CASE("bad options are exit 2 with the option and what was expected") {
+    SUBCASE("--size 0x512") { checkBadInput(runCli("run --size 0x512"), {"--size", "0x512", "WxH"}); }
+    SUBCASE("--size malformed") { checkBadInput(runCli("run --size 512"), {"--size", "512", "WxH"}); }
+    SUBCASE("--size negative") { checkBadInput(runCli("run --size=-4x4"), {"--size", "-4x4", "negative"}); }
+    SUBCASE("--algorithm unknown") {
+        checkBadInput(runCli("run --algorithm telepathy"),
+                      {"--algorithm", "telepathy", "false-color", "run --help"});
+    }
+    SUBCASE("--backend unknown") {
+        checkBadInput(runCli("run --backend vulkan"), {"--backend", "vulkan", "cpu-readback", "run --help"});
+    }
+    SUBCASE("--context unknown") {
+        checkBadInput(runCli("run --context wayland"), {"--context", "wayland", "egl", "run --help"});
+    }
+    SUBCASE("--reduction unknown") {
+        checkBadInput(runCli("run --reduction magic"), {"--reduction", "magic", "pingpong"});
+    }
+    SUBCASE("--disable unknown capability") {
+        checkBadInput(runCli("run --disable warp_drive"), {"--disable", "warp_drive", "framebuffer_object"});
+    }
+    SUBCASE("--observer nosuch") {
+        checkBadInput(runCli("run --observer nosuch"), {"--observer", "nosuch", "eye"});
+    }
+    SUBCASE("--eye-x with a scene file") {
+        const fs::path scene = writeFile("eye-x.json", validScene());
+        checkBadInput(runCli("run --eye-x 3 " + shellQuoted(scene.string())), {"--eye-x", scene.string()});
+    }
+}
+
+TEST_CASE("synvis info lists every provider and back end, working or not") {
+    const CliRun info = runCli("info");
+    INFO("stdout: " << info.out << "\nstderr: " << info.err);
+    CHECK((info.exit_code == 0 || info.exit_code == 3));
+    for (const char* provider : {"egl-device", "egl", "osmesa", "glfw", "egl-pbuffer", "glx"})
+        CHECK_MESSAGE(contains(info.out, std::string("context ") + provider + " \u2014 "), provider);
+    CHECK(contains(info.out, "fbo-mrt"));
+}
+
+TEST_CASE("synvis run --output to a path that cannot be written is exit 2, before any context is made") {
+    const std::string unwritable = (scratchDir() / "no-such-folder" / "results.json").string();
+    // With no context to be had here, a check made after the context would be exit 3.
+    const CliRun no_gl = runCli("run --context glx --output " + shellQuoted(unwritable), "env -u DISPLAY ");
+    checkBadInput(no_gl, {"--output", unwritable});
+    // Where a context could be made, none is: the line saying which one was chosen never comes.
+    const CliRun run = runCli("run --output " + shellQuoted(unwritable));
+    checkBadInput(run, {"--output", unwritable});
+    CHECK(!contains(run.err, " on "));
+    CHECK(!fs::exists(unwritable));
+}
+
+TEST_SUITE_END();
+
+TEST_SUITE_BEGIN("cli-gl");
 
 TEST_CASE("synvis run on the default scene prints a table") {
     SKIP_WITHOUT_GL();
@@ -389,7 +521,7 @@ TEST_CASE("synvis run --backend NAME runs that back end") {
     for (const std::string backend : {"fbo-mrt", "cpu-readback"}) {
         CAPTURE(backend);
         if (!backendRunsSomewhere(backend)) {
-            MESSAGE("skipped: 'synvis info' finds no context that " << backend << " can run on");
+            synvis::testing::recordSkip("'synvis info' finds no context that " + backend + " can run on");
             continue;
         }
         const CliRun run = runCli("run --json --backend " + backend);
@@ -428,72 +560,6 @@ TEST_CASE("synvis run on a scene file, and --dump-images") {
     CHECK_MESSAGE(pngs > 0, "--dump-images wrote no PNG into " << dump);
 }
 
-TEST_CASE("a valid scene file is not bad input") {
-    // Scene and options are checked before any context is made: without GL this is exit 3, not 2.
-    const fs::path scene = writeFile("valid-check.json", validScene());
-    const CliRun run = runCli("run --algorithm false-color " + shellQuoted(scene.string()));
-    INFO("stderr: " << run.err);
-    CHECK((run.exit_code == 0 || run.exit_code == 3));
-}
-
-TEST_CASE("bad scene files are exit 2 with file, JSON path and what was expected") {
-    SUBCASE("malformed JSON") {
-        const std::string text = validScene();
-        const fs::path scene = writeFile("malformed.json", text.substr(0, text.size() / 2));
-        checkBadInput(runCli("run " + shellQuoted(scene.string())), {scene.string()});
-    }
-    SUBCASE("a missing mesh file") {
-        const fs::path scene =
-            writeFile("missing-mesh.json", validScene(R"(, "figure": {"obj": "models/nosuch.obj"})"));
-        checkBadInput(runCli("run " + shellQuoted(scene.string())),
-                      {scene.string(), "meshes.figure", "nosuch.obj", "expected"});
-    }
-    SUBCASE("an infinite number in a transform") {
-        const fs::path scene = writeFile("infinite.json", validScene("", "[0, 1e999, 0]"));
-        checkBadInput(runCli("run " + shellQuoted(scene.string())),
-                      {scene.string(), "objects[1].transform.translate", "expected"});
-    }
-    SUBCASE("near >= far") {
-        const fs::path scene =
-            writeFile("near-far.json", validScene("", "[0, 0, 0]", "\"near\": 10, \"far\": 5"));
-        checkBadInput(runCli("run " + shellQuoted(scene.string())),
-                      {scene.string(), "observers[0]", "far", "expected"});
-    }
-    SUBCASE("a scene file that does not exist") {
-        const std::string missing = (scratchDir() / "no-such-scene.json").string();
-        checkBadInput(runCli("run " + shellQuoted(missing)), {missing});
-    }
-}
-
-TEST_CASE("bad options are exit 2 with the option and what was expected") {
-    SUBCASE("--size 0x512") { checkBadInput(runCli("run --size 0x512"), {"--size", "0x512", "WxH"}); }
-    SUBCASE("--size malformed") { checkBadInput(runCli("run --size 512"), {"--size", "512", "WxH"}); }
-    SUBCASE("--size negative") { checkBadInput(runCli("run --size=-4x4"), {"--size", "-4x4", "negative"}); }
-    SUBCASE("--algorithm unknown") {
-        checkBadInput(runCli("run --algorithm telepathy"),
-                      {"--algorithm", "telepathy", "false-color", "run --help"});
-    }
-    SUBCASE("--backend unknown") {
-        checkBadInput(runCli("run --backend vulkan"), {"--backend", "vulkan", "cpu-readback", "run --help"});
-    }
-    SUBCASE("--context unknown") {
-        checkBadInput(runCli("run --context wayland"), {"--context", "wayland", "egl", "run --help"});
-    }
-    SUBCASE("--reduction unknown") {
-        checkBadInput(runCli("run --reduction magic"), {"--reduction", "magic", "pingpong"});
-    }
-    SUBCASE("--disable unknown capability") {
-        checkBadInput(runCli("run --disable warp_drive"), {"--disable", "warp_drive", "framebuffer_object"});
-    }
-    SUBCASE("--observer nosuch") {
-        checkBadInput(runCli("run --observer nosuch"), {"--observer", "nosuch", "eye"});
-    }
-    SUBCASE("--eye-x with a scene file") {
-        const fs::path scene = writeFile("eye-x.json", validScene());
-        checkBadInput(runCli("run --eye-x 3 " + shellQuoted(scene.string())), {"--eye-x", scene.string()});
-    }
-}
-
 TEST_CASE("--size larger than the context supports is exit 2") {
     SKIP_WITHOUT_GL();
     const CliRun run = runCli("run --size 100000x100000");
@@ -505,13 +571,10 @@ TEST_CASE("--size larger than the context supports is exit 2") {
     CHECK(contains(run.err, "at most"));
 }
 
-TEST_CASE("synvis info lists the providers") {
+TEST_CASE("synvis info says what works here, and --json says the same") {
+    SKIP_WITHOUT_GL();
     const CliRun info = runCli("info");
     INFO("stdout: " << info.out << "\nstderr: " << info.err);
-    CHECK((info.exit_code == 0 || info.exit_code == 3));
-    CHECK(contains(info.out, "context egl"));
-    CHECK(contains(info.out, "fbo-mrt"));
-    SKIP_WITHOUT_GL();
     CHECK(info.exit_code == 0);
     CHECK(contains(info.out, "works:"));
     CHECK(contains(info.out, "max texture size"));
@@ -534,6 +597,97 @@ TEST_CASE("synvis info lists the providers") {
     }
     CHECK(egl_listed);
     CHECK(one_works);
+}
+
+// `synvis run -v` once crashed with "std::get: wrong index for variant" for rtt-copy: every back end on
+// every context that works here, with -v and without.
+TEST_CASE("synvis run -v on every back end and context that works here: the choice, then why") {
+    SKIP_WITHOUT_GL();
+    const std::vector<ContextBackend> pairs = workingPairs();
+    REQUIRE_FALSE(pairs.empty());
+    for (const ContextBackend& pair : pairs) {
+        const std::string chosen = "synvis: " + pair.backend + " on " + pair.context + " \u2014 ";
+        const std::string args = "run --context " + pair.context + " --backend " + pair.backend;
+        {
+            const CliRun run = runCli(args + " -v --size 128x128");
+            INFO("synvis ", args, " -v: exit ", run.exit_code, "\nstdout:\n", run.out, "\nstderr:\n", run.err);
+            REQUIRE(run.exit_code == 0);
+            checkMessageLines(run);
+            CHECK(linesStartingWith(run.err, chosen) == 1);
+            CHECK(linesStartingWith(run.err, "synvis: context: ") == 1);
+            CHECK(linesStartingWith(run.err, "synvis: back end " + pair.backend + ": ") == 1);
+            CHECK(linesStartingWith(run.err, "synvis: back end choices: ") == 1);
+            // The count table, once per algorithm.
+            CHECK(linesStartingWith(run.out, "observer eye \u2014 ") == synvis::allAlgorithms().size());
+            CHECK(contains(run.out, "visible %"));
+            CHECK(contains(run.out, "figure"));
+        }
+        {
+            const CliRun run = runCli(args + " --algorithm false-color --size 64x64");
+            INFO("synvis ", args, ": exit ", run.exit_code, "\nstdout:\n", run.out, "\nstderr:\n", run.err);
+            REQUIRE(run.exit_code == 0);
+            // Only the one line says what was chosen; the why is for -v.
+            CHECK(linesOf(run.err).size() == 1);
+            CHECK(linesStartingWith(run.err, chosen) == 1);
+            CHECK(!contains(run.err, "back end choices"));
+            CHECK(!contains(run.err, "synvis: context: "));
+            CHECK(linesStartingWith(run.out, "observer eye \u2014 false-color on " + pair.backend + "/" + pair.context) ==
+                  1);
+        }
+    }
+}
+
+// Results have a stdout of their own: whatever else writes to stdout in the process (a driver, at
+// context creation) goes to stderr. MESA_EXTENSION_OVERRIDE=-GL_ARB_timer_query is the case that was
+// reported; GALLIUM_DUMP_CPU=1 makes llvmpipe print its CPU caps with printf() when it loads, which
+// proves that something did write to stdout in the run.
+TEST_CASE("synvis run --json prints pure JSON on stdout even where the driver writes to stdout") {
+    SKIP_WITHOUT_GL();
+    for (const std::string env : {"MESA_EXTENSION_OVERRIDE=-GL_ARB_timer_query", "GALLIUM_DUMP_CPU=1"}) {
+        const CliRun run = runCli("run --json --algorithm false-color", "env " + env + " ");
+        INFO(env, " synvis run --json: exit ", run.exit_code, "\nstdout:\n", run.out, "\nstderr:\n", run.err);
+        REQUIRE(run.exit_code == 0);
+        nlohmann::json results;
+        REQUIRE_NOTHROW(results = nlohmann::json::parse(run.out));
+        REQUIRE(results.is_array());
+        REQUIRE(results.size() == 1);
+        checkResultSchema(results[0]);
+        if (env == "GALLIUM_DUMP_CPU=1") {
+            if (contains(run.err, "llvmpipe"))
+                CHECK_MESSAGE(contains(run.err, "util_cpu_caps"), "llvmpipe printed nothing: the case proves less");
+            else
+                MESSAGE("not llvmpipe here: GALLIUM_DUMP_CPU may print nothing, and stdout was only checked for JSON");
+        }
+    }
+}
+
+TEST_CASE("synvis run --output FILE writes the --json document there, the tables still on stdout") {
+    SKIP_WITHOUT_GL();
+    const fs::path file = scratchDir() / "output" / "results.json";
+    fs::create_directories(file.parent_path());
+    const std::string query = "run --algorithm all --size 96x64";
+
+    // One run with both: the file holds the very document stdout has.
+    const CliRun both = runCli(query + " --json --output " + shellQuoted(file.string()));
+    INFO("stderr: ", both.err);
+    REQUIRE(both.exit_code == 0);
+    REQUIRE(fs::exists(file));
+    CHECK(readFile(file) == both.out);
+    const nlohmann::json reference = nlohmann::json::parse(both.out);
+    REQUIRE(reference.size() == synvis::allAlgorithms().size());
+    fs::remove(file);
+
+    // --output alone: tables on stdout, and the same document (but for timings) in the file.
+    const CliRun tables = runCli(query + " --output " + shellQuoted(file.string()));
+    INFO("stderr: ", tables.err);
+    REQUIRE(tables.exit_code == 0);
+    CHECK(linesStartingWith(tables.out, "observer eye \u2014 ") == synvis::allAlgorithms().size());
+    CHECK(nlohmann::json::parse(tables.out, nullptr, false).is_discarded());
+    REQUIRE(fs::exists(file));
+    nlohmann::json written;
+    REQUIRE_NOTHROW(written = nlohmann::json::parse(readFile(file)));
+    for (const nlohmann::json& result : written) checkResultSchema(result);
+    CHECK(withoutTimings(written) == withoutTimings(reference));
 }
 
 TEST_SUITE_END();

@@ -16,6 +16,7 @@ using synvis::testing::Evaluation;
 TEST_SUITE("backends") {
 
 TEST_CASE("default scene: the figure's counts match ray-cast truth at eye_x 0, 5 and 20") {
+    SKIP_WITHOUT_GL();
     const std::vector<float> eye_positions = {0.0f, 5.0f, 20.0f};
     const std::vector<Scene> scenes = synvis::testing::defaultScenesAt(eye_positions);
     const std::vector<std::vector<Evaluation>> evaluations =

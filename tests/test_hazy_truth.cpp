@@ -17,33 +17,21 @@
 #include <string>
 #include <vector>
 
-#include "core/query/pixel_compare.hpp"
-#include <synvis/reduction.hpp>
+#include <synvis/algorithm.hpp>
 #include <synvis/results.hpp>
-#include <synvis/session.hpp>
+#include "tests/support/every_combination.hpp"
+#include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/hazy_truth.hpp"
 
 using namespace synvis;
 using namespace synvis::truth;
+using synvis::testing::Evaluation;
+using synvis::testing::frontObserver;
 
 namespace {
 
 // ---- scenes -------------------------------------------------------------------------------------
-
-Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.up = {0.0f, 1.0f, 0.0f};
-    o.fov_y_deg = 60.0f;
-    o.width = width;
-    o.height = height;
-    o.near_plane = 0.1f;
-    o.far_plane = 5000.0f;
-    return o;
-}
 
 // The target: a box tilted so that three faces show, in a colour far from every other surface's.
 HazyShape crate(glm::dvec3 centre = {0, 0, 0}, double scale = 1.0) {
@@ -223,7 +211,8 @@ void checkTruthIntent(const HazyCase& c) {
         CHECK(t.hazy == 0);
         CHECK(t.hazy_ambiguous == 0);
         // The cut-away texels hide nothing: far more is visible than behind the net made solid.
-        const TargetTruth* solid = analyticTruth(geometryOnly(c.hazy)).find("crate");
+        const TruthCounts solid_net = analyticTruth(geometryOnly(c.hazy));
+        const TargetTruth* solid = solid_net.find("crate");
         REQUIRE(solid != nullptr);
         CHECK(t.visible > solid->visible + solid->visible_ambiguous + 0.25 * t.total);
     } else if (c.name == "behind an opaque wall") {
@@ -279,106 +268,16 @@ void checkTruthIntent(const HazyCase& c) {
     }
 }
 
-// ---- running every combination -----------------------------------------------------------------
-
-struct Combination {
-    std::string context, backend, reduction;
-    Algorithm algorithm = Algorithm::Hazy;
-
-    std::string label() const {
-        return context + "/" + backend + "/" + algorithmName(algorithm) + "/" + reduction;
-    }
-};
-
-struct Evaluation {
-    Combination combination;
-    QueryResult result;
-};
-
-std::vector<std::string> contextsUnderTest() {
-#if SYNVIS_WITH_OSMESA
-    return {"egl", "osmesa"};
-#else
-    MESSAGE("osmesa not tested: the library was built without SYNVIS_WITH_OSMESA");
-    return {"egl"};
-#endif
-}
-
-// rtt-copy draws into the context's drawable, which EGL surfaceless has not: osmesa only.
-bool runsOn(const std::string& backend, const std::string& context) {
-    return backend != "rtt-copy" || context == "osmesa";
-}
-
-std::vector<std::string> reductionsFor(const std::string& backend) {
-    if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8", "occlusion"};
-    if (backend == "rtt-copy") return {"copy-reduce:1", "cpu", "copy-reduce:8", "occlusion"};
-    return {"cpu"};
-}
-
-const Algorithm kAlgorithms[] = {Algorithm::Hazy, Algorithm::Color, Algorithm::FalseColor};
-const std::vector<std::string> kBackends = {"fbo-mrt", "rtt-copy", "cpu-readback"};
-
-// One session at a time per (context, back end); every case in every algorithm and reduction.
-std::vector<std::vector<Evaluation>> evaluateEverywhere(const std::vector<HazyCase>& cases) {
-    std::vector<std::vector<Evaluation>> out(cases.size());
-    for (const std::string& context : contextsUnderTest()) {
-        for (const std::string& backend : kBackends) {
-            if (!runsOn(backend, context)) continue;
-            SessionOptions options;
-            options.context = context;
-            options.backend = backend;
-            options.width = 160;
-            options.height = 120;
-            Result<std::unique_ptr<Session>> session = Session::create(options);
-            if (!session) {
-                FAIL_CHECK("must work on any machine with Mesa, but Session::create failed: ", context, "/",
-                           backend, ": ", session.error().message);
-                continue;
-            }
-            for (std::size_t i = 0; i < cases.size(); ++i) {
-                const Status uploaded = (*session)->setScene(cases[i].scene);
-                if (!uploaded) {
-                    FAIL_CHECK(context, "/", backend, ": setScene(", cases[i].name,
-                               ") failed: ", uploaded.error().message);
-                    continue;
-                }
-                for (Algorithm algorithm : kAlgorithms) {
-                    for (const std::string& reduction : reductionsFor(backend)) {
-                        const Combination combination{context, backend, reduction, algorithm};
-                        QueryOptions query;
-                        query.reduction = *parseReduction(reduction);
-                        Result<QueryResult> result =
-                            (*session)->evaluate(cases[i].scene.observers.front(), algorithm, query);
-                        if (!result) {
-                            FAIL_CHECK(combination.label(), ": evaluate on ", cases[i].name,
-                                       " failed: ", result.error().message);
-                            continue;
-                        }
-                        out[i].push_back({combination, std::move(*result)});
-                    }
-                }
-            }
-        }
-    }
-    return out;
-}
-
-const TargetResult* findTarget(const QueryResult& result, const std::string& name) {
-    for (const TargetResult& t : result.targets)
-        if (t.name == name) return &t;
-    return nullptr;
-}
-
 // ---- checks -------------------------------------------------------------------------------------
 
 // One result against the truth, each algorithm by its own rule.
-void checkAgainstTruth(const HazyCase& c, const Evaluation& e) {
+void checkAgainstHazyTruth(const HazyCase& c, const Evaluation& e) {
     INFO(e.combination.label());
     CHECK(e.result.width == c.truth.width);
     CHECK(e.result.height == c.truth.height);
     REQUIRE(e.result.targets.size() == c.truth.targets.size());
     for (const HazyTargetTruth& expected : c.truth.targets) {
-        const TargetResult* got = findTarget(e.result, expected.name);
+        const TargetResult* got = synvis::testing::findTarget(e.result, expected.name);
         REQUIRE(got != nullptr);
         INFO("target ", expected.name, ": truth total ", expected.total, " (+-", expected.total_ambiguous,
              "), visible ", expected.visible, " (+-", expected.visible_ambiguous, "), hazy ", expected.hazy,
@@ -442,51 +341,30 @@ void checkCasePromise(const HazyCase& c, const Evaluation& e) {
     } else if (c.name == "behind a translucent pane") {
         CHECK(got.hidden == 0);
     } else if (c.name == "pane, net, wall and a second target") {
-        const TargetResult* post = findTarget(e.result, "post");
+        const TargetResult* post = synvis::testing::findTarget(e.result, "post");
         REQUIRE(post != nullptr);
         CHECK(post->visible == post->total);
+    } else {
+        FAIL("no promise stated for scene ", c.name);
     }
 }
 
 // Same triangles, same matrices, same rasteriser: every combination of one algorithm counts the very
-// same pixels, and (integer sums) the very same mean colour difference; every algorithm the same total.
-void checkIdenticalAcrossCombinations(const std::vector<Evaluation>& evaluations) {
-    for (Algorithm algorithm : kAlgorithms) {
-        const Evaluation* reference = nullptr;
-        for (const Evaluation& e : evaluations) {
-            if (e.combination.algorithm != algorithm) continue;
-            if (!reference) {
-                reference = &e;
-                continue;
-            }
-            INFO(e.combination.label(), " vs ", reference->combination.label());
-            REQUIRE(e.result.targets.size() == reference->result.targets.size());
-            for (std::size_t k = 0; k < e.result.targets.size(); ++k) {
-                const TargetResult& a = e.result.targets[k];
-                const TargetResult& b = reference->result.targets[k];
-                INFO("target ", a.name, ": ", a.total, "/", a.visible, "/", a.hazy, "/", a.hidden, " vs ",
-                     b.total, "/", b.visible, "/", b.hazy, "/", b.hidden,
-                     " (total/visible/hazy/hidden), mean colour difference ", a.mean_color_difference, " vs ",
-                     b.mean_color_difference);
-                CHECK(a.total == b.total);
-                CHECK(a.visible == b.visible);
-                CHECK(a.hazy == b.hazy);
-                CHECK(a.hidden == b.hidden);
-                CHECK(std::abs(a.mean_color_difference - b.mean_color_difference) <=
-                      1e-9 * std::max(std::abs(b.mean_color_difference), 1e-300));
-            }
-        }
-    }
+// same pixels, with the same mean colour difference; every algorithm the same total.
+void checkIdenticalPerAlgorithm(const std::vector<Evaluation>& evaluations) {
+    for (Algorithm algorithm : allAlgorithms())
+        synvis::testing::checkIdenticalAcrossCombinations(synvis::testing::ofAlgorithm(evaluations, algorithm));
     for (std::size_t i = 1; i < evaluations.size(); ++i) {
         INFO(evaluations[i].combination.label(), " vs ", evaluations[0].combination.label());
-        for (std::size_t k = 0;
-             k < evaluations[i].result.targets.size() && k < evaluations[0].result.targets.size(); ++k)
+        REQUIRE(evaluations[i].result.targets.size() == evaluations[0].result.targets.size());
+        for (std::size_t k = 0; k < evaluations[i].result.targets.size(); ++k)
             CHECK(evaluations[i].result.targets[k].total == evaluations[0].result.targets[k].total);
     }
 }
 
 }  // namespace
 
+// The truth's own cases need no GL: suite "hazy". The library against them: suite "hazy-gl".
 TEST_SUITE("hazy") {
     TEST_CASE("hazy truth: each scene shows what it is meant to, and agrees with the analytic truth") {
         const std::vector<HazyCase> cases = hazyCases();
@@ -523,20 +401,25 @@ TEST_SUITE("hazy") {
         CHECK(std::abs(double(t.hidden) - expected_hidden) < 0.02 * double(t.total));
         CHECK(t.hazy == 0);
     }
+}  // TEST_SUITE("hazy")
 
+TEST_SUITE("hazy-gl") {
     TEST_CASE(
         "hazy, colour and false-colour on panes, nets, walls and fog: every combination matches the truth") {
+        SKIP_WITHOUT_GL();
         const std::vector<HazyCase> cases = hazyCases();
-        const std::vector<std::vector<Evaluation>> evaluations = evaluateEverywhere(cases);
+        std::vector<const Scene*> scenes;
+        for (const HazyCase& c : cases) scenes.push_back(&c.scene);
+        const std::vector<std::vector<Evaluation>> evaluations =
+            synvis::testing::evaluateEveryCombination(scenes, allAlgorithms());
         for (std::size_t i = 0; i < cases.size(); ++i) {
             INFO("scene: ", cases[i].name);
             REQUIRE_FALSE(evaluations[i].empty());
             for (const Evaluation& e : evaluations[i]) {
-                checkAgainstTruth(cases[i], e);
+                checkAgainstHazyTruth(cases[i], e);
                 checkCasePromise(cases[i], e);
             }
-            checkIdenticalAcrossCombinations(evaluations[i]);
+            checkIdenticalPerAlgorithm(evaluations[i]);
         }
     }
-
-}  // TEST_SUITE("hazy")
+}  // TEST_SUITE("hazy-gl")

@@ -16,10 +16,10 @@
 #include <synvis/session.hpp>
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_test_fixtures.hpp"
+#include "core/query/session_access.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
-#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -35,26 +35,19 @@ void requireGl15Overrides() {
 }
 
 std::unique_ptr<Session> openOsmesa(const std::string& backend, int width, int height) {
-    Result<std::unique_ptr<Session>> session =
-        Session::create(synvis::testing::sessionOptions("osmesa", backend, width, height));
-    REQUIRE_MESSAGE(session.ok(), "osmesa/", backend,
-                    " must work on any machine with Mesa: ", session.error().message);
-    const Caps& caps = synvis::SessionAccess::caps(**session);
-    INFO("context: ", (*session)->contextDescription(), "; caps: ", caps.versionLine());
+    std::unique_ptr<Session> session = requireSession("osmesa", backend, width, height);
+    const Caps& caps = synvis::SessionAccess::caps(*session);
+    INFO("context: ", session->contextDescription(), "; caps: ", caps.versionLine());
     CHECK(caps.gl_major == 1);
     CHECK(caps.gl_minor == 5);
     CHECK_FALSE(caps.shaders);
     CHECK(caps.fixed_function);
-    return std::move(*session);
+    return session;
 }
 
 // Both algorithms on one session; the reduction is left to the back end (there is only the CPU).
 std::vector<std::vector<Evaluation>> evaluateOnCpuReadback(const std::vector<const Scene*>& scenes) {
-    int width = 1, height = 1;
-    for (const Scene* scene : scenes) {
-        width = std::max(width, scene->observers.front().width);
-        height = std::max(height, scene->observers.front().height);
-    }
+    const auto [width, height] = largestView(scenes);
     std::unique_ptr<Session> session = openOsmesa("auto", width, height);
     REQUIRE_MESSAGE(session->backendName() == "cpu-readback", "auto chose ", session->backendName(), ": ",
                     session->selectionReason());
@@ -80,6 +73,7 @@ std::vector<std::vector<Evaluation>> evaluateOnCpuReadback(const std::vector<con
 TEST_SUITE("legacy-gl15" * doctest::skip()) {
 
 TEST_CASE("GL 1.5 without shaders: auto falls back to cpu-readback; rtt-copy and fbo-mrt refuse") {
+    SKIP_WITHOUT_GL();
     requireGl15Overrides();
     {
         std::unique_ptr<Session> session = openOsmesa("auto", 64, 64);
@@ -112,6 +106,7 @@ TEST_CASE("GL 1.5 without shaders: auto falls back to cpu-readback; rtt-copy and
 }
 
 TEST_CASE("GL 1.5: cpu-readback counts what the analytic truth counts on planar scenes") {
+    SKIP_WITHOUT_GL();
     requireGl15Overrides();
     const Observer small = frontObserver(128, 96);
     const std::vector<PlanarCase> cases = {
@@ -126,9 +121,7 @@ TEST_CASE("GL 1.5: cpu-readback counts what the analytic truth counts on planar 
         makePlanarCase("odd size 97x61",
                        {{tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, frontObserver(97, 61)}),
     };
-    std::vector<const Scene*> pointers;
-    for (const PlanarCase& c : cases) pointers.push_back(&c.scene);
-    const std::vector<std::vector<Evaluation>> evaluations = evaluateOnCpuReadback(pointers);
+    const std::vector<std::vector<Evaluation>> evaluations = evaluateOnCpuReadback(scenePointers(cases));
     for (std::size_t i = 0; i < cases.size(); ++i) {
         INFO("scene: ", cases[i].name);
         synvis::testing::checkAgainstTruth(evaluations[i], cases[i].truth);
@@ -137,6 +130,7 @@ TEST_CASE("GL 1.5: cpu-readback counts what the analytic truth counts on planar 
 }
 
 TEST_CASE("GL 1.5: cpu-readback counts what Embree counts on the default scene at eye_x 0, 5, 20") {
+    SKIP_WITHOUT_GL();
     requireGl15Overrides();
 #if SYNVIS_WITH_EMBREE
     const std::vector<float> eye_positions = {0.0f, 5.0f, 20.0f};

@@ -33,9 +33,9 @@
 #include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
+#include "core/query/session_access.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
-#include "core/query/session_access.hpp"
 #endif
 
 using namespace synvis;
@@ -68,17 +68,6 @@ void checkPretendsGl21(const Session& session) {
     CHECK_FALSE(caps.texture_float);
 }
 
-std::unique_ptr<Session> openSession(const std::string& context, const std::string& backend, int width,
-                                     int height) {
-    Result<std::unique_ptr<Session>> session =
-        Session::create(synvis::testing::sessionOptions(context, backend, width, height));
-    if (!session) {
-        FAIL_CHECK(context, "/", backend, ": Session::create failed: ", session.error().message);
-        return nullptr;
-    }
-    return std::move(*session);
-}
-
 // ---- running scenes in process ------------------------------------------------------------------
 
 const char* const kReductions[] = {"copy-reduce:1", "copy-reduce:16", "copy-reduce:64", "cpu", "occlusion"};
@@ -87,14 +76,9 @@ const char* const kReductions[] = {"copy-reduce:1", "copy-reduce:16", "copy-redu
 // checks the path each result reports.
 void evaluateOnAutoSession(const std::string& context, const std::vector<const Scene*>& scenes,
                            std::vector<std::vector<Evaluation>>& out) {
-    int width = 1, height = 1;
-    for (const Scene* scene : scenes) {
-        width = std::max(width, scene->observers.front().width);
-        height = std::max(height, scene->observers.front().height);
-    }
+    const auto [width, height] = largestView(scenes);
     if (!contextCanBeMade(context, width, height)) return;
-    std::unique_ptr<Session> session = openSession(context, "auto", width, height);
-    if (!session) return;
+    std::unique_ptr<Session> session = requireSession(context, "auto", width, height);
     checkPretendsGl21(*session);
     REQUIRE_MESSAGE(session->backendName() == "rtt-copy", context, ": auto chose ", session->backendName(),
                     " because ", session->selectionReason());
@@ -377,13 +361,13 @@ std::vector<std::string> allBut(const std::string& left_out, std::vector<std::st
 TEST_SUITE("legacy-gl21" * doctest::skip()) {
 
 TEST_CASE("GL 2.1: auto picks rtt-copy where there is a drawable; fbo-mrt says what it lacks") {
+    SKIP_WITHOUT_GL();
     requireGl21Overrides();
     for (const std::string& context : drawableContextsUnderTest()) {
         INFO("context ", context);
         if (!contextCanBeMade(context, 64, 64)) continue;
         {
-            std::unique_ptr<Session> session = openSession(context, "auto", 64, 64);
-            REQUIRE(session != nullptr);
+            std::unique_ptr<Session> session = requireSession(context, "auto", 64, 64);
             checkPretendsGl21(*session);
             CHECK(session->backendName() == "rtt-copy");
             INFO("selection: ", session->selectionReason());
@@ -406,9 +390,9 @@ TEST_CASE("GL 2.1: auto picks rtt-copy where there is a drawable; fbo-mrt says w
 }
 
 TEST_CASE("GL 2.1: rtt-copy refuses FBO ping-pong reductions, and a context without a drawable") {
+    SKIP_WITHOUT_GL();
     requireGl21Overrides();
-    std::unique_ptr<Session> session = openSession("osmesa", "rtt-copy", 64, 64);
-    REQUIRE(session != nullptr);
+    std::unique_ptr<Session> session = requireSession("osmesa", "rtt-copy", 64, 64);
     const Scene scene = toSynvisScene({{rectangle("panel", {0, 0, 0}, {1, 1}, true)}, frontObserver(64, 64)});
     REQUIRE(session->setScene(scene).ok());
     QueryOptions query;
@@ -432,11 +416,13 @@ TEST_CASE("GL 2.1: rtt-copy refuses FBO ping-pong reductions, and a context with
 }
 
 TEST_CASE("GL 2.1: planar scenes in rtt-copy count what the analytic truth and fbo-mrt on GL 4.5 count") {
+    SKIP_WITHOUT_GL();
     requireGl21Overrides();
     checkScenes(allBut("glx", drawableContextsUnderTest()), planarScenes());
 }
 
 TEST_CASE("GL 2.1: the default scene at eye_x 0, 5, 20 counts what Embree and fbo-mrt on GL 4.5 count") {
+    SKIP_WITHOUT_GL();
     requireGl21Overrides();
     checkScenes(allBut("glx", drawableContextsUnderTest()), defaultScenes());
 }
@@ -444,9 +430,13 @@ TEST_CASE("GL 2.1: the default scene at eye_x 0, 5, 20 counts what Embree and fb
 // Last and on its own: an X protocol error ends the process (Xlib's default handler), which must not
 // take the other contexts' results with it.
 TEST_CASE("GL 2.1: a GLX pbuffer counts what the truths and fbo-mrt on GL 4.5 count") {
+    SKIP_WITHOUT_GL();
     requireGl21Overrides();
     const std::vector<std::string> contexts = drawableContextsUnderTest();
-    if (std::find(contexts.begin(), contexts.end(), "glx") == contexts.end()) return;  // said why above
+    if (std::find(contexts.begin(), contexts.end(), "glx") == contexts.end())
+        SYNVIS_SKIP(std::string("glx is not among the contexts with a drawable here: ") +
+                    (hasContextProvider("glx") ? "DISPLAY is not set (run under xvfb-run)"
+                                               : "this build has no 'glx' context provider"));
     checkScenes({"glx"}, planarScenes());
     checkScenes({"glx"}, defaultScenes());
 }

@@ -64,6 +64,7 @@ std::vector<Evaluation> evaluateFullGpuReduction(
 TEST_SUITE("legacy-gl21-large" * doctest::skip()) {
 
 TEST_CASE("GL 2.1 at 4096x4096: RGBA8 digit counts stay exact past 2^24") {
+    SKIP_WITHOUT_GL();
     requireMesaGlVersionOverride("2.1", "legacy-gl21-large runs under the GL 2.1 Mesa overrides "
                                         "(ctest -R legacy-gl21-large sets them)");
     Result<std::unique_ptr<Session>> session =

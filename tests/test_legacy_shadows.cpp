@@ -68,6 +68,7 @@ void checkShadowsOnLegacy(const std::string& expected_backend) {
 
 TEST_SUITE("legacy-gl21" * doctest::skip()) {
     TEST_CASE("GL 2.1: rtt-copy's shadows count what fbo-mrt's count on GL 4.5") {
+        SKIP_WITHOUT_GL();
         requireMesaGlVersionOverride("2.1", "legacy-gl21 runs under MESA_GL_VERSION_OVERRIDE=2.1 (ctest -R legacy-gl21)");
         checkShadowsOnLegacy("rtt-copy");
     }
@@ -75,6 +76,7 @@ TEST_SUITE("legacy-gl21" * doctest::skip()) {
 
 TEST_SUITE("legacy-gl15" * doctest::skip()) {
     TEST_CASE("GL 1.5: cpu-readback's fixed-function shadows count what fbo-mrt's count on GL 4.5") {
+        SKIP_WITHOUT_GL();
         requireMesaGlVersionOverride("1.5", "legacy-gl15 runs under MESA_GL_VERSION_OVERRIDE=1.5 (ctest -R legacy-gl15)");
         checkShadowsOnLegacy("cpu-readback");
     }

@@ -17,6 +17,7 @@
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/observers.hpp"
 #include "tests/truth/embree_truth.hpp"
 
 using namespace synvis;
@@ -72,16 +73,8 @@ void addLightsAndObserver(Scene& scene) {
     scene.lights.push_back({Light::Type::Ambient, glm::vec3(0.35f), glm::vec3(0, -1, 0), false});
     scene.lights.push_back(
         {Light::Type::Directional, glm::vec3(0.65f), glm::normalize(glm::vec3(-1.0f, -2.0f, 1.5f)), false});
-    Observer eye;
-    eye.name = "eye";
-    eye.eye = {0.0f, 6.0f, -60.0f};
-    eye.look_at = {0.0f, 0.0f, 0.0f};
-    eye.fov_y_deg = 30.0f;
-    eye.width = 256;
-    eye.height = 256;
-    eye.near_plane = 0.5f;
-    eye.far_plane = 1000.0f;
-    scene.observers.push_back(eye);
+    scene.observers.push_back(
+        synvis::testing::observerLookingAt({0.0f, 6.0f, -60.0f}, {0.0f, 0.0f, 0.0f}, 30.0f, 256, 256, 0.5f, 1000.0f));
 }
 
 // The bunny, 20 units across, with a crate in front of its right-hand part.
@@ -121,10 +114,9 @@ Result<Scene> spotScene() {
 TEST_SUITE("backends") {
 
 TEST_CASE("real meshes partly behind obstacles match ray-cast truth in every combination") {
-    if (!fileExists(kModelDir + "/stanford-bunny.obj") || !fileExists(kModelDir + "/spot.obj")) {
-        MESSAGE("skipped: the test meshes are not in ", kModelDir);
-        return;
-    }
+    if (!fileExists(kModelDir + "/stanford-bunny.obj") || !fileExists(kModelDir + "/spot.obj"))
+        SYNVIS_SKIP("the test meshes stanford-bunny.obj and spot.obj are not in " + kModelDir);
+    SKIP_WITHOUT_GL();
     Result<Scene> bunny = bunnyScene();
     REQUIRE_MESSAGE(bunny.ok(), (bunny.ok() ? std::string() : bunny.error().message));
     Result<Scene> spot = spotScene();

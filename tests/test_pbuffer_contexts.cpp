@@ -5,13 +5,15 @@
 #include <GL/glext.h>
 #include <doctest/doctest.h>
 
-#include <cstdlib>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/rhi/context.hpp"
+#include "tests/support/context_fixtures.hpp"
+#include "tests/support/gl_skips.hpp"
 
 namespace {
 
@@ -19,133 +21,7 @@ using synvis::Context;
 using synvis::ContextOptions;
 using synvis::ErrorKind;
 using synvis::Status;
-
-#ifndef GL_CONTEXT_PROFILE_MASK
-#define GL_CONTEXT_PROFILE_MASK 0x9126
-#endif
-#ifndef GL_CONTEXT_CORE_PROFILE_BIT
-#define GL_CONTEXT_CORE_PROFILE_BIT 0x00000001
-#endif
-
-// The GL 1.x entry points these tests call, from the context's own getProcAddress.
-struct DrawableGl {
-    void(APIENTRY* viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
-    void(APIENTRY* clear_color)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
-    void(APIENTRY* clear)(GLbitfield) = nullptr;
-    void(APIENTRY* enable)(GLenum) = nullptr;
-    void(APIENTRY* disable)(GLenum) = nullptr;
-    void(APIENTRY* scissor)(GLint, GLint, GLsizei, GLsizei) = nullptr;
-    void(APIENTRY* pixel_storei)(GLenum, GLint) = nullptr;
-    void(APIENTRY* read_pixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
-    void(APIENTRY* gen_textures)(GLsizei, GLuint*) = nullptr;
-    void(APIENTRY* bind_texture)(GLenum, GLuint) = nullptr;
-    void(APIENTRY* delete_textures)(GLsizei, const GLuint*) = nullptr;
-    void(APIENTRY* tex_image_2d)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
-                                 const void*) = nullptr;
-    void(APIENTRY* copy_tex_sub_image_2d)(GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei,
-                                          GLsizei) = nullptr;
-    void(APIENTRY* get_tex_image)(GLenum, GLint, GLenum, GLenum, void*) = nullptr;
-    void(APIENTRY* get_floatv)(GLenum, GLfloat*) = nullptr;
-    void(APIENTRY* get_integerv)(GLenum, GLint*) = nullptr;
-    GLenum(APIENTRY* get_error)() = nullptr;
-
-    template <class Fn>
-    static void load(const Context& context, const char* name, Fn* function) {
-        INFO(std::string(context.provider()), ": getProcAddress(\"", std::string(name), "\")");
-        void* address = context.getProcAddress(name);
-        REQUIRE(address != nullptr);
-        *function = reinterpret_cast<Fn>(address);
-    }
-
-    explicit DrawableGl(const Context& context) {
-        load(context, "glViewport", &viewport);
-        load(context, "glClearColor", &clear_color);
-        load(context, "glClear", &clear);
-        load(context, "glEnable", &enable);
-        load(context, "glDisable", &disable);
-        load(context, "glScissor", &scissor);
-        load(context, "glPixelStorei", &pixel_storei);
-        load(context, "glReadPixels", &read_pixels);
-        load(context, "glGenTextures", &gen_textures);
-        load(context, "glBindTexture", &bind_texture);
-        load(context, "glDeleteTextures", &delete_textures);
-        load(context, "glTexImage2D", &tex_image_2d);
-        load(context, "glCopyTexSubImage2D", &copy_tex_sub_image_2d);
-        load(context, "glGetTexImage", &get_tex_image);
-        load(context, "glGetFloatv", &get_floatv);
-        load(context, "glGetIntegerv", &get_integerv);
-        load(context, "glGetError", &get_error);
-    }
-};
-
-struct Rgba8 {
-    unsigned char r, g, b, a;
-};
-
-// Exactly representable in 8 bits, so the read-back is exact on any implementation.
-Rgba8 toBytes(const float colour[4]) {
-    auto byte = [](float v) { return static_cast<unsigned char>(v * 255.0f + 0.5f); };
-    return {byte(colour[0]), byte(colour[1]), byte(colour[2]), byte(colour[3])};
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-[[maybe_unused]] bool haveXDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    return display != nullptr && *display != '\0';
-}
-
-void requireMakeCurrent(Context& context) {
-    const Status status = context.makeCurrent();
-    INFO(std::string(context.provider()),
-         ".makeCurrent(): ", status ? std::string("ok") : status.error().message);
-    REQUIRE(status.ok());
-}
-
-std::unique_ptr<Context> createWorking(const std::string& provider, ContextOptions options = {}) {
-    auto created = synvis::createContext(provider, options);
-    INFO("createContext(\"", provider, "\"): ", created ? std::string("ok") : created.error().message);
-    REQUIRE(created.ok());
-    std::unique_ptr<Context> context = std::move(*created);
-    requireMakeCurrent(*context);
-    MESSAGE(provider, ": ", context->description());
-    return context;
-}
-
-std::vector<unsigned char> readDrawable(const DrawableGl& gl, int width, int height) {
-    // Zeros where nothing was read: a drawable smaller than asked shows up as wrong pixels.
-    std::vector<unsigned char> pixels(static_cast<std::size_t>(width) * height * 4, 0);
-    gl.pixel_storei(GL_PACK_ALIGNMENT, 1);
-    gl.read_pixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    return pixels;
-}
-
-// Pixels that are not `expected` inside [x0, x1) x [y0, y1) of a width-wide RGBA image.
-std::size_t wrongPixels(const std::vector<unsigned char>& pixels, int width, int x0, int y0, int x1, int y1,
-                        Rgba8 expected) {
-    std::size_t wrong = 0;
-    for (int y = y0; y < y1; ++y) {
-        for (int x = x0; x < x1; ++x) {
-            const unsigned char* p = &pixels[(static_cast<std::size_t>(y) * width + x) * 4];
-            if (p[0] != expected.r || p[1] != expected.g || p[2] != expected.b || p[3] != expected.a) ++wrong;
-        }
-    }
-    return wrong;
-}
-
-// Clears the whole drawable to `colour` and reads all of it back.
-void checkClearAndReadBack(const Context& context, int width, int height, const float colour[4]) {
-    DrawableGl gl(context);
-    gl.viewport(0, 0, width, height);
-    gl.clear_color(colour[0], colour[1], colour[2], colour[3]);
-    gl.clear(GL_COLOR_BUFFER_BIT);
-    const std::vector<unsigned char> pixels = readDrawable(gl, width, height);
-    CHECK(gl.get_error() == GL_NO_ERROR);
-    INFO(std::string(context.provider()), ": the whole ", width, "x", height, " drawable read back");
-    CHECK(wrongPixels(pixels, width, 0, 0, width, height, toBytes(colour)) == 0);
-}
+using namespace synvis::testing;
 
 // Draws a background and a scissored rectangle into the drawable, copies all of it into a texture
 // with glCopyTexSubImage2D and reads the texture back: the same bytes, the same way up.
@@ -190,11 +66,7 @@ void checkPbufferDrawable(const std::string& provider, bool core_profile = false
     auto context = createWorking(provider, options);
     CHECK(std::string(context->provider()) == provider);
     CHECK(context->hasDefaultFramebuffer());
-    if (core_profile) {
-        GLint mask = 0;
-        DrawableGl(*context).get_integerv(GL_CONTEXT_PROFILE_MASK, &mask);
-        CHECK(mask == GL_CONTEXT_CORE_PROFILE_BIT);
-    }
+    if (core_profile) CHECK(DrawableGl(*context).integer(GL_CONTEXT_PROFILE_MASK) == GL_CONTEXT_CORE_PROFILE_BIT);
 
     const float grey[4] = {0.4f, 0.4f, 0.4f, 1.0f};
     checkClearAndReadBack(*context, 300, 200, grey);
@@ -225,39 +97,6 @@ void checkPbufferDrawable(const std::string& provider, bool core_profile = false
     checkClearAndReadBack(*context, 120, 80, green);  // a refused resize keeps the pbuffer it had
 }
 
-// One context of an alternation test: its own clear colour, and its own drawable where it has one.
-struct Probe {
-    Context* context;
-    float colour[4];
-    bool has_drawable = false;
-
-    void setUp() {
-        requireMakeCurrent(*context);
-        DrawableGl gl(*context);
-        gl.clear_color(colour[0], colour[1], colour[2], colour[3]);
-        has_drawable = context->hasDefaultFramebuffer();
-        if (has_drawable) {
-            gl.viewport(0, 0, 64, 64);
-            gl.clear(GL_COLOR_BUFFER_BIT);
-        }
-    }
-
-    // Makes the context current; GL must answer with this context's state and drawable.
-    void checkCurrent(int round) {
-        requireMakeCurrent(*context);
-        DrawableGl gl(*context);
-        GLfloat seen[4] = {-1, -1, -1, -1};
-        gl.get_floatv(GL_COLOR_CLEAR_VALUE, seen);
-        INFO("round ", round, ": after ", std::string(context->provider()),
-             ".makeCurrent() GL_COLOR_CLEAR_VALUE is (", seen[0], ", ", seen[1], ", ", seen[2], ")");
-        for (int c = 0; c < 4; ++c) CHECK(seen[c] == doctest::Approx(colour[c]).epsilon(1e-3));
-        if (has_drawable) {
-            const std::vector<unsigned char> pixels = readDrawable(gl, 64, 64);
-            CHECK(wrongPixels(pixels, 64, 0, 0, 64, 64, toBytes(colour)) == 0);
-        }
-    }
-};
-
 }  // namespace
 
 TEST_SUITE("contexts") {
@@ -277,7 +116,18 @@ TEST_SUITE("contexts") {
         CHECK(contains(unknown.error().message, "auto, egl-device, egl, osmesa, glfw, egl-pbuffer, glx"));
     }
 
+#ifndef SYNVIS_WITH_GLX
+    TEST_CASE("glx: not built in, and says how to build it") {
+        auto created = synvis::createContext("glx", {});
+        REQUIRE(!created.ok());
+        CHECK(contains(created.error().message, "not built in (configure with -DSYNVIS_WITH_GLX=ON)"));
+    }
+#endif
+}
+
+TEST_SUITE("contexts-gl") {
     TEST_CASE("auto still picks egl here: the pbuffer providers are not in its order") {
+        SKIP_WITHOUT_GL();
         bool hardware_device = false;
         {
             auto device = synvis::createContext("egl-device", {});
@@ -290,14 +140,17 @@ TEST_SUITE("contexts") {
     }
 
     TEST_CASE("egl-pbuffer: draws into its pbuffer, resizes it, copies it into a texture") {
+        SKIP_WITHOUT_GL();
         checkPbufferDrawable("egl-pbuffer");
     }
 
     TEST_CASE("egl-pbuffer: a core profile context draws into its pbuffer too") {
+        SKIP_WITHOUT_GL();
         checkPbufferDrawable("egl-pbuffer", /*core_profile=*/true);
     }
 
     TEST_CASE("egl-pbuffer: bind-to-texture is tried, and said as it is") {
+        SKIP_WITHOUT_GL();
         auto context = createWorking("egl-pbuffer");
         const std::string description = context->description();
         CHECK(contains(description, "pbuffer"));
@@ -312,6 +165,7 @@ TEST_SUITE("contexts") {
     }
 
     TEST_CASE("egl-pbuffer shares egl's display: destroying one leaves the other working") {
+        SKIP_WITHOUT_GL();
         auto pbuffer = createWorking("egl-pbuffer");
         {
             auto egl = createWorking("egl");
@@ -321,43 +175,33 @@ TEST_SUITE("contexts") {
         checkClearAndReadBack(*pbuffer, 512, 512, blue);
     }
 
-    TEST_CASE("glx: draws into its pbuffer, resizes it, copies it into a texture") {
 #ifdef SYNVIS_WITH_GLX
+    TEST_CASE("glx: draws into its pbuffer, resizes it, copies it into a texture") {
         if (!haveXDisplay()) {
             auto created = synvis::createContext("glx", {});
             REQUIRE(!created.ok());
             CHECK(created.error().kind == ErrorKind::Unavailable);
-            CHECK(created.error().message ==
-                  "glx: no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
-            MESSAGE("glx not tested here: ", created.error().message);
-            return;
+            CHECK(created.error().message == "glx: no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
+            SYNVIS_SKIP("glx needs an X display: " + created.error().message);
         }
+        SKIP_WITHOUT_CONTEXT("glx");
         checkPbufferDrawable("glx");
         auto context = createWorking("glx");
         CHECK(contains(context->description(), "pbuffer 512x512 on "));
         CHECK(!context->drawableBindsToTexture());
-#else
-        auto created = synvis::createContext("glx", {});
-        REQUIRE(!created.ok());
-        CHECK(contains(created.error().message, "not built in (configure with -DSYNVIS_WITH_GLX=ON)"));
-        MESSAGE("glx not tested here: ", created.error().message);
-#endif
     }
 
-#ifdef SYNVIS_WITH_GLX
     TEST_CASE("glx: a core profile context draws into its pbuffer too") {
-        if (!haveXDisplay()) {
-            MESSAGE("glx core profile not tested here: DISPLAY is unset; run the tests under xvfb-run -a");
-            return;
-        }
+        SKIP_WITHOUT_CONTEXT("glx");
         checkPbufferDrawable("glx", /*core_profile=*/true);
     }
 #endif
 
     TEST_CASE("makeCurrent really switches between egl-pbuffer, osmesa, egl and glx") {
+        SKIP_WITHOUT_GL();
         std::vector<std::unique_ptr<Context>> contexts;
-        std::vector<Probe> probes;
-        auto add = [&](const std::string& provider, Probe probe) {
+        std::vector<SwitchProbe> probes;
+        auto add = [&](const std::string& provider, SwitchProbe probe) {
             contexts.push_back(createWorking(provider));
             probe.context = contexts.back().get();
             probes.push_back(probe);
@@ -370,38 +214,22 @@ TEST_SUITE("contexts") {
 #endif
         add("egl", {nullptr, {0.0f, 0.0f, 1.0f, 1.0f}});
 #ifdef SYNVIS_WITH_GLX
-        if (haveXDisplay()) {
+        if (synvis::testing::probeContext("glx").works)
             add("glx", {nullptr, {1.0f, 1.0f, 0.0f, 1.0f}});
-        } else {
-            MESSAGE("glx left out of the switching: DISPLAY is unset; run the tests under xvfb-run -a");
-        }
+        else
+            MESSAGE("glx left out of the switching: ", synvis::testing::probeContext("glx").message);
 #else
         MESSAGE("glx left out of the switching: not built in (configure with -DSYNVIS_WITH_GLX=ON)");
 #endif
         add("egl-pbuffer", {nullptr, {0.0f, 1.0f, 1.0f, 1.0f}});  // two of the same provider
-        for (auto& probe : probes) probe.setUp();
-        // Every ordered pair, and each one twice in a row: without a real bind, a context made
-        // current after another provider's would answer with that one's state or drawable.
-        const int count = static_cast<int>(probes.size());
-        for (int round = 0; round < 2; ++round) {
-            for (int from = 0; from < count; ++from) {
-                for (int to = 0; to < count; ++to) {
-                    probes[from].checkCurrent(round);
-                    probes[to].checkCurrent(round);
-                    probes[to].checkCurrent(round);
-                }
-            }
-        }
+        checkSwitchingBetween(probes, 2);
     }
 
 #ifdef SYNVIS_WITH_GLX
     TEST_CASE("destroying a glx context leaves an egl-pbuffer context usable, and back") {
-        if (!haveXDisplay()) {
-            MESSAGE("glx/egl-pbuffer destruction not tested here: DISPLAY is unset; run under xvfb-run -a");
-            return;
-        }
+        SKIP_WITHOUT_CONTEXT("glx");
         auto pbuffer = createWorking("egl-pbuffer");
-        Probe pbuffer_probe{pbuffer.get(), {0.2f, 0.4f, 0.6f, 1.0f}};
+        SwitchProbe pbuffer_probe{pbuffer.get(), {0.2f, 0.4f, 0.6f, 1.0f}};
         pbuffer_probe.setUp();
         {
             auto glx = createWorking("glx");
@@ -409,7 +237,7 @@ TEST_SUITE("contexts") {
         }  // glx destroyed while egl-pbuffer is bound
         pbuffer_probe.checkCurrent(0);
         auto glx = createWorking("glx");
-        Probe glx_probe{glx.get(), {0.6f, 0.4f, 0.2f, 1.0f}};
+        SwitchProbe glx_probe{glx.get(), {0.6f, 0.4f, 0.2f, 1.0f}};
         glx_probe.setUp();
         { auto more = createWorking("egl-pbuffer"); }  // destroyed while bound
         glx_probe.checkCurrent(1);

@@ -124,10 +124,10 @@ void checkCaseIntent(const PlanarCase& c) {
 TEST_SUITE("backends") {
 
 TEST_CASE("planar scenes: every combination matches the analytic truth and every other") {
+    SKIP_WITHOUT_GL();
     const std::vector<PlanarCase> cases = planarCases();
-    std::vector<const Scene*> scenes;
-    for (const PlanarCase& c : cases) scenes.push_back(&c.scene);
-    const std::vector<std::vector<Evaluation>> evaluations = synvis::testing::evaluateEveryCombination(scenes);
+    const std::vector<std::vector<Evaluation>> evaluations =
+        synvis::testing::evaluateEveryCombination(synvis::testing::scenePointers(cases));
 
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const PlanarCase& c = cases[i];

@@ -12,6 +12,7 @@
 #include "core/rhi/rhi.hpp"
 #include <synvis/session.hpp>
 #include "core/query/session_access.hpp"
+#include "tests/support/every_combination.hpp"
 
 using namespace synvis;
 
@@ -58,28 +59,25 @@ Scene thirtyTwoTargets() {
 
 TEST_SUITE("backends") {
     TEST_CASE("a 32-target view where 28 cannot be seen costs the work of 4, with the unplanned counts") {
+        SKIP_WITHOUT_GL();
         const Scene scene = thirtyTwoTargets();
         REQUIRE(scene.targetIndices().size() == 32);
         for (const std::string backend : {"fbo-mrt", "cpu-readback"}) {
             CAPTURE(backend);
-            SessionOptions options;
-            options.context = "egl";
-            options.backend = backend;
-            auto session = Session::create(options);
-            REQUIRE_MESSAGE(session, (session ? "" : session.error().message));
-            REQUIRE((*session)->setScene(scene));
-            rhi::Device& device = synvis::SessionAccess::device(**session);
+            const std::unique_ptr<Session> session = synvis::testing::requireSession("egl", backend);
+            REQUIRE(session->setScene(scene));
+            rhi::Device& device = synvis::SessionAccess::device(*session);
             for (Algorithm algorithm : allAlgorithms()) {
                 CAPTURE(algorithmName(algorithm));
                 QueryOptions planned, unplanned;
                 unplanned.plan = false;
-                REQUIRE((*session)->evaluate(scene.observers[0], algorithm, planned));  // warm-up: allocations
+                REQUIRE(session->evaluate(scene.observers[0], algorithm, planned));  // warm-up: allocations
                 device.resetCounters();
-                auto a = (*session)->evaluate(scene.observers[0], algorithm, planned);
+                auto a = session->evaluate(scene.observers[0], algorithm, planned);
                 REQUIRE(a);
                 const rhi::Counters with_plan = device.counters();
                 device.resetCounters();
-                auto b = (*session)->evaluate(scene.observers[0], algorithm, unplanned);
+                auto b = session->evaluate(scene.observers[0], algorithm, unplanned);
                 REQUIRE(b);
                 const rhi::Counters without_plan = device.counters();
 

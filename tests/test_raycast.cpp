@@ -27,17 +27,7 @@ using namespace synvis::truth;
 namespace {
 
 Observer eyeAt(glm::vec3 eye, int width, int height) {
-    Observer o;
-    o.name = "eye";
-    o.eye = eye;
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.up = {0.0f, 1.0f, 0.0f};
-    o.fov_y_deg = 40.0f;
-    o.width = width;
-    o.height = height;
-    o.near_plane = 0.5f;
-    o.far_plane = 500.0f;
-    return o;
+    return synvis::testing::observerLookingAt(eye, {0.0f, 0.0f, 0.0f}, 40.0f, width, height, 0.5f, 500.0f);
 }
 
 // A 4 x 6 x 1 target at the origin seen from (0, 0, -50) at 320 x 240 (about 40 pixels tall), and
@@ -248,20 +238,24 @@ TEST_CASE("errors are returned, never an abort") {
     CHECK(r.error().message.find("packet size 3") != std::string::npos);
 }
 
-TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision agrees with the truth") {
+TEST_CASE("synvis bench accuracy: bad lists are exit 2 with a message") {
     using synvis::testing::runCli;
-    using synvis::testing::shellQuoted;
     const synvis::testing::CliRun bad_sizes = runCli("bench accuracy --quick --sizes 64,100");
     CHECK(bad_sizes.exit_code == 2);
     CHECK(bad_sizes.err.find("'100' is not a power of two") != std::string::npos);
     const synvis::testing::CliRun bad_backend = runCli("bench accuracy --quick --backends fbo-mrt,vulkan");
     CHECK(bad_backend.exit_code == 2);
     CHECK(bad_backend.err.find("'vulkan' is not a back end") != std::string::npos);
+}
 
-    if (runCli("info").exit_code != 0) {
-        MESSAGE("skipped: no context provider works here ('synvis info' exits 3)");
-        return;
-    }
+}  // TEST_SUITE("raycast")
+
+TEST_SUITE("raycast-gl") {
+
+TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision agrees with the truth") {
+    using synvis::testing::runCli;
+    using synvis::testing::shellQuoted;
+    SKIP_WITHOUT_GL();
     const std::filesystem::path out = synvis::testing::scratchDir() / "accuracy";
     const synvis::testing::CliRun run =
         runCli("bench accuracy --quick --sizes 64,512 --backends fbo-mrt,cpu-readback --out " + shellQuoted(out.string()));
@@ -300,6 +294,6 @@ TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision ag
     CHECK(std::filesystem::exists(out / "accuracy_summary.csv"));
 }
 
-}  // TEST_SUITE
+}  // TEST_SUITE("raycast-gl")
 
 #endif  // SYNVIS_WITH_EMBREE

@@ -41,23 +41,13 @@ const std::vector<Strategy> kStrategies = {{"pingpong:1", ""}, {"compute", ""}, 
                                            {"cpu", "pixel_buffer_object"},  {"occlusion", ""}};
 const Algorithm kAllAlgorithms[] = {Algorithm::Color, Algorithm::FalseColor, Algorithm::Hazy};
 
-std::unique_ptr<Session> openSession(const std::string& context, const std::string& backend, int w, int h,
-                                     const std::string& disable = {}) {
-    SessionOptions options = sessionOptions(context, backend, w, h);
-    options.disable = disable;
-    Result<std::unique_ptr<Session>> session = Session::create(options);
-    REQUIRE_MESSAGE(session.ok(), context, "/", backend, " must work on any machine with Mesa: ",
-                    (session.ok() ? std::string() : session.error().message));
-    return std::move(*session);
-}
-
 // Every strategy (one session per capability mask) on `scene` in `algorithms`, with the encoding
 // each is documented to use.
 std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector<Algorithm>& algorithms) {
     const Observer& observer = scene.observers.front();
     std::vector<Evaluation> out;
     for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
-        std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", observer.width, observer.height, disable);
+        std::unique_ptr<Session> session = requireSession("egl", "fbo-mrt", observer.width, observer.height, disable);
         REQUIRE(session->setScene(scene).ok());
         const std::string choices = synvis::SessionAccess::device(*session).choices();
         if (disable.empty())
@@ -84,13 +74,6 @@ std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector
             }
         }
     }
-    return out;
-}
-
-std::vector<Evaluation> ofAlgorithm(const std::vector<Evaluation>& all, Algorithm algorithm) {
-    std::vector<Evaluation> out;
-    for (const Evaluation& e : all)
-        if (e.combination.algorithm == algorithm) out.push_back(e);
     return out;
 }
 
@@ -178,6 +161,7 @@ std::vector<std::uint32_t> histogramWords(std::initializer_list<std::uint64_t> c
 
 }  // namespace
 
+// The counting arithmetic, no GL: suite "reductions". Every strategy on a context: "reductions-gl".
 TEST_SUITE("reductions") {
 
 TEST_CASE("mipmap plan: power-of-two padding and the level where fp32 stops being exact") {
@@ -262,7 +246,12 @@ TEST_CASE("cpu sum loop: channel sums of RGBA32UI texels in 64 bits") {
     for (int c = 0; c < 4; ++c) CHECK(sums[c] == expected[c]);
 }
 
+}  // TEST_SUITE("reductions")
+
+TEST_SUITE("reductions-gl") {
+
 TEST_CASE("every strategy equals the analytic truth and pingpong, colour and false-colour") {
+    SKIP_WITHOUT_GL();
     SUBCASE("half behind a wall, 160x120") {
         checkPlanarCase(planarCase("half behind a wall", {tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, 160, 120));
     }
@@ -280,10 +269,11 @@ TEST_CASE("every strategy equals the analytic truth and pingpong, colour and fal
 }
 
 TEST_CASE("cpu-readback reads back through a PBO and without one: the same counts, equal to the truth") {
+    SKIP_WITHOUT_GL();
     const PlanarCase c = planarCase("NPOT 203x151", {tiltedCrate("crate", {0.3, 0.2, 0}, true), rightHalfWall()}, 203, 151);
     std::vector<Evaluation> results;
     for (const std::string& disable : {std::string(), std::string("pixel_buffer_object")}) {
-        std::unique_ptr<Session> session = openSession("egl", "cpu-readback", 203, 151, disable);
+        std::unique_ptr<Session> session = requireSession("egl", "cpu-readback", 203, 151, disable);
         const std::string choices = synvis::SessionAccess::device(*session).choices();
         INFO(choices);
         CHECK(choices.find(disable.empty() ? "into a pixel buffer object" : "no pixel buffer objects") != std::string::npos);
@@ -300,6 +290,7 @@ TEST_CASE("cpu-readback reads back through a PBO and without one: the same count
 }
 
 TEST_CASE("many targets in one frame: one batched answer serves them all") {
+    SKIP_WITHOUT_GL();
     // 5 x 4 crates, every other one half behind its own small wall: 20 targets of different sizes.
     std::vector<PlanarShape> shapes;
     for (int row = 0; row < 4; ++row)
@@ -318,6 +309,7 @@ TEST_CASE("many targets in one frame: one batched answer serves them all") {
 }
 
 TEST_CASE("hazy: panes and fog through every strategy, with the colour difference") {
+    SKIP_WITHOUT_GL();
     checkHazyCase("behind a translucent pane",
                   hazyScene({hazyShape(tiltedCrate("crate", {0, 0, 0}, true), kTargetColor),
                              hazyShape(rectangle("pane", {-2.5, 0, 5}, {2.5, 4}, false), kGlass, Surface::Translucent, 0.5)},
@@ -332,11 +324,12 @@ TEST_CASE("hazy: panes and fog through every strategy, with the colour differenc
 }
 
 TEST_CASE("a 4096x4096 whole-view target counts 16777216 through compute and mipmap") {
+    SKIP_WITHOUT_GL();
     constexpr int kSide = 4096;
     const PlanarCase c = planarCase("filling the whole view", {rectangle("hangar", {0, 0, 0}, {100, 100}, true)}, kSide, kSide);
     REQUIRE(c.truth.targets.front().total == std::uint64_t(kSide) * kSide);
     REQUIRE(c.truth.targets.front().total_ambiguous == 0);
-    std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", kSide, kSide);
+    std::unique_ptr<Session> session = requireSession("egl", "fbo-mrt", kSide, kSide);
     REQUIRE(synvis::SessionAccess::caps(*session).maxTargetWidth() >= kSide);
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> results;
@@ -354,10 +347,11 @@ TEST_CASE("a 4096x4096 whole-view target counts 16777216 through compute and mip
 }
 
 TEST_CASE("refusals name what is missing and what to use instead") {
+    SKIP_WITHOUT_GL();
     const PlanarCase c = planarCase("half behind a wall", {tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, 64, 48);
     const auto refusal = [&](const std::string& context, const std::string& backend, const std::string& disable,
                              const std::string& reduction) {
-        std::unique_ptr<Session> session = openSession(context, backend, 64, 48, disable);
+        std::unique_ptr<Session> session = requireSession(context, backend, 64, 48, disable);
         REQUIRE(session->setScene(c.scene).ok());
         QueryOptions query;
         query.reduction = *parseReduction(reduction);
@@ -370,12 +364,12 @@ TEST_CASE("refusals name what is missing and what to use instead") {
     SUBCASE("compute without compute shaders") {
         const std::string m = refusal("egl", "fbo-mrt", "compute_shader", "compute");
         CHECK(m.find("compute shaders (GL 4.3") != std::string::npos);
-        CHECK(m.find("--reduction pingpong:K") != std::string::npos);
+        CHECK(m.find("use reduction pingpong:K") != std::string::npos);
     }
     SUBCASE("mipmap without float textures") {
         const std::string m = refusal("egl", "fbo-mrt", "texture_float", "mipmap");
         CHECK(m.find("float textures") != std::string::npos);
-        CHECK(m.find("use --reduction pingpong:K") != std::string::npos);
+        CHECK(m.find("use reduction pingpong:K") != std::string::npos);
     }
 #if SYNVIS_WITH_OSMESA
     SUBCASE("compute and mipmap on rtt-copy, which has neither") {
@@ -390,8 +384,9 @@ TEST_CASE("refusals name what is missing and what to use instead") {
 }
 
 TEST_CASE("--dump-images works with every strategy, also those that never see a pixel's class") {
+    SKIP_WITHOUT_GL();
     const PlanarCase c = planarCase("half behind a wall", {tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, 96, 72);
-    std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", 96, 72);
+    std::unique_ptr<Session> session = requireSession("egl", "fbo-mrt", 96, 72);
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> results;
     for (const char* reduction : {"pingpong:1", "compute", "mipmap", "occlusion"}) {
@@ -413,11 +408,12 @@ TEST_CASE("--dump-images works with every strategy, also those that never see a 
 }
 
 TEST_CASE("the mipmap self-test passes here and is remembered; the reduction then stays exact frame after frame") {
+    SKIP_WITHOUT_GL();
     // llvmpipe's own glGenerateMipmap moves a texture to new storage when it first makes levels, which
     // the framebuffer it is attached to does not follow: the self-test (a second pattern into the same
     // texture) caught that, and the device allocates every level first. Several frames prove it holds.
     const PlanarCase c = planarCase("half behind a wall", {tiltedCrate("crate", {0, 0, 0}, true), rightHalfWall()}, 160, 120);
-    std::unique_ptr<Session> session = openSession("egl", "fbo-mrt", 160, 120);
+    std::unique_ptr<Session> session = requireSession("egl", "fbo-mrt", 160, 120);
     REQUIRE(session->setScene(c.scene).ok());
     std::vector<Evaluation> frames;
     for (int frame = 0; frame < 3; ++frame)
@@ -433,4 +429,4 @@ TEST_CASE("the mipmap self-test passes here and is remembered; the reduction the
     checkIdenticalAcrossCombinations(frames);
 }
 
-}  // TEST_SUITE
+}  // TEST_SUITE("reductions-gl")

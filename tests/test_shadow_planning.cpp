@@ -11,6 +11,7 @@
 #include <synvis/scene_file.hpp>
 #include <synvis/session.hpp>
 #include "core/query/session_access.hpp"
+#include "tests/support/every_combination.hpp"
 
 using namespace synvis;
 
@@ -50,27 +51,28 @@ void checkSameCounts(const QueryResult& a, const QueryResult& b) {
 
 }  // namespace
 
-TEST_SUITE("hazy") {
+TEST_SUITE("hazy-gl") {
     TEST_CASE("shadow maps only where shadows change what is compared; counts as unplanned, on every back end") {
+        SKIP_WITHOUT_GL();
         const Scene with_shadows = shadowScene(true);
         const Scene without_shadows = shadowScene(false);
         std::vector<QueryResult> hazy_per_backend;
         for (const std::string backend : {"fbo-mrt", "rtt-copy", "cpu-readback"}) {
             CAPTURE(backend);
-            SessionOptions options;
-            options.context = backend == "rtt-copy" ? "osmesa" : "egl";
-            options.backend = backend;
 #if !SYNVIS_WITH_OSMESA
-            if (backend == "rtt-copy") continue;
+            if (backend == "rtt-copy") {
+                MESSAGE("rtt-copy not tested: it needs a drawable, and this build has no SYNVIS_WITH_OSMESA");
+                continue;
+            }
 #endif
-            auto session = Session::create(options);
-            REQUIRE_MESSAGE(session, (session ? "" : session.error().message));
-            REQUIRE((*session)->setScene(with_shadows));
+            const std::unique_ptr<Session> session =
+                synvis::testing::requireSession(backend == "rtt-copy" ? "osmesa" : "egl", backend);
+            REQUIRE(session->setScene(with_shadows));
             const long long targets = (long long)with_shadows.targetIndices().size();
             for (Algorithm algorithm : allAlgorithms()) {
                 CAPTURE(algorithmName(algorithm));
-                const Run planned = evaluate(**session, with_shadows, algorithm, true);
-                const Run unplanned = evaluate(**session, with_shadows, algorithm, false);
+                const Run planned = evaluate(*session, with_shadows, algorithm, true);
+                const Run unplanned = evaluate(*session, with_shadows, algorithm, false);
                 checkSameCounts(planned.result, unplanned.result);
                 CHECK(unplanned.counters.shadow_maps == 1 + targets);  // everything drawn
                 if (algorithm == Algorithm::FalseColor) {
@@ -91,11 +93,11 @@ TEST_SUITE("hazy") {
             CHECK(hazy.targets[2].hazy > hazy.targets[2].total / 3);
             CHECK(hazy.targets[2].visible > hazy.targets[2].total / 3);
 
-            REQUIRE((*session)->setScene(without_shadows));
+            REQUIRE(session->setScene(without_shadows));
             for (Algorithm algorithm : allAlgorithms()) {
                 CAPTURE(algorithmName(algorithm));
-                const Run planned = evaluate(**session, without_shadows, algorithm, true);
-                const Run unplanned = evaluate(**session, without_shadows, algorithm, false);
+                const Run planned = evaluate(*session, without_shadows, algorithm, true);
+                const Run unplanned = evaluate(*session, without_shadows, algorithm, false);
                 checkSameCounts(planned.result, unplanned.result);
                 CHECK(planned.counters.shadow_maps == 0);
                 CHECK(unplanned.counters.shadow_maps == 0);

@@ -3,10 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include <synvis/observer.hpp>
+#include "tests/support/observers.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 #if SYNVIS_WITH_EMBREE
@@ -21,16 +24,7 @@ namespace {
 // Eye on +Z looking at the origin, 90 degrees, 100 x 100: at depth d one world unit spans 50 / d
 // pixels, and the origin projects onto the corner shared by pixels (49..50, 49..50).
 Observer handObserver(float eye_z = 10.0f) {
-    Observer o;
-    o.eye = {0.0f, 0.0f, eye_z};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.up = {0.0f, 1.0f, 0.0f};
-    o.fov_y_deg = 90.0f;
-    o.width = 100;
-    o.height = 100;
-    o.near_plane = 0.1f;
-    o.far_plane = 5000.0f;
-    return o;
+    return synvis::testing::observerLookingAt({0.0f, 0.0f, eye_z}, {0.0f, 0.0f, 0.0f}, 90.0f, 100, 100, 0.1f, 5000.0f);
 }
 
 // A rectangle facing the eye at z = 0 spanning [x0, x1] x [y0, y1].
@@ -45,13 +39,30 @@ TruthCounts embreeOf(const PlanarScene& planar) {
     REQUIRE_MESSAGE(counts.ok(), (counts.ok() ? std::string() : counts.error().message));
     return *counts;
 }
-#endif
 
 void checkAgreement(const TargetTruth& a, const TargetTruth& b) {
     INFO(a.name, ": total ", a.total, " (+-", a.total_ambiguous, ") vs ", b.total, " (+-", b.total_ambiguous,
          "), visible ", a.visible, " (+-", a.visible_ambiguous, ") vs ", b.visible, " (+-", b.visible_ambiguous, ")");
     CHECK(withinAmbiguity(a.total, b.total, a.total_ambiguous + b.total_ambiguous));
     CHECK(withinAmbiguity(a.visible, b.visible, a.visible_ambiguous + b.visible_ambiguous));
+}
+#endif
+
+struct NamedTruth {
+    std::string name;
+    TruthCounts counts;
+};
+
+// Both truths of `planar`, for the hand-counted checks that each must pass: the analytic one, and
+// the ray-cast one where Embree is built in.
+std::vector<NamedTruth> everyTruth(const PlanarScene& planar) {
+    std::vector<NamedTruth> truths = {{"analytic", analyticTruth(planar)}};
+#if SYNVIS_WITH_EMBREE
+    truths.push_back({"embree", embreeOf(planar)});
+#else
+    MESSAGE("the ray-cast truth not checked: this build has no SYNVIS_WITH_EMBREE");
+#endif
+    return truths;
 }
 
 }  // namespace
@@ -113,20 +124,14 @@ TEST_CASE("a fronto-parallel rectangle covers the hand-counted pixels") {
     // 44.5 .. 61.5, 18 columns. y in [-0.57, 0.71] spans [47.15, 53.55]: centres 47.5 .. 53.5, 7 rows.
     // Every edge is at least 0.05 px from a centre, so no pixel is ambiguous.
     PlanarScene scene{{facingRectangle("square", -1.13, 2.31, -0.57, 0.71, 0.0, true)}, handObserver()};
-    const TruthCounts analytic = analyticTruth(scene);
-    REQUIRE(analytic.targets.size() == 1);
-    CHECK(analytic.targets[0].total == 18 * 7);
-    CHECK(analytic.targets[0].visible == 18 * 7);
-    CHECK(analytic.targets[0].total_ambiguous == 0);
-    CHECK(analytic.targets[0].visible_ambiguous == 0);
-#if SYNVIS_WITH_EMBREE
-    const TruthCounts rays = embreeOf(scene);
-    REQUIRE(rays.targets.size() == 1);
-    CHECK(rays.targets[0].total == 18 * 7);
-    CHECK(rays.targets[0].visible == 18 * 7);
-    CHECK(rays.targets[0].total_ambiguous == 0);
-    CHECK(rays.targets[0].visible_ambiguous == 0);
-#endif
+    for (const NamedTruth& truth : everyTruth(scene)) {
+        INFO(truth.name, " truth");
+        REQUIRE(truth.counts.targets.size() == 1);
+        CHECK(truth.counts.targets[0].total == 18 * 7);
+        CHECK(truth.counts.targets[0].visible == 18 * 7);
+        CHECK(truth.counts.targets[0].total_ambiguous == 0);
+        CHECK(truth.counts.targets[0].visible_ambiguous == 0);
+    }
 }
 
 TEST_CASE("edges through pixel centres make exactly those pixels ambiguous") {
@@ -134,18 +139,14 @@ TEST_CASE("edges through pixel centres make exactly those pixels ambiguous") {
     // y in [-2, 2] spans [40, 60]: 20 rows, edges between centres. 18 x 20 pixels are certain, and
     // the 2 x 20 centres on the edges are GL's to decide.
     PlanarScene scene{{facingRectangle("square", -1.9, 1.9, -2.0, 2.0, 0.0, true)}, handObserver()};
-    const TargetTruth a = analyticTruth(scene).targets.at(0);
-    CHECK(a.total_ambiguous == 40);
-    CHECK(a.visible_ambiguous == 40);
-    CHECK(a.total >= 360);
-    CHECK(a.total <= 400);
-#if SYNVIS_WITH_EMBREE
-    const TargetTruth e = embreeOf(scene).targets.at(0);
-    CHECK(e.total_ambiguous == 40);
-    CHECK(e.visible_ambiguous == 40);
-    CHECK(e.total >= 360);
-    CHECK(e.total <= 400);
-#endif
+    for (const NamedTruth& truth : everyTruth(scene)) {
+        INFO(truth.name, " truth");
+        const TargetTruth& t = truth.counts.targets.at(0);
+        CHECK(t.total_ambiguous == 40);
+        CHECK(t.visible_ambiguous == 40);
+        CHECK(t.total >= 360);
+        CHECK(t.total <= 400);
+    }
 }
 
 TEST_CASE("a nearer rectangle hides the hand-counted part") {
@@ -155,18 +156,14 @@ TEST_CASE("a nearer rectangle hides the hand-counted part") {
     PlanarScene scene{{facingRectangle("target", -2, 2, -2, 2, 0.0, true),
                        facingRectangle("wall", 0, 3, -3, 3, 5.0, false)},
                       handObserver()};
-    const TargetTruth a = analyticTruth(scene).targets.at(0);
-    CHECK(a.total == 400);
-    CHECK(a.visible == 200);
-    CHECK(a.total_ambiguous == 0);
-    CHECK(a.visible_ambiguous == 0);
-#if SYNVIS_WITH_EMBREE
-    const TargetTruth e = embreeOf(scene).targets.at(0);
-    CHECK(e.total == 400);
-    CHECK(e.visible == 200);
-    CHECK(e.total_ambiguous == 0);
-    CHECK(e.visible_ambiguous == 0);
-#endif
+    for (const NamedTruth& truth : everyTruth(scene)) {
+        INFO(truth.name, " truth");
+        const TargetTruth& t = truth.counts.targets.at(0);
+        CHECK(t.total == 400);
+        CHECK(t.visible == 200);
+        CHECK(t.total_ambiguous == 0);
+        CHECK(t.visible_ambiguous == 0);
+    }
 }
 
 TEST_CASE("targets behind the eye, beside the view or past the far plane cover nothing") {
@@ -180,20 +177,20 @@ TEST_CASE("targets behind the eye, beside the view or past the far plane cover n
                        // As small, centred on a pixel corner: every centre is 0.5 px away.
                        box("speck_on_corner", {-0.4, -0.4, 0}, {0.03, 0.03, 0.03}, true)},
                       near_far};
-    const TruthCounts a = analyticTruth(scene);
-    for (const char* name : {"behind", "beside", "beyond_far", "speck_on_corner"}) {
-        CAPTURE(name);
-        CHECK(a.find(name)->total == 0);
-        CHECK(a.find(name)->total_ambiguous == 0);
+    for (const NamedTruth& truth : everyTruth(scene)) {
+        INFO(truth.name, " truth");
+        for (const char* name : {"behind", "beside", "beyond_far", "speck_on_corner"}) {
+            CAPTURE(name);
+            REQUIRE(truth.counts.find(name) != nullptr);
+            CHECK(truth.counts.find(name)->total == 0);
+            CHECK(truth.counts.find(name)->total_ambiguous == 0);
+        }
+        const TargetTruth* speck = truth.counts.find("speck_on_centre");
+        REQUIRE(speck != nullptr);
+        CHECK(speck->total == 1);
+        CHECK(speck->visible == 1);
+        CHECK(speck->total_ambiguous == 0);
     }
-    CHECK(a.find("speck_on_centre")->total == 1);
-    CHECK(a.find("speck_on_centre")->visible == 1);
-    CHECK(a.find("speck_on_centre")->total_ambiguous == 0);
-#if SYNVIS_WITH_EMBREE
-    const TruthCounts e = embreeOf(scene);
-    for (const TargetTruth& t : a.targets) checkAgreement(t, *e.find(t.name));
-    CHECK(e.find("speck_on_centre")->total == 1);
-#endif
 }
 
 TEST_CASE("a floor reaching behind the eye is clipped at the near plane") {
@@ -205,26 +202,19 @@ TEST_CASE("a floor reaching behind the eye is clipped at the near plane") {
     Observer o = handObserver(0.0f);
     o.look_at = {0.0f, 0.0f, -1.0f};
     PlanarScene scene{{rectangle("floor", {0, -1, 0}, {1000, 1000}, true, {-90, 0, 0})}, o};
-    const TargetTruth a = analyticTruth(scene).targets.at(0);
-    CHECK(a.total == 5000);
-    CHECK(a.visible == 5000);
-    CHECK(a.total_ambiguous == 0);
-#if SYNVIS_WITH_EMBREE
-    const TargetTruth e = embreeOf(scene).targets.at(0);
-    CHECK(e.total == 5000);
-    CHECK(e.total_ambiguous == 0);
-#endif
+    for (const NamedTruth& truth : everyTruth(scene)) {
+        INFO(truth.name, " truth");
+        const TargetTruth& t = truth.counts.targets.at(0);
+        CHECK(t.total == 5000);
+        CHECK(t.visible == 5000);
+        CHECK(t.total_ambiguous == 0);
+    }
 }
 
 #if SYNVIS_WITH_EMBREE
 TEST_CASE("analytic and ray-cast truths agree on rotated, overlapping and clipped shapes") {
-    Observer o;
-    o.eye = {4.0f, 3.0f, 12.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.up = {0.0f, 1.0f, 0.0f};
-    o.fov_y_deg = 50.0f;
-    o.near_plane = 0.5f;
-    o.far_plane = 100.0f;
+    // The size is set below, once for each of two sizes.
+    Observer o = synvis::testing::observerLookingAt({4.0f, 3.0f, 12.0f}, {0.0f, 0.0f, 0.0f}, 50.0f, 1, 1, 0.5f, 100.0f);
     PlanarScene scene{{box("crate", {0, 0, 0}, {1.5, 1.0, 2.0}, true, {20, 35, 10}),
                        rectangle("sign", {1.0, 1.5, 3.0}, {1.2, 0.8}, true, {0, 25, 40}),
                        box("pillar", {-1.5, 0, 4}, {0.4, 3, 0.4}, false, {0, 15, 0}),

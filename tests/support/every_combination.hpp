@@ -1,13 +1,15 @@
-// Runs scenes through every (context, back end, algorithm, reduction) the end-to-end tests cover,
-// and the checks every such test makes: counts against a ground truth, and the same counts from
-// every combination. Header-only: the build compiles tests/*.cpp and tests/truth/*.cpp only.
+// The one set of combinations the end-to-end tests cover: every context x back end x reduction (and
+// the algorithms a suite asks for), the sessions they open, and the checks every such test makes:
+// counts against a ground truth, and the same counts from every combination. Header-only: the build compiles tests/*.cpp and tests/truth/*.cpp only.
 #pragma once
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/query/pixel_compare.hpp"
@@ -15,6 +17,7 @@
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/session.hpp>
+#include "tests/support/gl_skips.hpp"
 #include "tests/truth/truth_counts.hpp"
 
 namespace synvis::testing {
@@ -57,13 +60,20 @@ inline std::vector<std::string> contextsUnderTest() {
 inline bool contextMustWork(const std::string& context) { return context == "egl" || context == "osmesa"; }
 
 inline const std::vector<std::string>& backendsUnderTest() {
-    static const std::vector<std::string> names = {"fbo-mrt", "cpu-readback"};
+    static const std::vector<std::string> names = {"fbo-mrt", "rtt-copy", "cpu-readback"};
     return names;
 }
 
-// Ping-pong, occlusion, compute and mipmap reductions are GPU passes: only fbo-mrt has them here.
+// rtt-copy draws into the context's drawable, which EGL surfaceless has not.
+inline bool runsOn(const std::string& backend, const std::string& context) {
+    return backend != "rtt-copy" || context != "egl";
+}
+
+// Each back end's reductions: full GPU reduction, pure CPU, part-way, and the GPU-only kinds it has
+// (ping-pong, compute and mipmap are fbo-mrt's; copy-reduce is rtt-copy's; cpu-readback counts on the CPU).
 inline std::vector<std::string> reductionsFor(const std::string& backend) {
     if (backend == "fbo-mrt") return {"pingpong:1", "cpu", "pingpong:8", "occlusion", "compute", "mipmap"};
+    if (backend == "rtt-copy") return {"copy-reduce:1", "cpu", "copy-reduce:8", "occlusion"};
     return {"cpu"};
 }
 
@@ -77,6 +87,22 @@ inline SessionOptions sessionOptions(const std::string& context, const std::stri
     return options;
 }
 
+// A session as `options` ask, or the test case stops, naming the context, back end and error.
+inline std::unique_ptr<Session> requireSession(const SessionOptions& options) {
+    Result<std::unique_ptr<Session>> session = Session::create(options);
+    REQUIRE_MESSAGE(session.ok(), options.context, "/", options.backend,
+                    (options.disable.empty() ? std::string() : " --disable " + options.disable),
+                    ": Session::create failed: ", (session.ok() ? std::string() : session.error().message));
+    return std::move(*session);
+}
+
+inline std::unique_ptr<Session> requireSession(const std::string& context, const std::string& backend,
+                                               int width = 512, int height = 512, const std::string& disable = {}) {
+    SessionOptions options = sessionOptions(context, backend, width, height);
+    options.disable = disable;
+    return requireSession(options);
+}
+
 // Pointers to `scenes`, in order, for evaluateEveryCombination and the like.
 inline std::vector<const Scene*> scenePointers(const std::vector<Scene>& scenes) {
     std::vector<const Scene*> pointers;
@@ -84,19 +110,28 @@ inline std::vector<const Scene*> scenePointers(const std::vector<Scene>& scenes)
     return pointers;
 }
 
-// One session per (context, back end), one at a time (contexts of different providers are never
-// current in turn within one session's life); each scene through its first observer, in every
-// algorithm and reduction. Results: one list per scene, in the order of `scenes`.
-inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(const std::vector<const Scene*>& scenes) {
-    std::vector<std::vector<Evaluation>> out(scenes.size());
+// The largest first-observer width and height among `scenes`: one session's drawable fits them all.
+inline std::pair<int, int> largestView(const std::vector<const Scene*>& scenes) {
     int width = 1, height = 1;
     for (const Scene* scene : scenes) {
         REQUIRE_FALSE(scene->observers.empty());
         width = std::max(width, scene->observers.front().width);
         height = std::max(height, scene->observers.front().height);
     }
+    return {width, height};
+}
+
+// One session per (context, back end), one at a time (contexts of different providers are never
+// current in turn within one session's life); each scene through its first observer, in each of
+// `algorithms` and every reduction of the back end. Results: one list per scene, in the order of `scenes`.
+inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(
+    const std::vector<const Scene*>& scenes,
+    const std::vector<Algorithm>& algorithms = {Algorithm::Color, Algorithm::FalseColor}) {
+    std::vector<std::vector<Evaluation>> out(scenes.size());
+    const auto [width, height] = largestView(scenes);
     for (const std::string& context : contextsUnderTest()) {
         for (const std::string& backend : backendsUnderTest()) {
+            if (!runsOn(backend, context)) continue;
             Result<std::unique_ptr<Session>> session =
                 Session::create(sessionOptions(context, backend, width, height));
             if (!session) {
@@ -117,7 +152,7 @@ inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(const std::
                                uploaded.error().message);
                     continue;
                 }
-                for (Algorithm algorithm : {Algorithm::Color, Algorithm::FalseColor}) {
+                for (Algorithm algorithm : algorithms) {
                     for (const std::string& reduction : reductionsFor(backend)) {
                         const Combination combination{context, backend, algorithm, reduction};
                         QueryOptions query;
@@ -135,6 +170,14 @@ inline std::vector<std::vector<Evaluation>> evaluateEveryCombination(const std::
             }
         }
     }
+    return out;
+}
+
+// The evaluations of one algorithm, in order.
+inline std::vector<Evaluation> ofAlgorithm(const std::vector<Evaluation>& all, Algorithm algorithm) {
+    std::vector<Evaluation> out;
+    for (const Evaluation& e : all)
+        if (e.combination.algorithm == algorithm) out.push_back(e);
     return out;
 }
 
@@ -194,6 +237,10 @@ inline void checkIdenticalAcrossCombinations(const std::vector<Evaluation>& eval
             CHECK(a.visible == b.visible);
             CHECK(a.hazy == b.hazy);
             CHECK(a.hidden == b.hidden);
+            // Integer sums underneath: the same mean colour difference, to the last few bits.
+            INFO("mean colour difference ", a.mean_color_difference, " vs ", b.mean_color_difference);
+            CHECK(std::abs(a.mean_color_difference - b.mean_color_difference) <=
+                  1e-9 * std::max(std::abs(b.mean_color_difference), 1e-300));
         }
     }
 }

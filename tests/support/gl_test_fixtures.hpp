@@ -1,6 +1,7 @@
 // Fixtures the end-to-end tests share: the front observer and planar shapes their scenes are made
 // of, planar scenes with their analytic truth, the default scene at an eye position, the contexts
-// with a drawable, and the `synvis` CLI run in a child process with its --json read back.
+// with a drawable, the GL tier's skip guard (gl_skips.hpp), and the `synvis` CLI run in a child
+// process with its --json read back.
 // Header-only: the build compiles tests/*.cpp and tests/truth/*.cpp only.
 #pragma once
 #include <doctest/doctest.h>
@@ -25,21 +26,17 @@
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/session.hpp>
+#include "tests/support/gl_skips.hpp"
+#include "tests/support/observers.hpp"
 #include "tests/truth/analytic_truth.hpp"
 
 namespace synvis::testing {
 
 // ---- scenes -------------------------------------------------------------------------------------
 
-// At (0, 0, 10) looking at the origin; the rest as Observer's defaults (60 degree fov, 0.1..5000).
+// "front": at (0, 0, 10) looking at the origin, 60 degrees, 0.1..5000.
 inline Observer frontObserver(int width, int height) {
-    Observer o;
-    o.name = "front";
-    o.eye = {0.0f, 0.0f, 10.0f};
-    o.look_at = {0.0f, 0.0f, 0.0f};
-    o.width = width;
-    o.height = height;
-    return o;
+    return observerLookingAt({0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, 0.0f}, 60.0f, width, height, 0.1f, 5000.0f, "front");
 }
 
 // A box tilted so that three faces show.
@@ -65,6 +62,13 @@ inline PlanarCase makePlanarCase(std::string name, truth::PlanarScene planar, co
     c.scene.source = "<" + kind + ": " + c.name + ">";
     c.truth = truth::analyticTruth(c.planar);
     return c;
+}
+
+// Pointers to the cases' scenes, in order, for evaluateEveryCombination and the like.
+inline std::vector<const Scene*> scenePointers(const std::vector<PlanarCase>& cases) {
+    std::vector<const Scene*> pointers;
+    for (const PlanarCase& c : cases) pointers.push_back(&c.scene);
+    return pointers;
 }
 
 // defaultScene(eye_x), its source "<default scene, eye_x N>".
@@ -196,20 +200,6 @@ inline CliRun runCli(const std::string& args, const std::string& env_prefix = ""
     run.err = readFile(err_path);
     return run;
 }
-
-// Whether `synvis info` finds a working context; GL-dependent CLI cases say so when it does not.
-inline bool haveGl() {
-    static const bool have = runCli("info").exit_code == 0;
-    return have;
-}
-
-#define SKIP_WITHOUT_GL()                                                               \
-    do {                                                                                \
-        if (!synvis::testing::haveGl()) {                                               \
-            MESSAGE("skipped: no context provider works here ('synvis info' exits 3)"); \
-            return;                                                                     \
-        }                                                                               \
-    } while (0)
 
 // One entry of a `--json` result's "targets" (nlohmann::json or ordered_json).
 template <class Json>
