@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/query/session_access.hpp"
+#include "core/rhi/device_declaration.hpp"
 
 namespace synvis {
 namespace {
@@ -165,8 +166,9 @@ std::string Session::contextDescription() const { return state_->context->descri
 const std::string& Session::selectionReason() const { return state_->reason; }
 std::string Session::glVersion() const { return state_->caps.versionLine(); }
 std::string Session::implementationChoices() const { return state_->device->choices(); }
-int Session::maxViewWidth() const { return state_->caps.maxTargetWidth(); }
-int Session::maxViewHeight() const { return state_->caps.maxTargetHeight(); }
+// The back end's own limit: rtt-copy draws into no renderbuffer, so only the texture size binds it.
+int Session::maxViewWidth() const { return state_->device->declaration().max_target_width; }
+int Session::maxViewHeight() const { return state_->device->declaration().max_target_height; }
 
 rhi::Device& SessionAccess::device(Session& session) { return *session.state_->device; }
 const Caps& SessionAccess::caps(const Session& session) { return session.state_->caps; }
