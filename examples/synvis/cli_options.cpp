@@ -149,6 +149,10 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_option("--dump-images", options.dump_images_dir, "Write a PNG of every pass into DIR (created)")
         ->type_name("DIR");
     addDisableOption(run, options.disable);
+    run.add_option("--limit", options.limits,
+                   "Raise or lower a scene limit for this run (SceneLimits): max_file_bytes, max_obj_file_bytes, "
+                   "max_texture_file_bytes, max_texture_side, max_vertices, max_triangles, max_texture_bytes")
+        ->type_name("NAME=VALUE");
     run.add_flag("--explain", options.explain,
                  "Print the pass plan of each query (to stderr) and everything it leaves out, with why");
     run.add_flag("--no-plan", options.no_plan,

@@ -1,6 +1,7 @@
 // The options of `synvis run` and `synvis info`, and how they are declared to CLI11.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -29,6 +30,7 @@ struct RunOptions {
     bool no_plan = false;  // the unplanned run: everything drawn, every target over the whole view
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     std::string disable;
+    std::vector<std::string> limits;  // --limit NAME=VALUE, SceneLimits fields
     bool verbose = false;
 };
 

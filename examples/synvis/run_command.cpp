@@ -20,6 +20,7 @@
 #include "core/query/pixel_compare.hpp"
 #include "examples/synvis/cli_report.hpp"
 #include "examples/synvis/cli_table.hpp"
+#include "examples/synvis/scene_limit_option.hpp"
 #include "examples/synvis/cli_output.hpp"
 
 namespace synvis::cli {
@@ -31,7 +32,17 @@ Result<Scene> loadScene(const RunOptions& options) {
     if (options.eye_x_given)
         return badInput("--eye-x moves the built-in default scene's eye; with a scene file (" +
                         options.scene_path + ") move the observer in the file instead");
-    return loadSceneFile(options.scene_path);
+    SceneLimits limits;
+    for (const std::string& assignment : options.limits)
+        if (const std::string problem = applySceneLimit(assignment, limits); !problem.empty())
+            return badInput("--limit " + problem);
+    Result<Scene> scene = loadSceneFile(options.scene_path, limits);
+    if (!scene && scene.error().message.find("(SceneLimits::") != std::string::npos) {
+        Error error = scene.error();
+        error.message += "\n--limit NAME=VALUE raises a scene limit for this run";
+        return error;
+    }
+    return scene;
 }
 
 std::string observerNames(const Scene& scene) {
