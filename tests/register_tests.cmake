@@ -93,3 +93,7 @@ synvis_add_suite(capability-mask LABEL gl UNSET ${SYNVIS_MESA_OVERRIDES} SYNVIS_
 synvis_add_suite(capability-mask-env LABEL gl SUITE capability-mask
   ENVIRONMENT "SYNVIS_DISABLE=framebuffer_object,texture_float" UNSET ${SYNVIS_MESA_OVERRIDES}
   ARGS --no-skip "--test-case=SYNVIS_DISABLE*")
+
+# Leaks and growth a long-running host relies on: GL objects and memory over many frames and many
+# sessions made and destroyed (each back end on a context it runs on). The unmodified context.
+synvis_add_suite(growth LABEL gl UNSET ${SYNVIS_MESA_OVERRIDES} SYNVIS_DISABLE)

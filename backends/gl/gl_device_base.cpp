@@ -26,7 +26,12 @@ DeviceBase::DeviceBase(const char* name, Context& context, const Caps& caps, rhi
       mesh_storage_(meshes) {}
 
 DeviceBase::~DeviceBase() {
-    if (!context_.makeCurrent()) return;  // the context is gone: so are its objects
+    if (context_.makeCurrent()) releaseAll();  // else the context is gone: so are its objects
+    // After the back end's destructor and releaseAll: anything still counted was never deleted.
+    recordDestroyedDevice(ledger_);
+}
+
+void DeviceBase::releaseAll() {
     releaseScene();
     for (ShadowSlot& slot : shadow_slots_) releaseShadowSlot(slot);
     for (std::size_t i = 1; i < targets_.size(); ++i) releaseTarget(rhi::RenderTargetId(i));
@@ -43,7 +48,7 @@ DeviceBase::~DeviceBase() {
 
 Status DeviceBase::loadFunctions() {
     SYNVIS_TRY(context_.makeCurrent());
-    gl_.load(context_);
+    gl_.load(context_, &ledger_);
     if (mesh_storage_ == MeshStorage::VertexBuffers && caps_.core_profile && gl_.GenVertexArrays) {
         gl_.GenVertexArrays(1, &core_vertex_array_);
         gl_.BindVertexArray(core_vertex_array_);

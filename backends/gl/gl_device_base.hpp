@@ -11,6 +11,7 @@
 #include "backends/gl/device_records.hpp"
 #include "backends/gl/fullscreen_triangle.hpp"
 #include "backends/gl/gl_functions.hpp"
+#include "backends/gl/gl_object_ledger.hpp"
 #include "backends/gl/glsl_dialect.hpp"
 #include "backends/gl/gpu_timer.hpp"
 #include "backends/gl/mesh_buffers.hpp"
@@ -56,6 +57,7 @@ public:
     Status checkErrors(const char* where) override;
     const rhi::Counters& counters() const override { return counters_; }
     void resetCounters() override { counters_ = {}; }
+    rhi::GlObjectCounts liveGlObjects() const override { return ledger_; }
 
 protected:
     // `caps` are the context's, kept as they are; `declaration` is what this device does with them,
@@ -133,6 +135,7 @@ protected:
     const Caps caps_;
     std::string choices_;
     const rhi::DeviceDeclaration declaration_;
+    GlObjectLedger ledger_;  // what gl_ made minus what it deleted; before gl_, which points at it
     Functions gl_;
     std::vector<TextureRecord> textures_{1};
     std::vector<TargetRecord> targets_{1};
@@ -149,6 +152,7 @@ protected:
     rhi::Counters counters_;
 
 private:
+    void releaseAll();  // every object this base holds (the destructor, with the context current)
     void releaseTarget(rhi::RenderTargetId id);
     void releaseShadowSlot(ShadowSlot& slot);
 

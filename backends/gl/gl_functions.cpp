@@ -4,10 +4,15 @@
 
 namespace synvis::gl {
 
-void Functions::load(const Context& context) {
+void Functions::load(const Context& context, GlObjectLedger* ledger) {
 #define SYNVIS_GL_LOAD(name) name = reinterpret_cast<decltype(name)>(context.getProcAddress("gl" #name));
     SYNVIS_GL_FUNCTIONS(SYNVIS_GL_LOAD)
 #undef SYNVIS_GL_LOAD
+#define SYNVIS_GL_LOAD_COUNTED(name, wrapper, field)                                         \
+    name.fn = reinterpret_cast<decltype(name.fn)>(context.getProcAddress("gl" #name)); \
+    name.ledger = ledger;
+    SYNVIS_GL_COUNTED_FUNCTIONS(SYNVIS_GL_LOAD_COUNTED)
+#undef SYNVIS_GL_LOAD_COUNTED
 }
 
 std::vector<std::string> Functions::missingCore() const {
@@ -15,6 +20,8 @@ std::vector<std::string> Functions::missingCore() const {
 #define SYNVIS_GL_CHECK(name) \
     if (!name) missing.push_back("gl" #name);
     SYNVIS_GL_FUNCTIONS_1_1(SYNVIS_GL_CHECK)
+    SYNVIS_GL_CHECK(GenTextures)  // the 1.1 entries that are counted
+    SYNVIS_GL_CHECK(DeleteTextures)
 #undef SYNVIS_GL_CHECK
     return missing;
 }

@@ -170,6 +170,29 @@ struct Counters {
     long long shadow_maps = 0;     // drawShadowMap passes (also counted in passes)
 };
 
+// The GL objects a device holds now, per kind: names generated (or created) minus names deleted.
+// A host that runs many frames or many devices checks that this stops growing and ends at zero.
+struct GlObjectCounts {
+    long long textures = 0;
+    long long framebuffers = 0;
+    long long renderbuffers = 0;
+    long long buffers = 0;
+    long long vertex_arrays = 0;
+    long long programs = 0;
+    long long shaders = 0;  // deleted right after linking, so normally 0
+    long long queries = 0;
+
+    long long total() const {
+        return textures + framebuffers + renderbuffers + buffers + vertex_arrays + programs + shaders + queries;
+    }
+    bool operator==(const GlObjectCounts& o) const {
+        return textures == o.textures && framebuffers == o.framebuffers && renderbuffers == o.renderbuffers &&
+               buffers == o.buffers && vertex_arrays == o.vertex_arrays && programs == o.programs &&
+               shaders == o.shaders && queries == o.queries;
+    }
+    bool operator!=(const GlObjectCounts& o) const { return !(*this == o); }
+};
+
 // Bad input (with the limits) when the target is empty or larger than the device makes
 // (DeviceDeclaration::max_target_width / max_target_height).
 Status checkRenderTargetSize(const char* device, const RenderTargetDesc& desc, const DeviceDeclaration& declaration);
@@ -289,6 +312,9 @@ public:
 
     virtual const Counters& counters() const = 0;
     virtual void resetCounters() = 0;
+
+    // The GL objects this device holds now (all zero for a device that makes none).
+    virtual GlObjectCounts liveGlObjects() const { return {}; }
 
 protected:
     // Kept by the default (synchronous) beginCountSamples / beginReadTexture until taken.
