@@ -14,6 +14,12 @@ target_compile_definitions(synvis_tests PRIVATE
   SYNVIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SYNVIS_CLI_PATH="$<TARGET_FILE:synvis_cli>")
 add_dependencies(synvis_tests synvis_cli)
+# The demo's screenshot test runs the built demo and reads its overlay back with the demo's own font.
+if(TARGET synvision-demo)
+  target_sources(synvis_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/synvision_demo/bitmap_font.cpp)
+  target_compile_definitions(synvis_tests PRIVATE SYNVIS_DEMO_PATH="$<TARGET_FILE:synvision-demo>")
+  add_dependencies(synvis_tests synvision-demo)
+endif()
 
 include(register_tests.cmake)
 include(package_tests.cmake)

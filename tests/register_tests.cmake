@@ -36,6 +36,8 @@ synvis_add_suite(core LABEL unit)
 synvis_add_suite(planner LABEL unit)
 synvis_add_suite(truth LABEL unit)
 synvis_add_suite(library LABEL unit)
+# What the fuzz targets found (fuzz/corpus/*/regression-*), and the whole corpus replayed.
+synvis_add_suite(fuzz-regressions LABEL unit)
 
 # Context providers: the table and its bad input; each provider's contexts.
 synvis_add_suite(contexts LABEL unit)
@@ -48,6 +50,9 @@ synvis_add_suite(library-gl LABEL gl)
 # The command line: its renderings and bad input; its runs.
 synvis_add_suite(cli LABEL unit)
 synvis_add_suite(cli-gl LABEL gl)
+
+# The SynVision demo under an X server (Xvfb where there is no display): its screenshot and counts.
+synvis_add_suite(demo LABEL gl)
 
 # The hazy truth's own cases; the hazy algorithm (and shadow planning) on every combination.
 synvis_add_suite(hazy LABEL unit)
@@ -97,3 +102,7 @@ synvis_add_suite(capability-mask-env LABEL gl SUITE capability-mask
 # Leaks and growth a long-running host relies on: GL objects and memory over many frames and many
 # sessions made and destroyed (each back end on a context it runs on). The unmodified context.
 synvis_add_suite(growth LABEL gl UNSET ${SYNVIS_MESA_OVERRIDES} SYNVIS_DISABLE)
+
+# Batched frames: the packer (unit); batched counts against one at a time and the truth, the world (gl).
+synvis_add_suite(frame LABEL unit)
+synvis_add_suite(frame-gl LABEL gl)

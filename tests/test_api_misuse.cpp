@@ -1,10 +1,13 @@
 // A host program's mistakes are returned errors that say what to do, never undefined behaviour:
 // evaluating before a scene, a null scene, an object naming a mesh that is not there, an observer
-// of zero size or larger than the context allows, unknown names for a context or back end.
+// of zero size or larger than the context allows, unknown names for a context or back end, calls
+// from a thread other than the session's own.
 #include <doctest/doctest.h>
 
+#include <future>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <synvis/synvis.hpp>
 
@@ -61,7 +64,8 @@ TEST_SUITE("library-gl") {
             Observer odd = eye;
             odd.width = width;
             odd.height = height;
-            INFO(width, "x", height);
+            const int w = width, h = height;  // clang 14 cannot capture structured bindings (INFO's lambda)
+            INFO(w, "x", h);
             const auto result = session->evaluate(odd, Algorithm::FalseColor);
             REQUIRE_FALSE(result.ok());
             CHECK(result.error().kind == ErrorKind::BadInput);
@@ -73,5 +77,37 @@ TEST_SUITE("library-gl") {
         REQUIRE(after->targets.size() == 1);
         CHECK(after->targets[0].total == 1322);  // the default scene at eye_x 5 (Embree truth, README)
         CHECK(after->targets[0].visible == 661);
+    }
+
+    TEST_CASE("a session called from another thread refuses with a hint, and still answers on its own") {
+        SKIP_WITHOUT_GL();
+        std::unique_ptr<Session> session = synvis::testing::requireSession("auto", "auto");
+        const Scene scene = defaultScene(5.0f);
+        const Observer eye = scene.observers[0];
+        REQUIRE(session->setScene(scene).ok());
+
+        // Every call that reaches the context, each from a thread of its own.
+        const auto elsewhere = [&](auto call) { return std::async(std::launch::async, call).get(); };
+        const auto evaluated = elsewhere([&] { return session->evaluate(eye, Algorithm::FalseColor); });
+        REQUIRE_FALSE(evaluated.ok());
+        CHECK(evaluated.error().kind == ErrorKind::BadInput);
+        CHECK(says(evaluated.error(), "Session::evaluate"));
+        CHECK(says(evaluated.error(), "thread"));
+        const auto framed = elsewhere([&] { return session->evaluateFrame({eye}, Algorithm::FalseColor); });
+        REQUIRE_FALSE(framed.ok());
+        CHECK(says(framed.error(), "Session::evaluateFrame"));
+        const Status set = elsewhere([&] { return session->setScene(scene); });
+        REQUIRE_FALSE(set.ok());
+        CHECK(set.error().kind == ErrorKind::BadInput);
+        CHECK(says(set.error(), "Session::setScene"));
+        CHECK(elsewhere([&] { return session->explain(eye, Algorithm::FalseColor); }).find("thread") !=
+              std::string::npos);
+
+        // The refusals changed nothing: the creating thread counts as before (README's figures).
+        const auto here = session->evaluate(eye, Algorithm::FalseColor);
+        REQUIRE_MESSAGE(here.ok(), here.error().message);
+        REQUIRE(here->targets.size() == 1);
+        CHECK(here->targets[0].total == 1322);
+        CHECK(here->targets[0].visible == 661);
     }
 }

@@ -110,6 +110,19 @@ TEST_CASE("synvis bench crossover: bad lists are exit 2 with a message") {
     CHECK(runCli("calibrate --sizes x12").exit_code == 2);
 }
 
+TEST_CASE("synvis bench scale: bad options and a models folder with no models are exit 2") {
+    const std::string csv = shellQuoted((scratchDir() / "scale-bad.csv").string());
+    for (const std::string& args : {std::string("--frames 0"), std::string("--targets-mesh spheres"),
+                                    std::string("--algorithm magic"),
+                                    std::string("--targets-mesh models --models ") +
+                                        shellQuoted((scratchDir() / "no-models-here").string())}) {
+        const CliRun run = runCli("bench scale --quick --csv " + csv + " " + args);
+        INFO(args, ": ", run.err);
+        CHECK(run.exit_code == 2);
+        CHECK(contains(run.err, "synvis: "));
+    }
+}
+
 }  // TEST_SUITE("bench")
 
 TEST_SUITE("bench-gl") {
@@ -199,7 +212,8 @@ TEST_CASE("synvis calibrate writes a calibration that round-trips and that auto 
     for (const auto& [size, expected] : std::vector<std::pair<int, std::string>>{{64, "pingpong:2"}, {40, "occlusion"}}) {
         const PlanarCase c = halfBehindWall(size, size);
         REQUIRE(session->setScene(c.scene).ok());
-        INFO("size ", size);
+        const int side = size;  // clang 14 cannot capture structured bindings (INFO's lambda)
+        INFO("size ", side);
         std::vector<Evaluation> runs = {evaluateWith(*session, b, c.scene.observers.front(), Algorithm::FalseColor, "auto"),
                                         evaluateWith(*session, b, c.scene.observers.front(), Algorithm::FalseColor, "cpu")};
         CHECK(runs[0].result.reduction == expected);
@@ -221,7 +235,8 @@ TEST_CASE("a malformed calibration file is a warning, and the default table coun
             "backend": "fbo-mrt", "disabled": "", "entries": [{"algorithm": "false-color", "width": 8, "height": 8,
             "reduction": "teleport", "count_ms": 1}]}]})"}};
     for (const auto& [what, text] : files) {
-        INFO(what);
+        const std::string what_case = what;  // clang 14 cannot capture structured bindings (INFO's lambda)
+        INFO(what_case);
         const fs::path path = scratchDir() / "calibration-malformed.json";
         std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
         CHECK_FALSE(readCalibrationFile(path.string()).ok());
@@ -284,7 +299,8 @@ TEST_CASE("synvis bench crossover --quick writes the CSV, every strategy countin
     // 3 back ends x 3 algorithms x 2 sizes (64, 100).
     CHECK(strategies.size() == 18);
     for (const auto& [config, names] : strategies) {
-        INFO(config);
+        const auto config_case = config;  // clang 14 cannot capture structured bindings (INFO's lambda)
+        INFO(config_case);
         CHECK(checksums[config].size() == 1);
         CHECK(names.count("cpu") == 1);
         if (contains(config, "fbo-mrt/")) {
@@ -321,6 +337,63 @@ TEST_CASE("synvis bench bars --quick prints every bar") {
 #else
     CHECK(bars == 4);
 #endif
+}
+
+// Only the shape of the run and that batched and one-by-one counted alike (the command exits 1 when
+// they differ); the figures themselves are not tested.
+TEST_CASE("synvis bench scale --quick writes a row per configuration, batched and one-by-one counting alike") {
+    SKIP_WITHOUT_GL();
+    const CalibrationPathScope scope(scratchDir() / "no-calibration-here.json");
+    const fs::path csv_path = scratchDir() / "bench-scale.csv";
+    const fs::path plot_path = scratchDir() / "bench-scale.png";
+    fs::remove(csv_path);
+    const CliRun run = runCli("bench scale --quick --csv " + shellQuoted(csv_path.string()) + " --plot " +
+                              shellQuoted(plot_path.string()));
+    INFO("stdout: ", run.out, "\nstderr: ", run.err);
+    REQUIRE(run.exit_code == 0);
+    CHECK(contains(run.out, "| observers | targets |"));
+    CHECK(contains(run.out, "F2: 16 observers x 16 box targets at 256x256: not measured"));
+    CHECK(contains(run.err, "[4/4, "));
+
+    std::ifstream csv(csv_path);
+    std::string line;
+    REQUIRE(std::getline(csv, line));
+    const std::vector<std::string> header = splitCsvLine(line);
+    const std::vector<std::string> expected = {
+        "observers", "targets", "width", "height", "pairs", "pairs_drawn", "scene_pages", "atlas_pages", "batched",
+        "frames", "batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup",
+        "counts_match", "embree_view_ms", "embree_view_pairs_per_s", "embree_rect_ms", "embree_rect_pairs_per_s",
+        "embree_los12_ms", "embree_los12_pairs_per_s", "backend", "context", "algorithm", "targets_mesh", "note"};
+    REQUIRE(header == expected);
+    const auto col = [&](const char* name) { return std::size_t(std::find(header.begin(), header.end(), name) - header.begin()); };
+    const auto number = [](const std::string& text) { return !text.empty() && text.find_first_not_of("0123456789.") == std::string::npos; };
+
+    std::set<std::pair<int, int>> configs;
+    while (std::getline(csv, line)) {
+        const std::vector<std::string> f = splitCsvLine(line);
+        REQUIRE(f.size() == header.size());
+        INFO(line);
+        const int observers = std::stoi(f[col("observers")]), targets = std::stoi(f[col("targets")]);
+        configs.insert({observers, targets});
+        CHECK(f[col("width")] == "128");
+        CHECK(f[col("height")] == "128");
+        CHECK(std::stoi(f[col("pairs")]) == observers * targets);
+        CHECK(std::stoi(f[col("pairs_drawn")]) <= observers * targets);
+        CHECK(f[col("frames")] == "1");
+        CHECK(f[col("counts_match")] == "1");
+        CHECK(f[col("algorithm")] == "false-color");
+        CHECK(f[col("targets_mesh")] == "box");
+        for (const char* c : {"batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup"})
+            CHECK_MESSAGE(number(f[col(c)]), c);
+        for (const char* c : {"embree_view_ms", "embree_view_pairs_per_s", "embree_rect_ms", "embree_rect_pairs_per_s",
+                              "embree_los12_ms", "embree_los12_pairs_per_s"})
+#if SYNVIS_WITH_EMBREE
+            CHECK_MESSAGE(number(f[col(c)]), c);
+#else
+            CHECK_MESSAGE(f[col(c)] == "n/a", c);
+#endif
+    }
+    CHECK(configs == std::set<std::pair<int, int>>{{1, 1}, {1, 16}, {4, 1}, {4, 16}});
 }
 
 }  // TEST_SUITE("bench-gl")

@@ -176,7 +176,8 @@ TEST_SUITE("library") {
         result.observer = "eye";
         result.algorithm = "false-color";
         for (const auto& [status, text] : kStatuses) {
-            CAPTURE(text);
+            const auto& status_text = text;  // clang 14 cannot capture structured bindings (CAPTURE's lambda)
+            CAPTURE(status_text);
             CHECK(std::string(to_string(status)) == text);
             const std::optional<TargetStatus> parsed = parseTargetStatus(text);
             REQUIRE(parsed.has_value());

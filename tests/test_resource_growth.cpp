@@ -106,8 +106,11 @@ TEST_SUITE("growth") {
         const Scene scene = defaultScene();
         const Observer& eye = scene.observers.front();
         for (const auto& [context, backend] : contextsAndBackends()) {
-            CAPTURE(context);
-            CAPTURE(backend);
+            // Named again: clang 14 cannot capture structured bindings (CAPTURE's lambda).
+            const auto& context_name = context;
+            const auto& backend_name = backend;
+            CAPTURE(context_name);
+            CAPTURE(backend_name);
             const std::unique_ptr<Session> session = testing::requireSession(context, backend, eye.width, eye.height);
             REQUIRE(session->setScene(scene));
             const rhi::Device& device = SessionAccess::device(*session);
@@ -139,8 +142,11 @@ TEST_SUITE("growth") {
         const Scene scene = defaultScene();
         const Observer& eye = scene.observers.front();
         for (const auto& [context, backend] : contextsAndBackends()) {
-            CAPTURE(context);
-            CAPTURE(backend);
+            // Named again: clang 14 cannot capture structured bindings (CAPTURE's lambda).
+            const auto& context_name = context;
+            const auto& backend_name = backend;
+            CAPTURE(context_name);
+            CAPTURE(backend_name);
             const gl::DestroyedDeviceTally before = gl::destroyedDeviceTally();
             long long rss_after_first = 0;
             int devices_holding_objects = 0;

@@ -20,7 +20,8 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
         if (rt.colors[i].role == rhi::AttachmentRole::ObjectId) buffers[1] = GLenum(GL_COLOR_ATTACHMENT0 + i);
     }
     gl_.DrawBuffers(2, buffers);
-    gl_.Viewport(0, 0, rt.width, rt.height);
+    const rhi::Rect view = pass.viewport.value_or(rhi::Rect{0, 0, rt.width, rt.height});
+    gl_.Viewport(view.x, view.y, view.width, view.height);
     gl::scissorTo(gl_, pass.scissor);
     gl_.Disable(GL_BLEND);  // an averaged ID is a wrong ID
     gl_.DepthMask(GL_TRUE);

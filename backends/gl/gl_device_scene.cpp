@@ -42,7 +42,8 @@ Result<DeviceBase::AttachmentPasses> DeviceBase::beginAttachmentPasses(
     const TargetRecord& rt = **found;
     SYNVIS_TRY(bind_surface(rt.width, rt.height));
     const rhi::Rect region = pass.scissor.value_or(rhi::Rect{0, 0, rt.width, rt.height});
-    gl_.Viewport(0, 0, rt.width, rt.height);
+    const rhi::Rect view = pass.viewport.value_or(rhi::Rect{0, 0, rt.width, rt.height});
+    gl_.Viewport(view.x, view.y, view.width, view.height);
     gl_.Enable(GL_SCISSOR_TEST);
     gl_.Scissor(region.x, region.y, region.width, region.height);
     gl_.DepthMask(GL_TRUE);

@@ -1,11 +1,14 @@
 #include "core/query/frame_resources.hpp"
 
+#include <algorithm>
+
 #include "core/rhi/shader_sources.hpp"
 
 namespace synvis {
 
 FrameResources::~FrameResources() {
     for (const auto& [key, id] : targets_) device_.destroyRenderTarget(id);
+    for (const auto& [key, page] : pages_) device_.destroyRenderTarget(page.first);
     for (const auto& [key, buffer] : buffers_) device_.destroyStorageBuffer(buffer.first);
 }
 
@@ -17,6 +20,48 @@ Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& 
     auto id = device_.createRenderTarget(desc);
     if (!id) return id.error();
     targets_.emplace(key, *id);
+    return *id;
+}
+
+namespace {
+
+bool sameAttachments(const rhi::RenderTargetDesc& a, const rhi::RenderTargetDesc& b) {
+    if (a.depth != b.depth || a.depth_texture != b.depth_texture || a.colors.size() != b.colors.size()) return false;
+    for (std::size_t i = 0; i < a.colors.size(); ++i)
+        if (a.colors[i].format != b.colors[i].format || a.colors[i].role != b.colors[i].role) return false;
+    return true;
+}
+
+int roundedUp(int size, int granule, int limit) { return std::min(limit, (size + granule - 1) / granule * granule); }
+
+}  // namespace
+
+Result<rhi::RenderTargetId> FrameResources::page(const rhi::RenderTargetDesc& desc, int max_width, int max_height,
+                                                 rhi::RenderTargetDesc* actual) {
+    auto it = pages_.find(desc.label);
+    if (it != pages_.end()) {
+        const rhi::RenderTargetDesc& kept = it->second.second;
+        if (sameAttachments(kept, desc) && kept.width >= desc.width && kept.height >= desc.height) {
+            if (actual) *actual = kept;
+            return it->second.first;
+        }
+    }
+    rhi::RenderTargetDesc made = desc;
+    made.width = roundedUp(desc.width, kPageGranule, max_width);
+    made.height = roundedUp(desc.height, kPageGranule, max_height);
+    if (it != pages_.end()) {
+        // Grown, never shrunk: the larger of the old and the asked size in each direction.
+        if (sameAttachments(it->second.second, desc)) {
+            made.width = std::max(made.width, it->second.second.width);
+            made.height = std::max(made.height, it->second.second.height);
+        }
+        device_.destroyRenderTarget(it->second.first);
+        pages_.erase(it);
+    }
+    auto id = device_.createRenderTarget(made);
+    if (!id) return id.error();
+    pages_.emplace(desc.label, std::make_pair(*id, made));
+    if (actual) *actual = made;
     return *id;
 }
 

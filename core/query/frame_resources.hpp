@@ -18,6 +18,13 @@ public:
 
     // The target with exactly this description (label, size, attachments, depth).
     Result<rhi::RenderTargetId> target(const rhi::RenderTargetDesc& desc);
+    // A page of a batched frame: a target with desc's attachments, named desc.label, at least
+    // desc.width x desc.height. Sizes are rounded up to kPageGranule and a page only grows, so a
+    // frame whose rectangles change size every frame reuses the same few targets; `actual` gets
+    // the size made.
+    static constexpr int kPageGranule = 256;
+    Result<rhi::RenderTargetId> page(const rhi::RenderTargetDesc& desc, int max_width, int max_height,
+                                     rhi::RenderTargetDesc* actual);
     // The full-screen program whose fragment shader is shaders/<file>.glsl for each file, in
     // order (e.g. a count encoding, then the compare that calls it).
     Result<rhi::ProgramId> program(const std::vector<std::string>& files, const std::vector<rhi::ShaderOutput>& outputs);
@@ -35,6 +42,7 @@ private:
     std::map<std::string, std::pair<rhi::BufferId, std::size_t>> buffers_;
     std::map<std::string, Status> checks_;
     std::map<std::string, rhi::RenderTargetId> targets_;
+    std::map<std::string, std::pair<rhi::RenderTargetId, rhi::RenderTargetDesc>> pages_;
     std::map<std::string, rhi::ProgramId> programs_;
 };
 

@@ -1,6 +1,8 @@
 #include "core/query/pass_images.hpp"
 
+#include <array>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "core/query/pixel_compare.hpp"
@@ -10,24 +12,46 @@ namespace synvis {
 namespace {
 
 // Distinct, bright colours for target IDs; "other" grey, background black.
+std::array<std::uint8_t, 3> paletteRgb(std::uint32_t id) {
+    if (id == 0) return {0, 0, 0};
+    if (id == kOtherId) return {110, 110, 110};
+    const std::uint32_t h = id * 2654435761u;  // Knuth's multiplicative hash spreads neighbours apart
+    return {std::uint8_t(96 + (h >> 24) % 160), std::uint8_t(96 + (h >> 16) % 160), std::uint8_t(96 + (h >> 8) % 160)};
+}
+
 void paletteColor(std::uint32_t id, std::uint8_t* out) {
-    if (id == 0) {
-        out[0] = out[1] = out[2] = 0;
-    } else if (id == kOtherId) {
-        out[0] = out[1] = out[2] = 110;
-    } else {
-        const std::uint32_t h = id * 2654435761u;  // Knuth's multiplicative hash spreads neighbours apart
-        out[0] = std::uint8_t(96 + (h >> 24) % 160);
-        out[1] = std::uint8_t(96 + (h >> 16) % 160);
-        out[2] = std::uint8_t(96 + (h >> 8) % 160);
-    }
+    const std::array<std::uint8_t, 3> rgb = paletteRgb(id);
+    out[0] = rgb[0], out[1] = rgb[1], out[2] = rgb[2];
     out[3] = 255;
 }
 
 }  // namespace
 
-PassImages::PassImages(std::string dir, const std::string& observer, const std::string& algorithm)
-    : dir_(std::move(dir)), prefix_(observer + "-" + algorithm + "-") {}
+std::array<std::uint8_t, 3> passImageIdColor(std::size_t target_index) { return paletteRgb(targetId(int(target_index))); }
+std::array<std::uint8_t, 3> passImageOtherColor() { return paletteRgb(kOtherId); }
+std::array<std::uint8_t, 3> passImageBackgroundColor() { return paletteRgb(0); }
+
+PassImages::PassImages(const QueryOptions& options, const std::string& observer, const std::string& algorithm)
+    : dir_(options.dump_images_dir),
+      observer_(observer),
+      algorithm_(algorithm),
+      prefix_(observer + "-" + algorithm + "-"),
+      sink_(options.pass_images) {}
+
+Status PassImages::deliver(const std::string& what, int width, int height, std::vector<std::uint8_t> rgba) const {
+    if (!dir_.empty()) SYNVIS_TRY(writePngRgba8(path(what), width, height, rgba.data()));
+    if (sink_) {
+        PassImage image;
+        image.what = what;
+        image.observer = observer_;
+        image.algorithm = algorithm_;
+        image.width = width;
+        image.height = height;
+        image.rgba = std::move(rgba);  // the last use: the host gets the buffer without a copy
+        sink_(image);
+    }
+    return {};
+}
 
 std::string PassImages::path(const std::string& what) const {
     std::string name = prefix_ + what;
@@ -56,7 +80,7 @@ Status PassImages::writeAttachment(rhi::Device& device, rhi::TextureId texture, 
             }
         }
     }
-    return writePngRgba8(path(what), width, height, rgba.data());
+    return deliver(what, width, height, std::move(rgba));
 }
 
 void PassImages::paint(std::vector<std::uint8_t>& rgba, int width, rhi::Rect rect, const ClassImage& classes) const {
@@ -85,12 +109,12 @@ Status PassImages::writeVisibleSurface(int width, int height, rhi::Rect rect, co
     if (all_visible_.size() != bytes) all_visible_ = rgba;
     paint(rgba, width, rect, classes);
     paint(all_visible_, width, rect, classes);
-    return writePngRgba8(path(what), width, height, rgba.data());
+    return deliver(what, width, height, std::move(rgba));
 }
 
 Status PassImages::writeAllVisible(int width, int height) {
     if (!enabled() || all_visible_.empty()) return {};
-    return writePngRgba8(path("visible"), width, height, all_visible_.data());
+    return deliver("visible", width, height, all_visible_);
 }
 
 }  // namespace synvis

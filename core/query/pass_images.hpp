@@ -1,10 +1,13 @@
-// --dump-images: a PNG of every pass (whole scene, false colour, target alone, visible surface).
+// --dump-images and QueryOptions::pass_images: a picture of every pass (whole scene, false colour,
+// target alone, visible surface), as a PNG file, handed to the host in memory, or both.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/counting/class_counting.hpp"
 #include "core/rhi/rhi.hpp"
+#include <synvis/session.hpp>
 
 namespace synvis {
 
@@ -12,12 +15,13 @@ class PassImages {
 public:
     enum class Kind { Color, Ids };
 
-    // Disabled (every call a no-op) when dir is empty.
-    PassImages(std::string dir, const std::string& observer, const std::string& algorithm);
-    bool enabled() const { return !dir_.empty(); }
+    // Disabled (every call a no-op) when the options ask for no pass images (neither
+    // dump_images_dir nor a pass_images sink).
+    PassImages(const QueryOptions& options, const std::string& observer, const std::string& algorithm);
+    bool enabled() const { return !dir_.empty() || sink_ != nullptr; }
 
-    // The texture as a PNG named <dir>/<observer>-<algorithm>-<what>.png; IDs get a palette so
-    // they can be told apart. Only `region` is meaningful when given (the rest is black).
+    // The texture as a PNG named <dir>/<observer>-<algorithm>-<what>.png and/or to the sink; IDs
+    // get a palette so they can be told apart. Only `region` is meaningful when given (the rest is black).
     Status writeAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
                            const std::string& what, Kind kind, rhi::Rect region = {});
 
@@ -31,7 +35,10 @@ private:
     void paint(std::vector<std::uint8_t>& rgba, int width, rhi::Rect rect, const ClassImage& classes) const;
     std::vector<std::uint8_t> all_visible_;
     std::string path(const std::string& what) const;
-    std::string dir_, prefix_;
+    // One finished picture (rows bottom-up) to wherever the options asked for it.
+    Status deliver(const std::string& what, int width, int height, std::vector<std::uint8_t> rgba) const;
+    std::string dir_, observer_, algorithm_, prefix_;
+    std::function<void(const PassImage&)> sink_;
 };
 
 }  // namespace synvis

@@ -16,6 +16,7 @@ const char* skipReasonText(SkipReason reason) {
         case SkipReason::OutsideFrustum: return "outside the view frustum";
         case SkipReason::BehindEye: return "behind the eye";
         case SkipReason::NoPixelCentre: return "covers no pixel centre";
+        case SkipReason::OutOfRange: return "farther than the observer's range";
     }
     return "?";
 }
@@ -28,7 +29,22 @@ struct Placement {
     SkipReason skip = SkipReason::None;
     bool has_triangles = true;
     double eye_distance = 0.0;  // from the eye to its bounding box's centre, for sorting translucent draws
+    double nearest_distance = 0.0;  // from the eye to the nearest point of its world-space bounding box
 };
+
+// Distance from `eye` to the nearest point of the box's eight corners' world-space bounds, in double.
+double nearestDistance(const Bounds& bounds, const glm::mat4& model, const glm::vec3& eye) {
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec4 local((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
+                               (corner & 4) ? bounds.hi.z : bounds.lo.z, 1.0);
+        const glm::dvec3 world(glm::dmat4(model) * local);
+        lo = glm::min(lo, world);
+        hi = glm::max(hi, world);
+    }
+    const glm::dvec3 e(eye);
+    return glm::length(glm::max(glm::max(lo - e, e - hi), glm::dvec3(0.0)));
+}
 
 void leaveOut(PassPlan& plan, const std::string& what, const std::string& why) {
     plan.left_out.push_back(what + ": " + why);
@@ -83,6 +99,7 @@ std::vector<Placement> placeObjects(const Scene& scene, const Observer& observer
         p.skip = skipFor(p.extent, observer.width, observer.height);
         const glm::vec3 centre(object.model * glm::vec4(bounds.centre(), 1.0f));
         p.eye_distance = double(glm::length(centre - observer.eye));
+        if (observer.range > 0.0f) p.nearest_distance = nearestDistance(bounds, object.model, observer.eye);
     }
     return placed;
 }
@@ -210,12 +227,16 @@ void planTargets(PassPlan& plan, const Scene& scene, const Observer& observer, c
         t.object = object;
         t.slot = slot;
         t.skip = p.skip;
+        // Out of range costs nothing, wherever it is; an object is an occluder at any distance.
+        if (observer.range > 0.0f && p.has_triangles && p.nearest_distance > double(observer.range))
+            t.skip = SkipReason::OutOfRange;
         if (t.skip == SkipReason::None) t.rect = conservativeRect(p.extent, observer.width, observer.height);
         if (t.skip == SkipReason::None && t.rect.empty()) t.skip = SkipReason::NoPixelCentre;  // cannot happen; kept safe
         if (t.skip == SkipReason::None)
             any_planned = true;
         else
-            leaveOut(plan, "target " + scene.objects[std::size_t(object)].name, placementText(p));
+            leaveOut(plan, "target " + scene.objects[std::size_t(object)].name,
+                     t.skip == SkipReason::OutOfRange ? skipReasonText(t.skip) : placementText(p));
     }
     if (any_planned) return;
     plan.target_only_pass = plan.target_only_color = plan.target_only_depth = plan.target_only_depth_texture = false;

@@ -12,7 +12,8 @@
 namespace synvis {
 
 // Why a target gets no passes. Its counts are then 0 and its status "not_in_view".
-enum class SkipReason { None, OutsideFrustum, BehindEye, NoPixelCentre };
+// OutOfRange (farther than Observer::range) gives status "out_of_range"; the others "not_in_view".
+enum class SkipReason { None, OutsideFrustum, BehindEye, NoPixelCentre, OutOfRange };
 const char* skipReasonText(SkipReason reason);  // "outside the view frustum", ...
 
 struct PlannedTarget {

@@ -6,9 +6,13 @@
 #include "core/query/pass_planner.hpp"
 #include "core/counting/reduction_choice.hpp"
 #include "core/query/visibility_query.hpp"
+#include "core/frame/batched_frame.hpp"
+#include "core/frame/frame_layout.hpp"
+#include "core/util/clock.hpp"
 
 #include <optional>
 #include <set>
+#include <thread>
 
 #include "core/query/session_access.hpp"
 #include "core/rhi/device_declaration.hpp"
@@ -22,6 +26,39 @@ std::string selectionLine(const std::string& backend, const std::string& provide
     if (renderer.empty()) renderer = "unknown renderer";
     return backend + " on " + provider + " \u2014 " + renderer + ", GL " + std::to_string(caps.gl_major) + "." +
            std::to_string(caps.gl_minor);
+}
+
+// Why a frame runs one observer and target at a time.
+std::string oneByOneReason(const FrameOptions& options) {
+    if (!options.batch) return "asked for (no batching: each observer and target its own passes)";
+    return "pass images were asked for (--dump-images), and only the one-at-a-time passes have them";
+}
+
+// The reference path as a frame: Session::evaluate for each observer in turn.
+Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observer>& observers, Algorithm algorithm,
+                                     const FrameOptions& options) {
+    const auto t_start = Clock::now();
+    FrameResult frame;
+    frame.not_batched_reason = oneByOneReason(options);
+    QueryOptions query;
+    query.reduction = options.reduction;
+    query.plan = options.plan;
+    query.dump_images_dir = options.dump_images_dir;
+    for (const Observer& observer : observers) {
+        auto result = session.evaluate(observer, algorithm, query);
+        if (!result) {
+            Error error = result.error();
+            error.message = "observer " + observer.name + ": " + error.message;
+            return error;
+        }
+        frame.timing_ms.render += result->timing_ms.render;
+        frame.timing_ms.compare += result->timing_ms.compare;
+        frame.timing_ms.reduce += result->timing_ms.reduce;
+        for (const TargetResult& target : result->targets) frame.pairs_drawn += target.screen_rect.empty() ? 0 : 1;
+        frame.observers.push_back(std::move(*result));
+    }
+    frame.timing_ms.total = msSince(t_start);
+    return frame;
 }
 
 }  // namespace
@@ -39,6 +76,16 @@ struct Session::State {
     std::optional<CalibrationFile> calibration;
     std::string calibration_warning;
     std::set<std::string> said;  // each choice and warning is logged once
+    // A GL context is current on one thread at a time, and the session's was made current where it
+    // was created: a call from another thread would fail inside EGL, or worse inside GLX or OSMesa.
+    std::thread::id owner = std::this_thread::get_id();
+
+    Status onOwnerThread(const char* call) const {
+        if (std::this_thread::get_id() == owner) return {};
+        return badInput(std::string("Session::") + call +
+                        ": called from a thread other than the one that created the session; its GL context "
+                        "belongs to that thread: call it from there, or create a session on each thread");
+    }
 
     void say(LogLevel level, const std::string& message) {
         if (log && said.insert(message).second) log(level, message);
@@ -111,6 +158,7 @@ Status Session::setScene(Scene scene) { return setScene(std::make_shared<const S
 
 Status Session::setScene(std::shared_ptr<const Scene> scene) {
     State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("setScene"));
     if (!scene) return badInput("Session::setScene: no scene (a null pointer)");
     SYNVIS_TRY(s.context->makeCurrent());
     for (const Object& o : scene->objects)
@@ -128,6 +176,7 @@ const Scene* Session::scene() const { return state_->scene.get(); }
 
 Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
     State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("evaluate"));
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
     SYNVIS_TRY(s.context->makeCurrent());
     // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
@@ -150,6 +199,7 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
 }
 
 std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
+    if (Status thread = state_->onOwnerThread("explain"); !thread) return thread.error().message;
     if (!state_->scene) return "no scene: call Session::setScene first";
     const PassPlan plan = planPasses(*state_->scene, observer, algorithm, {options.plan});
     std::string text = explainPlan(plan, *state_->scene, observer, algorithm);
@@ -158,6 +208,41 @@ std::string Session::explain(const Observer& observer, Algorithm algorithm, cons
         text += "reduction auto: " + choice.reduction.name() + " (" + choice.reason + ")\n";
     }
     return text;
+}
+
+Result<FrameResult> Session::evaluateFrame(const std::vector<Observer>& observers, Algorithm algorithm,
+                                          const FrameOptions& options) {
+    State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("evaluateFrame"));
+    if (!s.scene) return badInput("no scene: call Session::setScene before evaluateFrame");
+    SYNVIS_TRY(s.context->makeCurrent());
+    if (!options.batch || !options.dump_images_dir.empty()) return evaluateOneByOne(*this, observers, algorithm, options);
+    auto frame = runBatchedFrame(*s.device, *s.resources, *s.scene, observers, algorithm, options);
+    if (!frame) return frame.error();
+    for (QueryResult& result : frame->observers) {
+        result.context = s.context->provider();
+        result.backend_reason = s.reason;
+        for (const std::string& warning : result.warnings)
+            s.say(LogLevel::Warning, "observer " + result.observer + ", " + algorithmName(algorithm) + ": " + warning);
+    }
+    return frame;
+}
+
+std::string Session::explainFrame(const std::vector<Observer>& observers, Algorithm algorithm,
+                                  const FrameOptions& options) const {
+    if (Status thread = state_->onOwnerThread("explainFrame"); !thread) return thread.error().message;
+    if (!state_->scene) return "no scene: call Session::setScene first";
+    if (!options.batch || !options.dump_images_dir.empty()) {
+        std::string text = "one at a time: " + oneByOneReason(options) + "\n";
+        QueryOptions query;
+        query.reduction = options.reduction;
+        query.plan = options.plan;
+        for (const Observer& observer : observers) text += explain(observer, algorithm, query);
+        return text;
+    }
+    auto layout = batchedFrameLayout(*state_->device, *state_->scene, observers, algorithm, options);
+    if (!layout) return "no batched frame: " + layout.error().message + "\n";
+    return explainLayout(*layout, *state_->scene, algorithm);
 }
 
 std::string Session::backendName() const { return state_->device->name(); }

@@ -11,180 +11,43 @@
 #include "core/counting/reduction_support.hpp"
 #include "core/query/pass_images.hpp"
 #include "core/query/pass_planner.hpp"
+#include "core/query/query_passes.hpp"
 #include "core/util/clock.hpp"
 
 namespace synvis {
-namespace {
-
-
-Status checkSize(const Observer& o, const rhi::DeviceDeclaration& device) {
-    const int max_w = device.max_target_width, max_h = device.max_target_height;
-    if (o.width < 1 || o.height < 1 || o.width > max_w || o.height > max_h)
-        return badInput("observer '" + o.name + "': size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                        " is outside what this context supports (1.." + std::to_string(max_w) + " x 1.." +
-                        std::to_string(max_h) + ")");
-    return {};
-}
-
-// The whole scene's attachments, as planned: colour and/or IDs, a depth buffer always (occlusion).
-rhi::RenderTargetDesc sceneTargetDesc(const PassPlan& plan, int w, int h) {
-    rhi::RenderTargetDesc d{"scene", w, h, {}, true, plan.scene_depth_texture};
-    if (plan.scene_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
-    if (plan.scene_id) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
-    return d;
-}
-
-// The target alone: its ID (coverage) always, its shaded colour and depth where planned.
-rhi::RenderTargetDesc targetOnlyDesc(const PassPlan& plan, int w, int h) {
-    rhi::RenderTargetDesc d{"target-only", w, h, {}, plan.target_only_depth || plan.target_only_depth_texture,
-                            plan.target_only_depth_texture};
-    if (plan.target_only_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
-    d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
-    return d;
-}
-
-rhi::TextureId attachmentWithRole(rhi::Device& device, rhi::RenderTargetId target, const rhi::RenderTargetDesc& desc,
-                                  rhi::AttachmentRole role) {
-    for (std::size_t i = 0; i < desc.colors.size(); ++i)
-        if (desc.colors[i].role == role) return device.attachment(target, int(i));
-    return 0;
-}
-
-// Shadows need depth textures and a shadowing light among the first kMaxDirectionalLights.
-Status shadowsUsable(const Caps& caps, const Lighting& lighting) {
-    if (!caps.depth_texture)
-        return unavailable("shadows need depth textures (GL 1.4 / ARB_depth_texture), which this context lacks: "
-                           "the scene is rendered without shadows");
-    if (lighting.shadow_light < 0)
-        return unavailable("the directional light with \"shadows\": true comes after the first " +
-                           std::to_string(kMaxDirectionalLights) + " directional lights, which are all that are drawn: " +
-                           "the scene is rendered without shadows");
-    return {};
-}
-
-Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, const ShadowProjection& shadow,
-                                     const std::vector<int>& casters, int slot, std::string label,
-                                     std::optional<rhi::Rect> scissor = std::nullopt) {
-    rhi::ShadowMapPassDesc pass;
-    pass.label = std::move(label);
-    pass.slot = slot;
-    pass.size = shadow.size;
-    pass.scissor = scissor;
-    for (int i : casters) pass.casters.push_back({i, 0, shadow.casterMatrix(scene.objects[std::size_t(i)].model)});
-    return device.drawShadowMap(pass);
-}
-
-// The shadow map's projection where the plan has a shadow pass and the context can draw one; why
-// not, in `warnings`, where it cannot.
-ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, const Observer& observer,
-                                     const rhi::Device& device, std::vector<std::string>& warnings) {
-    if (!plan.shadows) return {};
-    if (shadowingLightCount(scene) > 1)
-        warnings.push_back("more than one directional light has \"shadows\": true; only the first casts them");
-    const Lighting lighting = lightingOf(scene);
-    if (Status usable = shadowsUsable(device.caps(), lighting); !usable) {
-        warnings.push_back(usable.error().message);
-        return {};
-    }
-    return fitShadowProjection(scene, observer, plan.shadow_casters, lighting.to_light[lighting.shadow_light],
-                               std::min(device.declaration().max_target_width, device.declaration().max_target_height));
-}
-
-// One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
-// own map, in the same projection, so its self-shadows fall where they fall in the whole scene).
-Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
-                                           const PassPlan& plan, const ShadowProjection& shadow,
-                                           const PlannedTarget& planned, const glm::mat4& mvp,
-                                           const glm::vec4& clear_color) {
-    const Object& object = scene.objects[std::size_t(planned.object)];
-    rhi::ScenePassDesc alone;
-    alone.label = "target only: " + object.name;
-    alone.scissor = planned.rect;
-    alone.clear_color = clear_color;
-    alone.eye = observer.eye;
-    alone.fog = false;
-    alone.draws = {{planned.object, targetId(planned.slot), mvp}};
-    if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
-        auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
-                                 shadow.texelRect(scene, planned.object));
-        if (!map) return map.error();
-        alone.shadow_map = *map;
-        alone.draws[0].shadow_lookup = shadow.lookupMatrix(object.model);
-    }
-    return alone;
-}
-
-// Ends the device's GPU timer on every way out of a query, errors included.
-class GpuTimerScope {
-public:
-    explicit GpuTimerScope(rhi::Device& device) : device_(device) { device_.beginGpuTimer(); }
-    ~GpuTimerScope() {
-        if (!stopped_) device_.endGpuTimer();
-    }
-    double stop() {
-        stopped_ = true;
-        return device_.endGpuTimer();
-    }
-
-private:
-    rhi::Device& device_;
-    bool stopped_ = false;
-};
-
-}  // namespace
 
 Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& resources, const Scene& scene,
                                        const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
     const auto t_start = Clock::now();
     const rhi::DeviceDeclaration& declared = device.declaration();
-    SYNVIS_TRY(checkSize(observer, declared));
+    SYNVIS_TRY(checkObserverSize(observer, declared));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
     const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;
     SYNVIS_TRY(prepareReduction(device, resources, *reduction, compared));
-    const bool on_gpu = !declared.compares_on_cpu;
     const int w = observer.width, h = observer.height;
     const AlgorithmNeeds needs = needsOf(compared);
-    PassImages images(options.dump_images_dir, observer.name, algorithmName(algorithm));
+    PassImages images(options, observer.name, algorithmName(algorithm));
 
     QueryResult result;
     result.observer = observer.name;
     result.algorithm = algorithmName(algorithm);
     result.backend = device.name();
     result.reduction = reduction->name();
-    result.count_encoding = !on_gpu ? "cpu"
-                            : reduction->kind == Reduction::Kind::Occlusion ? "samples-passed"
-                            : reduction->kind == Reduction::Kind::Compute   ? "atomic-uint64"
-                            : reduction->kind == Reduction::Kind::Mipmap    ? "float32-mipmap"
-                                                                            : countEncodingName(classBufferEncoding(device));
+    result.count_encoding = countEncodingText(device, *reduction);
     result.width = w;
     result.height = h;
 
     GpuTimerScope gpu_timer(device);
     const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device, result.warnings);
 
-    // Whole scene, as planned: targets in their own IDs, everything else "other".
-    const std::vector<int> targets = scene.targetIndices();
-    std::vector<std::uint32_t> id_of(scene.objects.size(), kOtherId);
-    for (std::size_t slot = 0; slot < targets.size(); ++slot) id_of[std::size_t(targets[slot])] = targetId(int(slot));
-    std::vector<glm::mat4> mvp_of;
-    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(observer, object.model));
-    rhi::ScenePassDesc scene_pass;
-    scene_pass.label = "whole scene";
-    scene_pass.clear_color = glm::vec4(scene.background, 1.0f);
-    scene_pass.eye = observer.eye;
-    for (int i : plan.scene_draws) scene_pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
-
+    const std::vector<glm::mat4> mvp_of = objectMatrices(scene, observer);
     const auto t_render = Clock::now();
-    if (shadow.valid) {
-        auto map = drawShadowMap(device, scene, shadow, plan.shadow_casters, 0, "shadow map: whole scene");
-        if (!map) return map.error();
-        scene_pass.shadow_map = *map;
-        for (rhi::ObjectDraw& draw : scene_pass.draws)
-            draw.shadow_lookup = shadow.lookupMatrix(scene.objects[std::size_t(draw.object)].model);
-    }
+    auto whole = wholeScenePass(device, scene, observer, plan, shadow, mvp_of);
+    if (!whole) return whole.error();
+    const rhi::ScenePassDesc& scene_pass = *whole;
     const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(plan, w, h);
     auto scene_target = resources.target(scene_desc);
     if (!scene_target) return scene_target.error();
@@ -213,13 +76,12 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     std::vector<std::pair<std::size_t, std::size_t>> counted;  // (index in result.targets, ticket)
     for (const PlannedTarget& planned : plan.targets) {
         const Object& object = scene.objects[std::size_t(planned.object)];
-        TargetResult& target = result.targets.emplace_back();
-        target.name = object.name;
         if (planned.skip != SkipReason::None || planned.rect.empty() || !target_rt) {
-            target.not_in_view_reason = skipReasonText(planned.skip);
-            finaliseCounts(target);
+            result.targets.push_back(skippedTarget(object.name, planned.skip));
             continue;
         }
+        TargetResult& target = result.targets.emplace_back();
+        target.name = object.name;
         target.screen_rect = planned.rect;
         const glm::mat4 mvp = mvp_of[std::size_t(planned.object)];
 

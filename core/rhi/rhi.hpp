@@ -76,6 +76,11 @@ struct ObjectDraw {
 struct ScenePassDesc {
     std::string label;
     std::optional<Rect> scissor;  // clear and draw only here
+    // Where the observer's whole view lies in the target (default: the whole target). A batched
+    // frame puts many views in one target at integer offsets, and a target's rectangle of a view
+    // into an atlas; the offset may be negative. With the same size, rasterisation is the view's
+    // own shifted by whole pixels (tests/test_batched_frame.cpp holds every back end to that).
+    std::optional<Rect> viewport;
     glm::vec4 clear_color{0.0f};  // for ShadedColor attachments (ObjectId clears to 0)
     glm::vec3 eye{0.0f};          // world-space eye, for two-sided lighting and fog
     bool fog = true;              // false for a target alone: fog lies between eye and target

@@ -1,5 +1,6 @@
 #include "core/scene/image_io.hpp"
 
+#include "core/scene/image_guards.hpp"
 #include "core/scene/input_limits.hpp"
 
 #include <cstring>
@@ -31,12 +32,17 @@ Result<Image> loadImageRgba8(const std::string& path, const SceneLimits& limits)
     Result<std::string> read =
         readWholeFile(path, "texture", limits.max_texture_file_bytes, "SceneLimits::max_texture_file_bytes");
     if (!read) return read.error();
-    const std::string& file = *read;
+    return decodeImageRgba8(*read, path, limits);
+}
+
+Result<Image> decodeImageRgba8(const std::string& file, const std::string& path, const SceneLimits& limits) {
     if (file.empty()) return badInput(path + ": image file is empty");
     const auto* bytes = reinterpret_cast<const stbi_uc*>(file.data());
     if (file.size() > std::size_t(std::numeric_limits<int>::max()))
         return badInput(path + ": image file too large for the image decoder (2 GiB at most)");
     const int size = int(file.size());
+    if (const std::string why = whyStbCannotDecode(file); !why.empty())
+        return badInput(path + ": not a readable image: " + why);
 
     // The header's size is checked before anything is decoded: a small PNG may claim 65536 x 65536.
     int width = 0, height = 0, channels_in_file = 0;
@@ -44,6 +50,10 @@ Result<Image> loadImageRgba8(const std::string& path, const SceneLimits& limits)
         const char* why = stbi_failure_reason();
         return badInput(path + ": not a readable image: " + (why ? why : "unknown error"));
     }
+    // stb's PNM reader accepts a header of 0 x 0 (found by fuzz_image): nothing a texture can be.
+    if (width <= 0 || height <= 0)
+        return badInput(path + ": the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                        "; expected at least 1x1 texels");
     const std::uint64_t decoded = std::uint64_t(width) * std::uint64_t(height) * 4u;
     if (width > limits.max_texture_side || height > limits.max_texture_side)
         return badInput(path + ": the image is " + std::to_string(width) + "x" + std::to_string(height) +

@@ -76,14 +76,17 @@ std::string drawableStatements(const std::string& text) {
 Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_bytes) {
     Result<std::string> text = readWholeFile(path, "OBJ file", max_file_bytes, "SceneLimits::max_obj_file_bytes");
     if (!text) return text.error();
+    return parseObjMesh(*text, path);
+}
 
+Result<MeshData> parseObjMesh(const std::string& obj_text, const std::string& path) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
     // From the text with an empty material library: no path inside an OBJ can reach outside its
     // folder (synvis draws the scene file's materials).
-    if (!reader.ParseFromString(drawableStatements(*text), std::string(), config)) {
+    if (!reader.ParseFromString(drawableStatements(obj_text), std::string(), config)) {
         std::string why = reader.Error();
         while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
         return badInput(path + ": cannot parse OBJ file: " + (why.empty() ? "unknown error" : why));

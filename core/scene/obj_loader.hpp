@@ -19,4 +19,8 @@ namespace synvis {
 // The file must be a regular file of at most `max_file_bytes`; its material libraries are never opened.
 Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_bytes = SceneLimits{}.max_obj_file_bytes);
 
+// The same from an OBJ text already in memory (the fuzz target's way in, with no file system);
+// `source_name` starts every message and its stem names the mesh.
+Result<MeshData> parseObjMesh(const std::string& text, const std::string& source_name);
+
 }  // namespace synvis

@@ -601,7 +601,7 @@ private:
     Result<Observer> readObserver(const json& spec, const std::string& path) const {
         if (!spec.is_object()) return expected(path, "an object with \"eye\", \"look_at\", ...", &spec);
         SYNVIS_TRY(checkKeys(
-            spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far"}));
+            spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far", "range"}));
         Observer observer;
         if (const json* name = find(spec, "name")) {
             auto parsed = readString(*name, jsonMember(path, "name"), "a non-empty string");
@@ -668,6 +668,11 @@ private:
             what << "a finite number greater than near (" << observer.near_plane << ")";
             const json default_far = observer.far_plane;
             return expected(jsonMember(path, "far"), what.str(), far_value ? far_value : &default_far);
+        }
+        if (const json* range = find(spec, "range")) {
+            auto parsed = readPositive(*range, jsonMember(path, "range"));
+            SYNVIS_TRY(parsed);
+            observer.range = float(*parsed);
         }
         return observer;
     }

@@ -158,6 +158,8 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
     run.add_flag("--no-plan", options.no_plan,
                  "Unplanned run, for comparison: draw everything, keep every attachment, every target over "
                  "the whole view");
+    run.add_flag("--no-batch", options.no_batch,
+                 "Each observer and each target its own passes (the reference path), not one batched frame");
     run.add_option("--frames", options.frames,
                    "Evaluate each query N times: the first warms up (shader compiles, allocations), timings "
                    "are the medians of the rest, and every frame must give the same counts")

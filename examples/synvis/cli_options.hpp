@@ -28,6 +28,7 @@ struct RunOptions {
     std::string dump_images_dir;
     bool explain = false;  // print the pass plan and what it leaves out
     bool no_plan = false;  // the unplanned run: everything drawn, every target over the whole view
+    bool no_batch = false;  // each observer and target its own passes (the reference path), not one batched frame
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     std::string disable;
     std::vector<std::string> limits;  // --limit NAME=VALUE, SceneLimits fields

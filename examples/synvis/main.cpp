@@ -39,14 +39,16 @@ int runCli(int argc, char** argv) {
     addInfoOptions(*info, info_options);
 
     CLI::App* bench = app.add_subcommand(
-        "bench", "Benchmarks: reduction crossover, error against run time, performance bars");
+        "bench", "Benchmarks: reduction crossover, error against run time, performance bars, scale");
     bench->require_subcommand(1);
     CrossoverOptions* crossover_options = nullptr;
     AccuracyOptions* accuracy_options = nullptr;
     BarsOptions* bars_options = nullptr;
+    ScaleOptions* scale_options = nullptr;
     CLI::App* crossover = addCrossoverCommand(*bench, crossover_options);
     CLI::App* accuracy = addAccuracyCommand(*bench, accuracy_options);
     CLI::App* bars = addBarsCommand(*bench, bars_options);
+    CLI::App* scale = addScaleCommand(*bench, scale_options);
     CalibrateOptions* calibrate_options = nullptr;
     CLI::App* calibrate = addCalibrateCommand(app, calibrate_options);
 
@@ -59,6 +61,7 @@ int runCli(int argc, char** argv) {
                            : crossover->parsed() ? "synvis bench crossover --help"
                            : accuracy->parsed()  ? "synvis bench accuracy --help"
                            : bars->parsed()      ? "synvis bench bars --help"
+                           : scale->parsed()     ? "synvis bench scale --help"
                            : bench->parsed()     ? "synvis bench --help"
                            : calibrate->parsed() ? "synvis calibrate --help"
                                                  : "synvis --help";
@@ -78,6 +81,7 @@ int runCli(int argc, char** argv) {
     if (crossover->parsed()) return crossoverCommand(*crossover_options);
     if (accuracy->parsed()) return accuracyCommand(*accuracy_options);
     if (bars->parsed()) return barsCommand(*bars_options);
+    if (scale->parsed()) return scaleCommand(*scale_options);
     if (calibrate->parsed()) return calibrateCommand(*calibrate_options);
     return infoCommand(info_options);
 }

@@ -128,37 +128,63 @@ bool sameCounts(const QueryResult& a, const QueryResult& b) {
     return true;
 }
 
-// Runs one query `frames` times; images are dumped from the last frame only.
-Result<QueryResult> evaluateFrames(Session& session, const Observer& observer, Algorithm algorithm,
-                                   const QueryOptions& query, int frames) {
-    QueryOptions quiet = query;
+// The medians of frames 1.. (frame 0 warms up) of each timing field.
+TimingMs medianTiming(const std::vector<TimingMs>& runs) {
+    if (runs.size() < 2) return runs.back();
+    const auto pick = [&](double TimingMs::*field) {
+        std::vector<double> v;
+        for (std::size_t i = 1; i < runs.size(); ++i) v.push_back(runs[i].*field);
+        return median(v);
+    };
+    return {pick(&TimingMs::render), pick(&TimingMs::compare), pick(&TimingMs::reduce), pick(&TimingMs::total),
+            pick(&TimingMs::gpu)};
+}
+
+// Runs the frame `frames` times; images are dumped from the last frame only. Every frame must give
+// the first one's counts; timings are medians.
+Result<FrameResult> evaluateFrames(Session& session, const std::vector<Observer>& observers, Algorithm algorithm,
+                                   const FrameOptions& options, int frames) {
+    FrameOptions quiet = options;
     quiet.dump_images_dir.clear();
-    std::vector<QueryResult> runs;
+    std::vector<FrameResult> runs;
     // Long runs say how far they are, every few seconds, on stderr.
     auto last_progress = std::chrono::steady_clock::now();
     for (int frame = 0; frame < frames; ++frame) {
         if (std::chrono::steady_clock::now() - last_progress > std::chrono::seconds(3)) {
-            printMessage("observer " + observer.name + ", " + algorithmName(algorithm) + ": frame " +
-                         std::to_string(frame + 1) + " of " + std::to_string(frames));
+            printMessage(std::string(algorithmName(algorithm)) + ": frame " + std::to_string(frame + 1) + " of " +
+                         std::to_string(frames));
             last_progress = std::chrono::steady_clock::now();
         }
-        Result<QueryResult> result = session.evaluate(observer, algorithm, frame + 1 == frames ? query : quiet);
+        Result<FrameResult> result = session.evaluateFrame(observers, algorithm, frame + 1 == frames ? options : quiet);
         if (!result) return result.error();
-        if (!runs.empty() && !sameCounts(runs.front(), *result))
-            return internalError("frame " + std::to_string(frame) + " gave other counts than frame 0");
+        if (!runs.empty())
+            for (std::size_t o = 0; o < result->observers.size(); ++o)
+                if (!sameCounts(runs.front().observers[o], result->observers[o]))
+                    return internalError("observer " + result->observers[o].observer + ": frame " +
+                                         std::to_string(frame) + " gave other counts than frame 0");
         runs.push_back(std::move(*result));
     }
-    QueryResult last = runs.back();
-    if (frames > 1) {
-        const auto pick = [&](double TimingMs::*field) {
-            std::vector<double> v;
-            for (std::size_t i = 1; i < runs.size(); ++i) v.push_back(runs[i].timing_ms.*field);
-            return median(v);
-        };
-        last.timing_ms = {pick(&TimingMs::render), pick(&TimingMs::compare), pick(&TimingMs::reduce),
-                          pick(&TimingMs::total), pick(&TimingMs::gpu)};
+    FrameResult last = runs.back();
+    std::vector<TimingMs> frame_times;
+    for (const FrameResult& run : runs) frame_times.push_back(run.timing_ms);
+    last.timing_ms = medianTiming(frame_times);
+    for (std::size_t o = 0; o < last.observers.size(); ++o) {
+        std::vector<TimingMs> times;
+        for (const FrameResult& run : runs) times.push_back(run.observers[o].timing_ms);
+        last.observers[o].timing_ms = medianTiming(times);
     }
     return last;
+}
+
+// A reduction named on the command line is a reduction experiment: the one-at-a-time path is the
+// one that reduces (a batched frame counts from one read-back per page).
+FrameOptions frameOptionsFor(const RunOptions& options) {
+    FrameOptions frame;
+    frame.reduction = *parseReduction(options.reduction);  // validated by the option
+    frame.batch = !options.no_batch && frame.reduction.kind == Reduction::Kind::Auto;
+    frame.plan = !options.no_plan;
+    frame.dump_images_dir = options.dump_images_dir;
+    return frame;
 }
 
 }  // namespace
@@ -176,10 +202,7 @@ int runCommand(const RunOptions& options) {
     if (!observers) return reportError(observers.error());
     const std::vector<Algorithm> algorithms = selectAlgorithms(options.algorithm);
 
-    QueryOptions query;
-    query.reduction = *parseReduction(options.reduction);  // validated by the option
-    query.dump_images_dir = options.dump_images_dir;
-    query.plan = !options.no_plan;
+    const FrameOptions frame_options = frameOptionsFor(options);
     if (Status prepared = prepareDumpDirectory(options.dump_images_dir); !prepared)
         return reportError(prepared.error());
 
@@ -202,30 +225,31 @@ int runCommand(const RunOptions& options) {
         return reportError(fits.error());
     if (Status uploaded = session.setScene(shared_scene); !uploaded) return reportError(uploaded.error());
 
+    // One frame per algorithm, every selected observer in it; printed observer by observer.
+    std::vector<std::vector<QueryResult>> by_algorithm;
+    for (Algorithm algorithm : algorithms) {
+        if (options.explain) std::cerr << session.explainFrame(*observers, algorithm, frame_options) << "\n";
+        Result<FrameResult> frame = evaluateFrames(session, *observers, algorithm, frame_options, options.frames);
+        if (!frame) {
+            Error error = frame.error();
+            error.message = std::string(algorithmName(algorithm)) + ": " + error.message;
+            return reportError(error);
+        }
+        by_algorithm.push_back(std::move(frame->observers));
+    }
+    // Warnings reached stderr through the session's log.
     std::vector<QueryResult> results;
-    bool first_table = true;
-    for (const Observer& observer : *observers) {
-        for (Algorithm algorithm : algorithms) {
-            if (options.explain) std::cerr << session.explain(observer, algorithm, query) << "\n";
-            Result<QueryResult> result = evaluateFrames(session, observer, algorithm, query, options.frames);
-            if (!result) {
-                Error error = result.error();
-                error.message =
-                    "observer " + observer.name + ", " + algorithmName(algorithm) + ": " + error.message;
-                return reportError(error);
-            }
-            // Warnings reached stderr through the session's log.
-            const bool keep = options.json || !options.output_path.empty();
+    for (std::size_t o = 0; o < observers->size(); ++o) {
+        for (std::size_t a = 0; a < algorithms.size(); ++a) {
+            const QueryResult& result = by_algorithm[a][o];
             if (!options.json) {
-                // Tables are printed as they come, so a long run shows progress.
-                if (!first_table) resultOutput() << "\n";
-                first_table = false;
-                printTable(resultOutput(), *result);
-                resultOutput().flush();
+                if (o + a > 0) resultOutput() << "\n";
+                printTable(resultOutput(), result);
             }
-            if (keep) results.push_back(std::move(*result));
+            results.push_back(result);
         }
     }
+    resultOutput().flush();
     const std::string document = toJsonArray(results);
     if (options.json) resultOutput() << document << "\n";
     if (output_file.is_open()) {

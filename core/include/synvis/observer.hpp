@@ -16,6 +16,9 @@ struct Observer {
     int height = 512;
     float near_plane = 0.1f;
     float far_plane = 5000.0f;
+    // Metres; a target whose bounding box lies wholly farther is "out_of_range" and costs nothing.
+    // 0: no limit.
+    float range = 0.0f;
 
     // glm::lookAt(eye, look_at, up) and glm::perspective(radians(fov_y_deg), width/height, near, far).
     glm::mat4 view() const;

@@ -1,10 +1,15 @@
 // The library's front door: a GL context, a back end on it, a scene, and visibility queries.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
+#include <vector>
+
 #include <synvis/algorithm.hpp>
+#include <synvis/frame.hpp>
 #include <synvis/log.hpp>
+#include <synvis/pass_image.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
@@ -24,8 +29,14 @@ struct QueryOptions {
     Reduction reduction;
     bool plan = true;             // false: the unplanned run (everything drawn), for comparison
     std::string dump_images_dir;  // non-empty: write a PNG of every pass there
+    // Set: every pass's picture is handed here as well (in memory, on the calling thread, during
+    // evaluate()); with or without dump_images_dir. Costs a read-back per pass: off by default.
+    std::function<void(const PassImage&)> pass_images;
 };
 
+// A session belongs to the thread that created it (its GL context is current there): setScene,
+// evaluate, evaluateFrame, explain and explainFrame from any other thread are refused with BadInput;
+// destroy it there too.
 class Session {
 public:
     static Result<std::unique_ptr<Session>> create(const SessionOptions& options);
@@ -43,6 +54,14 @@ public:
 
     // What evaluate() would run, and what it leaves out and why (`synvis run --explain`).
     std::string explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {}) const;
+
+    // Every given observer against every target of the scene as one frame (batched unless the
+    // options say otherwise; <synvis/frame.hpp>). Same counts as evaluate() per observer.
+    Result<FrameResult> evaluateFrame(const std::vector<Observer>& observers, Algorithm algorithm,
+                                      const FrameOptions& options = {});
+    // The frame's passes: pages, tiles, atlas pages, read-backs, and what was left out.
+    std::string explainFrame(const std::vector<Observer>& observers, Algorithm algorithm,
+                             const FrameOptions& options = {}) const;
 
     std::string backendName() const;         // "fbo-mrt"
     std::string contextName() const;         // "egl"

@@ -1,10 +1,12 @@
-// synvis's public API in one include: sessions, scenes, results, the log and the version.
+// synvis's public API in one include: sessions, worlds and frames, scenes, results, the log and the version.
 #pragma once
 
 #include <synvis/algorithm.hpp>
 #include <synvis/default_scene.hpp>
+#include <synvis/frame.hpp>
 #include <synvis/log.hpp>
 #include <synvis/observer.hpp>
+#include <synvis/pass_image.hpp>
 #include <synvis/pixel_rect.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
@@ -13,3 +15,4 @@
 #include <synvis/session.hpp>
 #include <synvis/status.hpp>
 #include <synvis/version.hpp>
+#include <synvis/world.hpp>

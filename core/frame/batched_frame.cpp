@@ -1,0 +1,204 @@
+#include "core/frame/batched_frame.hpp"
+
+#include <algorithm>
+
+#include "core/counting/class_counting.hpp"
+#include "core/frame/page_pixels.hpp"
+#include "core/query/pixel_compare.hpp"
+#include "core/query/query_passes.hpp"
+#include "core/util/clock.hpp"
+
+namespace synvis {
+namespace {
+
+// What the frame's compares read: the union of every observer's algorithm needs.
+AlgorithmNeeds frameNeeds(const FrameLayout& layout) {
+    AlgorithmNeeds all;
+    for (const ObserverSlot& o : layout.observers) {
+        if (o.page < 0) continue;
+        const AlgorithmNeeds n = needsOf(o.plan.compare_as);
+        all.scene_color |= n.scene_color;
+        all.scene_id |= n.scene_id;
+        all.target_only_color |= n.target_only_color;
+        all.depth_textures |= n.depth_textures;
+    }
+    return all;
+}
+
+// The pages of one kind, made (or grown) to the largest view.
+Result<std::vector<rhi::RenderTargetId>> pagesFor(FrameResources& resources, const rhi::RenderTargetDesc& kind,
+                                                  std::size_t count, const FrameLayout& layout,
+                                                  const rhi::DeviceDeclaration& declared,
+                                                  std::vector<rhi::RenderTargetDesc>& made) {
+    std::vector<rhi::RenderTargetId> ids;
+    made.clear();
+    for (std::size_t p = 0; p < count; ++p) {
+        rhi::RenderTargetDesc desc = kind;
+        desc.label = kind.label + " " + std::to_string(p);
+        desc.width = layout.page_width;
+        desc.height = layout.page_height;
+        rhi::RenderTargetDesc actual;
+        auto id = resources.page(desc, declared.max_target_width, declared.max_target_height, &actual);
+        if (!id) return id.error();
+        ids.push_back(*id);
+        made.push_back(actual);
+    }
+    return ids;
+}
+
+// One pair's classes: the scene page and the atlas page both hold the pair's pixels where they lie
+// in the observer's view.
+ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePixels& scene, const PagePixels& atlas) {
+    static const std::uint8_t kNone[4] = {0, 0, 0, 0};
+    const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
+    const std::uint32_t id = targetId(planned.slot);
+    const rhi::Rect& r = planned.rect;
+    ClassCounts counts;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        for (int x = r.x; x < r.x + r.width; ++x) {
+            PixelInputs in;
+            in.target_only_id = atlas.idAt(x, y);
+            if (in.target_only_id != id) continue;  // not covered: nothing to count
+            const std::uint8_t* scene_rgba = scene.colorAt(x, y);
+            const std::uint8_t* target_rgba = atlas.colorAt(x, y);
+            in.scene_rgba = scene_rgba ? scene_rgba : kNone;
+            in.target_rgba = target_rgba ? target_rgba : kNone;
+            in.scene_id = scene.idAt(x, y);
+            in.scene_depth = scene.depthAt(x, y);
+            in.target_depth = atlas.depthAt(x, y);
+            const PixelClass c = classifyPixel(o.plan.compare_as, id, in);
+            counts.covered += c.covered;
+            counts.visible += c.visible;
+            counts.hazy += c.hazy;
+            counts.difference_sum += std::uint64_t(c.color_difference);
+        }
+    }
+    return counts;
+}
+
+}  // namespace
+
+Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& scene,
+                                       const std::vector<Observer>& observers, Algorithm algorithm,
+                                       const FrameOptions& options) {
+    for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
+    return layoutFrame(scene, observers, algorithm, options.plan);
+}
+
+Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resources, const Scene& scene,
+                                    const std::vector<Observer>& observers, Algorithm algorithm,
+                                    const FrameOptions& options) {
+    const auto t_start = Clock::now();
+    auto laid_out = batchedFrameLayout(device, scene, observers, algorithm, options);
+    if (!laid_out) return laid_out.error();
+    const FrameLayout& layout = *laid_out;
+    FrameResult frame;
+    frame.batched = true;
+    frame.scene_pages = int(layout.scene_pages.size());
+    frame.atlas_pages = int(layout.atlas_pages.size());
+    frame.pairs_drawn = int(layout.pairs.size());
+    std::vector<std::vector<std::string>> warnings(layout.observers.size());
+
+    GpuTimerScope gpu_timer(device);
+    const auto t_render = Clock::now();
+    const rhi::DeviceDeclaration& declared = device.declaration();
+    std::vector<rhi::RenderTargetDesc> scene_made, atlas_made;
+    auto scene_rts = pagesFor(resources, layout.scene_desc, layout.scene_pages.size(), layout, declared, scene_made);
+    if (!scene_rts) return scene_rts.error();
+    auto atlas_rts = pagesFor(resources, layout.atlas_desc, layout.atlas_pages.size(), layout, declared, atlas_made);
+    if (!atlas_rts) return atlas_rts.error();
+
+    // Observer by observer: its shadow map (slot 0), its scene where its targets are, then each target
+    // alone (with its own map in slot 1), all at the view's own pixels. Nothing waits in between.
+    const glm::vec4 background(scene.background, 1.0f);
+    std::size_t next_pair = 0;
+    for (std::size_t k = 0; k < layout.observers.size(); ++k) {
+        const ObserverSlot& o = layout.observers[k];
+        if (o.page < 0) continue;
+        const rhi::Rect view{0, 0, o.observer.width, o.observer.height};
+        const ShadowProjection shadow = shadowProjectionFor(o.plan, scene, o.observer, device, warnings[k]);
+        const std::vector<glm::mat4> mvp_of = objectMatrices(scene, o.observer);
+        auto whole = wholeScenePass(device, scene, o.observer, o.plan, shadow, mvp_of);
+        if (!whole) return whole.error();
+        whole->label = "whole scene: " + o.observer.name;
+        whole->viewport = view;
+        whole->scissor = o.region;
+        SYNVIS_TRY(device.drawScene((*scene_rts)[std::size_t(o.page)], *whole));
+        for (; next_pair < layout.pairs.size() && layout.pairs[next_pair].observer == int(k); ++next_pair) {
+            const PairSlot& pair = layout.pairs[next_pair];
+            const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
+            auto alone = targetAlonePass(device, scene, o.observer, o.plan, shadow, planned,
+                                         mvp_of[std::size_t(planned.object)], background);
+            if (!alone) return alone.error();
+            alone->viewport = view;
+            SYNVIS_TRY(device.drawScene((*atlas_rts)[std::size_t(pair.page)], *alone));
+        }
+    }
+    device.finish();
+    frame.timing_ms.render = msSince(t_render);
+
+    // One read-back per page and attachment, of what the page used.
+    const auto t_read = Clock::now();
+    const AlgorithmNeeds needs = frameNeeds(layout);
+    std::vector<PagePixels> scene_pixels(layout.scene_pages.size()), atlas_pixels(layout.atlas_pages.size());
+    for (std::size_t p = 0; p < scene_pixels.size(); ++p)
+        SYNVIS_TRY(readPage(device, (*scene_rts)[p], scene_made[p], layout.scene_pages[p], needs.scene_color,
+                            needs.scene_id, needs.depth_textures, scene_pixels[p]));
+    for (std::size_t p = 0; p < atlas_pixels.size(); ++p)
+        SYNVIS_TRY(readPage(device, (*atlas_rts)[p], atlas_made[p], layout.atlas_pages[p], needs.target_only_color,
+                            true, needs.depth_textures, atlas_pixels[p]));
+    frame.timing_ms.reduce = msSince(t_read);
+
+    const auto t_compare = Clock::now();
+    std::vector<ClassCounts> counts(layout.pairs.size());
+    for (std::size_t p = 0; p < layout.pairs.size(); ++p) {
+        const PairSlot& pair = layout.pairs[p];
+        const ObserverSlot& o = layout.observers[std::size_t(pair.observer)];
+        counts[p] = countPair(o, pair, scene_pixels[std::size_t(o.page)], atlas_pixels[std::size_t(pair.page)]);
+    }
+    frame.timing_ms.compare = msSince(t_compare);
+
+    next_pair = 0;
+    for (std::size_t k = 0; k < layout.observers.size(); ++k) {
+        const ObserverSlot& o = layout.observers[k];
+        QueryResult& result = frame.observers.emplace_back();
+        result.observer = o.observer.name;
+        result.algorithm = algorithmName(algorithm);
+        result.backend = device.name();
+        result.reduction = "frame-readback";
+        result.count_encoding = "cpu";
+        result.width = o.observer.width;
+        result.height = o.observer.height;
+        result.warnings = warnings[k];
+        for (std::size_t t = 0; t < o.plan.targets.size(); ++t) {
+            const PlannedTarget& planned = o.plan.targets[t];
+            const std::string& name = scene.objects[std::size_t(planned.object)].name;
+            const bool drawn = next_pair < layout.pairs.size() && layout.pairs[next_pair].observer == int(k) &&
+                               layout.pairs[next_pair].target == int(t);
+            if (!drawn) {
+                result.targets.push_back(skippedTarget(name, planned.skip));
+                continue;
+            }
+            const ClassCounts& c = counts[next_pair++];
+            TargetResult& target = result.targets.emplace_back();
+            target.name = name;
+            target.screen_rect = planned.rect;
+            target.total = c.covered;
+            target.visible = c.visible;
+            target.hazy = c.hazy;
+            finaliseCounts(target);
+            if (target.hazy > 0) target.mean_color_difference = double(c.difference_sum) / 255.0 / double(target.hazy);
+        }
+    }
+    frame.timing_ms.gpu = gpu_timer.stop();
+    frame.timing_ms.total = msSince(t_start);
+    if (frame.timing_ms.gpu > frame.timing_ms.total + 1.0) frame.timing_ms.gpu = -1.0;
+    // Each observer's share of the frame: what it costs in a batch.
+    const double n = double(std::max<std::size_t>(1, frame.observers.size()));
+    for (QueryResult& result : frame.observers)
+        result.timing_ms = {frame.timing_ms.render / n, frame.timing_ms.compare / n, frame.timing_ms.reduce / n,
+                            frame.timing_ms.total / n, -1.0};
+    return frame;
+}
+
+}  // namespace synvis

@@ -1,0 +1,34 @@
+// A frame: every observer against every target at once (DESIGN.md, "A frame, not a query").
+#pragma once
+#include <string>
+#include <vector>
+
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+
+namespace synvis {
+
+struct FrameOptions {
+    // true: the observers' scene passes and every (observer, target) "target alone" pass drawn
+    // onto a few render targets (pages) with no wait in between, each at its own pixels, counts from
+    // one read-back per page.
+    // false: each observer and each target its own passes (Session::evaluate, the reference path).
+    // Both give the same counts, bit for bit.
+    bool batch = true;
+    Reduction reduction;  // what the one-at-a-time path reduces with (batch = false)
+    bool plan = true;     // false: the unplanned run (everything drawn), for comparison
+    // Non-empty: a PNG of every pass there; such a frame runs one at a time, which has the passes.
+    std::string dump_images_dir;
+};
+
+struct FrameResult {
+    // One per observer, in the order given; each lists the scene's targets in file order.
+    std::vector<QueryResult> observers;
+    TimingMs timing_ms;  // the whole frame (render: drawing; compare: classifying; reduce: read-backs)
+    bool batched = false;
+    std::string not_batched_reason;  // why the frame ran one at a time, when it did
+    int scene_pages = 0, atlas_pages = 0;  // render targets drawn (batched)
+    int pairs_drawn = 0;  // (observer, target) pairs that cost a pass; the rest were out of view or range
+};
+
+}  // namespace synvis

@@ -1,0 +1,78 @@
+// The passes one observer's query is made of, built the same way for the one-at-a-time query
+// (visibility_query.cpp) and the batched frame (core/frame/): the same descriptions, shadow maps and
+// target-alone passes, so the two paths cannot drift apart.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <synvis/reduction.hpp>
+#include <synvis/results.hpp>
+#include <synvis/scene.hpp>
+
+#include "core/query/pass_planner.hpp"
+#include "core/query/shadow_projection.hpp"
+#include "core/rhi/device_declaration.hpp"
+#include "core/rhi/rhi.hpp"
+
+namespace synvis {
+
+// Bad input naming the observer when its size is outside what the device renders.
+Status checkObserverSize(const Observer& observer, const rhi::DeviceDeclaration& device);
+
+// The whole scene's attachments, as planned: colour and/or IDs, a depth buffer always (occlusion).
+rhi::RenderTargetDesc sceneTargetDesc(const PassPlan& plan, int width, int height);
+// The target alone: its ID (coverage) always, its shaded colour and depth where planned.
+rhi::RenderTargetDesc targetOnlyDesc(const PassPlan& plan, int width, int height);
+
+// The texture of the first attachment with `role`, or 0.
+rhi::TextureId attachmentWithRole(const rhi::Device& device, rhi::RenderTargetId target,
+                                  const rhi::RenderTargetDesc& desc, rhi::AttachmentRole role);
+
+// The shadow map's projection where the plan has a shadow pass and the context can draw one; why
+// not, in `warnings`, where it cannot.
+ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, const Observer& observer,
+                                     const rhi::Device& device, std::vector<std::string>& warnings);
+
+// The whole-scene pass as planned: targets in their own IDs, everything else "other"; its shadow map
+// (slot 0) drawn first where `shadow` is valid. `mvp_of` holds each object's matrix for this observer.
+Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scene, const Observer& observer,
+                                          const PassPlan& plan, const ShadowProjection& shadow,
+                                          const std::vector<glm::mat4>& mvp_of);
+
+// Every object's modelViewProjection for this observer.
+std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer);
+
+// One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
+// own map in slot 1, in the same projection, so its self-shadows fall where they fall in the whole
+// scene), limited to its screen rectangle.
+Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
+                                           const PassPlan& plan, const ShadowProjection& shadow,
+                                           const PlannedTarget& planned, const glm::mat4& mvp,
+                                           const glm::vec4& clear_color);
+
+// The result of a target the plan gives no passes: counts 0, status out_of_range or not_in_view.
+TargetResult skippedTarget(const std::string& name, SkipReason skip);
+
+// The name of what holds counts on the GPU for this reduction ("uint32", "samples-passed", "cpu").
+std::string countEncodingText(const rhi::Device& device, const Reduction& reduction);
+
+// Ends the device's GPU timer on every way out of a query, errors included.
+class GpuTimerScope {
+public:
+    explicit GpuTimerScope(rhi::Device& device) : device_(device) { device_.beginGpuTimer(); }
+    ~GpuTimerScope() {
+        if (!stopped_) device_.endGpuTimer();
+    }
+    GpuTimerScope(const GpuTimerScope&) = delete;
+    GpuTimerScope& operator=(const GpuTimerScope&) = delete;
+    double stop() {
+        stopped_ = true;
+        return device_.endGpuTimer();
+    }
+
+private:
+    rhi::Device& device_;
+    bool stopped_ = false;
+};
+
+}  // namespace synvis
