@@ -5,8 +5,8 @@
 #
 # What runs, and what is left out and why (README "Fuzzing and sanitizers"):
 #   - the unit tier (no GL) with ASan, UBSan and LeakSanitizer: no suppression is needed there;
-#   - the GL tier (every context provider that works here: egl, egl-device, egl-pbuffer, osmesa, glx,
-#     glfw under Xvfb) and the cli suite (it runs `synvis info`, which opens every provider) with ASan
+#   - the GL suites named below (every context provider that works here: egl, egl-device, egl-pbuffer,
+#     osmesa, glx, glfw under Xvfb) and the cli suite (it runs `synvis info`, which opens every provider) with ASan
 #     and UBSan but leak checking off: Mesa (llvmpipe, OSMesa) and glvnd leave allocations at exit, and
 #     many sit in driver modules unloaded before LeakSanitizer looks, so their stacks name no module
 #     and no suppression can target them (tests/sanitizers/lsan.supp lists the ones it can name). GL
@@ -54,7 +54,13 @@ ctest_run() {
   fi
 }
 ctest_run -j"$jobs" -L unit -E '^cli$'
-ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest_run -j"$jobs" -L gl -LE package -E '^growth$'
+# The GL suites that reach every line of the library's GL path between them (each back end and
+# context against the truth, the library's contract and misuse, hazy and shadows, batched frames,
+# the GL 2.1 and 1.5 paths, the capability mask); the rest (reductions-gl, legacy-gl21-large,
+# bench-gl, cli-gl, raycast-gl, demo) run the same code again with other sizes and front ends, and
+# would double the step's time (each is 2-3x slower under ASan).
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest_run -j"$jobs" \
+  -R '^(backends|library-gl|contexts-gl|hazy-gl|frame-gl|legacy-gl21|legacy-gl15|capability-mask)$'
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest_run -R '^cli$'
 tested=$(date +%s)
 

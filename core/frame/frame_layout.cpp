@@ -84,7 +84,8 @@ FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observe
 
 std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorithm algorithm) {
     std::ostringstream out;
-    out << "batched frame: " << layout.observers.size() << " observers, " << algorithmName(algorithm) << ", "
+    const std::size_t n = layout.observers.size();
+    out << "batched frame: " << n << (n == 1 ? " observer, " : " observers, ") << algorithmName(algorithm) << ", "
         << layout.pairs.size() << " (observer, target) pairs drawn, every pass at its own pixels\n";
     int step = 0;
     for (std::size_t p = 0; p < layout.scene_pages.size(); ++p) {
@@ -93,7 +94,8 @@ std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorit
             if (o.page == int(p)) on_page.push_back(&o);
         out << "  " << ++step << ". scene page " << p << " (" << sizeText(layout.page_width, layout.page_height)
             << ", " << rectText(layout.scene_pages[p]) << " used): " << on_page.size()
-            << " whole-scene passes, each cleared and drawn in its targets' bounding box -> "
+            << (on_page.size() == 1 ? " whole-scene pass" : " whole-scene passes")
+            << ", each cleared and drawn in its targets' bounding box -> "
             << attachmentsText(layout.scene_desc) << "\n";
         for (const ObserverSlot* o : on_page) {
             int pairs = 0;

@@ -30,7 +30,7 @@ std::string selectionLine(const std::string& backend, const std::string& provide
 
 // Why a frame runs one observer and target at a time.
 std::string oneByOneReason(const FrameOptions& options) {
-    if (!options.batch) return "asked for (no batching: each observer and target its own passes)";
+    if (!options.batch) return "no batching asked for: each observer and target its own passes";
     return "pass images were asked for (--dump-images), and only the one-at-a-time passes have them";
 }
 

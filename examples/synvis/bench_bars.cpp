@@ -178,17 +178,19 @@ Result<Bar> manyTargetsAgainstOneOn(const BarsOptions& o, int side, const std::s
     for (int run = -o.warmup; run < o.runs; ++run) {
         for (const Scene* scene : {&sixteen, &one}) {
             SYNVIS_TRY(s.setScene(*scene));
-            auto r = evaluateAuto(s, observer, Algorithm::FalseColor);
-            if (!r) return r.error();
-            reduction = r->reduction;
-            if (run >= 0) (scene == &sixteen ? many_ms : one_ms).push_back(r->timing_ms.total);
+            // The frame a simulation runs: batched (all targets' passes, then one read-back per page).
+            auto frame = s.evaluateFrame({observer}, Algorithm::FalseColor);
+            if (!frame) return frame.error();
+            reduction = frame->observers.front().reduction;
+            if (run >= 0) (scene == &sixteen ? many_ms : one_ms).push_back(frame->timing_ms.total);
         }
     }
     const double m = medianOf(many_ms), n = medianOf(one_ms);
     return Bar{"false-colour with 16 targets vs 1 target (same 16 figures), " + std::to_string(side) + "x" +
                    std::to_string(side),
                m / std::max(n, 1e-6), 1.2, true,
-               "16 targets " + ms(m) + " vs 1 target " + ms(n) + " (" + s.backendName() + ", reduction " + reduction + ")"};
+               "16 targets " + ms(m) + " vs 1 target " + ms(n) + " (" + s.backendName() + ", batched frame, " + reduction +
+                   ")"};
 }
 
 // On each shader back end that runs here, and cpu-readback; the best ratio is the bar, all are shown.

@@ -33,7 +33,7 @@ void printTable(std::ostream& out, const QueryResult& result) {
         "target", "total", "visible", "hazy", "hidden", "visible %", "status"};
     std::vector<std::vector<std::string>> rows;
     for (const TargetResult& target : result.targets) {
-        const bool in_view = target.status != TargetStatus::NotInView;
+        const bool in_view = target.status != TargetStatus::NotInView && target.status != TargetStatus::OutOfRange;
         rows.push_back({target.name, std::to_string(target.total), std::to_string(target.visible),
                         std::to_string(target.hazy), std::to_string(target.hidden),
                         in_view ? formatFixed(100.0 * target.visible_fraction, 2) : "-",
@@ -63,7 +63,9 @@ void printTable(std::ostream& out, const QueryResult& result) {
     for (const auto& row : rows) printRow(row);
 
     const TimingMs& t = result.timing_ms;
-    out << "  timing: render " << formatFixed(t.render, 3) << " ms, compare " << formatFixed(t.compare, 3)
+    // A batched frame's times are the frame's, shared out equally among its observers.
+    out << (result.reduction == "frame-readback" ? "  timing (its share of the batched frame): render "
+                                                 : "  timing: render ") << formatFixed(t.render, 3) << " ms, compare " << formatFixed(t.compare, 3)
         << " ms, reduce " << formatFixed(t.reduce, 3) << " ms, total " << formatFixed(t.total, 3) << " ms";
     if (t.gpu >= 0.0) out << " (GPU timer: " << formatFixed(t.gpu, 3) << " ms)";
     out << "\n";

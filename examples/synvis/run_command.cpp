@@ -228,7 +228,13 @@ int runCommand(const RunOptions& options) {
     // One frame per algorithm, every selected observer in it; printed observer by observer.
     std::vector<std::vector<QueryResult>> by_algorithm;
     for (Algorithm algorithm : algorithms) {
-        if (options.explain) std::cerr << session.explainFrame(*observers, algorithm, frame_options) << "\n";
+        if (options.explain) {
+            if (frame_options.reduction.kind != Reduction::Kind::Auto && !options.no_batch)
+                std::cerr << "one at a time: --reduction " << options.reduction
+                          << " asks for a reduction strategy, which only the one-at-a-time path runs (a batched "
+                             "frame counts from one read-back per page)\n";
+            std::cerr << session.explainFrame(*observers, algorithm, frame_options) << "\n";
+        }
         Result<FrameResult> frame = evaluateFrames(session, *observers, algorithm, frame_options, options.frames);
         if (!frame) {
             Error error = frame.error();
