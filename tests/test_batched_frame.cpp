@@ -34,7 +34,7 @@ namespace {
 
 // Observers of different sizes (tiles of several sizes on a page), boxes among walls, and the
 // effects that make colour and hazy differ from false-colour: translucent walls and shadows.
-Scene mixedScene(int observers, int targets, bool effects) {
+Scene mixedScene(int observers, int targets, bool effects, bool shadows = true) {
     cli::ScaleSceneOptions options;
     options.observers = observers;
     options.targets = targets;
@@ -57,7 +57,7 @@ Scene mixedScene(int observers, int targets, bool effects) {
         scene.materials.push_back(glass);
         for (Object& o : scene.objects)
             if (o.name == "wall 0" || o.name == "wall 3") o.material = int(scene.materials.size()) - 1;
-        scene.lights[1].shadows = true;
+        scene.lights[1].shadows = shadows;
     }
     return scene;
 }
@@ -110,13 +110,16 @@ Result<FrameResult> frameOf(Session& session, const Scene& scene, Algorithm algo
 TEST_SUITE("frame-gl") {
     TEST_CASE("batched frames count what one query at a time counts, on every context, back end, algorithm and reduction") {
         SKIP_WITHOUT_GL();
-        const Scene scene = mixedScene(6, 10, true);
+        // Hazy with shadows: each target alone a pass of its own after its self-shadow map. Colour
+        // and false-colour without: the targets of an atlas page drawn in one pass.
+        const Scene shadowed = mixedScene(6, 10, true), unshadowed = mixedScene(6, 10, true, false);
         for (const std::string& context : contextsUnderTest()) {
             for (const std::string& backend : backendsUnderTest()) {
                 if (!runsOn(backend, context)) continue;
                 auto session = testing::requireSession(context, backend, 128, 128);
-                REQUIRE(session->setScene(scene).ok());
                 for (Algorithm algorithm : allAlgorithms()) {
+                    const Scene& scene = algorithm == Algorithm::Hazy ? shadowed : unshadowed;
+                    REQUIRE(session->setScene(scene).ok());
                     Result<FrameResult> batched = frameOf(*session, scene, algorithm, {});
                     REQUIRE_MESSAGE(batched.ok(), context, "/", backend, ": ", batched.error().message);
                     CHECK(batched->batched);

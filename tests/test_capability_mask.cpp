@@ -128,11 +128,11 @@ void checkAll(const std::vector<TruthScene>& scenes, const std::vector<std::vect
     }
 }
 
-// `synvis run --eye-x 5 --context osmesa --backend fbo-mrt --json` with SYNVIS_DISABLE removed from
+// `synvis run --eye-x 5 --context osmesa --backend fbo-mrt --json --no-batch` with SYNVIS_DISABLE removed from
 // its environment: the unmasked reference for the environment form of the mask.
 std::vector<TargetResult> unmaskedCliCounts(Algorithm algorithm) {
     const std::string args = std::string("run --eye-x 5 --context osmesa --backend fbo-mrt --algorithm ") +
-                             algorithmName(algorithm) + " --json";
+                             algorithmName(algorithm) + " --json --no-batch";
     const CliRun run = runCli(args, "env -u SYNVIS_DISABLE ");
     INFO("synvis ", args, " printed: ", run.out, "; stderr: ", run.err);
     REQUIRE(run.exit_code == 0);

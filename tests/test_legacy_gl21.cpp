@@ -124,7 +124,7 @@ CliRun runCliOnUnmodifiedGl(const std::string& args) {
 // checking that the child really ran fbo-mrt with integer counts.
 std::vector<Evaluation> fboMrtReference(const std::string& args) {
     const CliRun run =
-        runCliOnUnmodifiedGl("run " + args + " --context osmesa --backend fbo-mrt --algorithm all --json");
+        runCliOnUnmodifiedGl("run " + args + " --context osmesa --backend fbo-mrt --algorithm all --json --no-batch");
     INFO("synvis run ", args, ": exit ", run.exit_code, "; stderr: ", run.err);
     REQUIRE(run.exit_code == 0);
     const json results = json::parse(run.out, nullptr, false);

@@ -64,7 +64,9 @@ TEST_SUITE("library-gl") {
             CHECK(pictures.count("figure-target-only") == 1);
             CHECK(pictures.count(algorithm == synvis::Algorithm::Color ? "scene" : "false-color") == 1);
             CHECK(again.size() == pictures.size());
-            for (const auto& [what, picture] : pictures) {
+            for (const auto& entry : pictures) {
+                const std::string& what = entry.first;  // named: clang's CAPTURE cannot take a structured binding
+                const auto& picture = entry.second;
                 CAPTURE(what);
                 CHECK(picture.observer == observer.name);
                 CHECK(picture.algorithm == name);

@@ -152,6 +152,7 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
         const Material& material = scene_->materials[std::size_t(object.material)];
         // The very matrix the shader back ends use, with an identity model-view: same coverage.
         gl_.LoadMatrixf(&draw.mvp[0][0]);
+        gl::applyDrawOverrides(gl_, nullptr, draw);
         gl_.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
         const bool cut_out = material.alpha_cutoff > 0.0f && material.texture >= 0 && !mesh.uvs.empty();
         const bool textured = (shaded || cut_out) && material.texture >= 0 && !mesh.uvs.empty();
@@ -175,7 +176,7 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
             vertex_colors_.resize(mesh.positions.size() * 4);
             for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
                 const glm::vec3 p = glm::vec3(object.model * glm::vec4(mesh.positions[v], 1.0f));
-                const glm::vec3 c = shadePoint(lighting, material.color, p, normal_matrix * mesh.normals[v], pass.eye);
+                const glm::vec3 c = shadePoint(lighting, material.color, p, normal_matrix * mesh.normals[v], draw.eye.value_or(pass.eye));
                 std::memcpy(&vertex_colors_[v * 4], &c[0], sizeof(float) * 3);
                 vertex_colors_[v * 4 + 3] = material.alpha;
             }
@@ -228,6 +229,9 @@ Status CpuReadbackDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePass
         if (role == rhi::AttachmentRole::ShaderOutput) continue;
         // Every attachment pass leaves the same depths; the first one's are kept.
         const bool keep_depth = rt.depth_texture && i == 0;
+        // Draws with a scissor of their own (ObjectDraw::scissor) leave theirs set: each attachment
+        // pass clears the pass's whole region again.
+        gl_.Scissor(region.x, region.y, region.width, region.height);
         if (pass.shadow_map && role == rhi::AttachmentRole::ShadedColor) {
             SYNVIS_TRY(drawShadowedColor(pass, rt.textures[i], region, keep_depth, rt.depth_texture));
         } else {

@@ -70,6 +70,15 @@ Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char*
     return *name;
 }
 
+void applyDrawOverrides(const Functions& gl, const SceneShaderUniforms* uniforms, const rhi::ObjectDraw& draw) {
+    if (draw.scissor) {
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(draw.scissor->x, draw.scissor->y, draw.scissor->width, draw.scissor->height);
+    }
+    if (draw.viewport) gl.Viewport(draw.viewport->x, draw.viewport->y, draw.viewport->width, draw.viewport->height);
+    if (draw.eye && uniforms) gl.Uniform3fv(uniforms->eye, 1, glm::value_ptr(*draw.eye));
+}
+
 void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor) {
     if (scissor) {
         gl.Enable(GL_SCISSOR_TEST);

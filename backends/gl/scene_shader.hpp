@@ -37,6 +37,10 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
 Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char* device);
 
 // The scissor test on, limited to `scissor`, or off where there is none.
+// A draw's own scissor, viewport and eye (ObjectDraw::scissor, ::viewport, ::eye), where it carries them; `uniforms` null
+// for fixed function (no eye uniform).
+void applyDrawOverrides(const Functions& gl, const SceneShaderUniforms* uniforms, const rhi::ObjectDraw& draw);
+
 void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor);
 
 // Depth-only drawing state of a shadow-map pass (colour writes off, slope-scaled offset), and back.

@@ -25,6 +25,7 @@ Status RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id)
             gl_.Disable(GL_BLEND);
         }
         gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
+        gl::applyDrawOverrides(gl_, &scene_uniforms_, draw);
         drawObjectMesh(draw, shadow_texture != 0);
     }
     for (GLuint a = 0; a < 3; ++a) gl_.DisableVertexAttribArray(a);
@@ -45,6 +46,9 @@ Status RttCopyDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc
         const rhi::AttachmentRole role = rt.colors[i].role;
         if (role == rhi::AttachmentRole::ShaderOutput) continue;
         const glm::vec4 clear = role == rhi::AttachmentRole::ShadedColor ? pass.clear_color : glm::vec4(0.0f);
+        // Draws with a scissor of their own (ObjectDraw::scissor) leave theirs set: each attachment
+        // pass clears the pass's whole region again.
+        gl_.Scissor(region.x, region.y, region.width, region.height);
         gl_.ClearColor(clear.r, clear.g, clear.b, clear.a);
         gl_.ClearDepth(1.0);
         gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -108,30 +108,71 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     auto atlas_rts = pagesFor(resources, layout.atlas_desc, layout.atlas_pages.size(), layout, declared, atlas_made);
     if (!atlas_rts) return atlas_rts.error();
 
-    // Observer by observer: its shadow map (slot 0), its scene where its targets are, then each target
-    // alone (with its own map in slot 1), all at the view's own pixels. Nothing waits in between.
+    // Page by page, so that the device switches render targets once per page, not once per pass
+    // (a switch is where a tiling rasteriser such as llvmpipe flushes what it has binned). The
+    // scene pages first, each observer's shadow map (slot 0) right before its pass; then the atlas
+    // pages, each target's own map (slot 1) right before its pass. All at the view's own pixels;
+    // nothing waits in between.
     const glm::vec4 background(scene.background, 1.0f);
-    std::size_t next_pair = 0;
+    std::vector<ShadowProjection> shadows(layout.observers.size());
+    std::vector<std::vector<glm::mat4>> mvps(layout.observers.size());
+    std::vector<std::vector<std::size_t>> on_scene_page(layout.scene_pages.size()), on_atlas_page(layout.atlas_pages.size());
     for (std::size_t k = 0; k < layout.observers.size(); ++k) {
         const ObserverSlot& o = layout.observers[k];
         if (o.page < 0) continue;
-        const rhi::Rect view{0, 0, o.observer.width, o.observer.height};
-        const ShadowProjection shadow = shadowProjectionFor(o.plan, scene, o.observer, device, warnings[k]);
-        const std::vector<glm::mat4> mvp_of = objectMatrices(scene, o.observer);
-        auto whole = wholeScenePass(device, scene, o.observer, o.plan, shadow, mvp_of);
-        if (!whole) return whole.error();
-        whole->label = "whole scene: " + o.observer.name;
-        whole->viewport = view;
-        whole->scissor = o.region;
-        SYNVIS_TRY(device.drawScene((*scene_rts)[std::size_t(o.page)], *whole));
-        for (; next_pair < layout.pairs.size() && layout.pairs[next_pair].observer == int(k); ++next_pair) {
-            const PairSlot& pair = layout.pairs[next_pair];
+        shadows[k] = shadowProjectionFor(o.plan, scene, o.observer, device, warnings[k]);
+        mvps[k] = objectMatrices(scene, o.observer);
+        on_scene_page[std::size_t(o.page)].push_back(k);
+    }
+    for (std::size_t p = 0; p < layout.pairs.size(); ++p) on_atlas_page[std::size_t(layout.pairs[p].page)].push_back(p);
+    for (std::size_t page = 0; page < on_scene_page.size(); ++page) {
+        for (std::size_t k : on_scene_page[page]) {
+            const ObserverSlot& o = layout.observers[k];
+            auto whole = wholeScenePass(device, scene, o.observer, o.plan, shadows[k], mvps[k]);
+            if (!whole) return whole.error();
+            whole->label = "whole scene: " + o.observer.name;
+            whole->viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
+            whole->scissor = o.region;
+            SYNVIS_TRY(device.drawScene((*scene_rts)[page], *whole));
+        }
+    }
+    for (std::size_t page = 0; page < on_atlas_page.size(); ++page) {
+        // The page's targets that need no shadow map of their own are one pass, cleared once over
+        // what the page uses, each drawn in its rectangle with its observer's viewport and eye. Then
+        // the others, a pass each right after its own map (slot 1); rectangles never overlap.
+        rhi::ScenePassDesc together;
+        together.label = "targets alone: atlas page " + std::to_string(page);
+        together.scissor = layout.atlas_pages[page];
+        together.clear_color = background;
+        together.fog = false;
+        std::vector<std::size_t> apart;
+        for (std::size_t p : on_atlas_page[page]) {
+            const PairSlot& pair = layout.pairs[p];
+            const std::size_t k = std::size_t(pair.observer);
+            const ObserverSlot& o = layout.observers[k];
             const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
-            auto alone = targetAlonePass(device, scene, o.observer, o.plan, shadow, planned,
-                                         mvp_of[std::size_t(planned.object)], background);
+            if (targetAloneHasShadowMap(scene, o.plan, shadows[k], planned)) {
+                apart.push_back(p);
+                continue;
+            }
+            rhi::ObjectDraw draw{planned.object, targetId(planned.slot), mvps[k][std::size_t(planned.object)]};
+            draw.scissor = planned.rect;
+            draw.viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
+            draw.eye = o.observer.eye;
+            together.eye = o.observer.eye;
+            together.draws.push_back(draw);
+        }
+        if (!together.draws.empty()) SYNVIS_TRY(device.drawScene((*atlas_rts)[page], together));
+        for (std::size_t p : apart) {
+            const PairSlot& pair = layout.pairs[p];
+            const std::size_t k = std::size_t(pair.observer);
+            const ObserverSlot& o = layout.observers[k];
+            const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
+            auto alone = targetAlonePass(device, scene, o.observer, o.plan, shadows[k], planned,
+                                         mvps[k][std::size_t(planned.object)], background);
             if (!alone) return alone.error();
-            alone->viewport = view;
-            SYNVIS_TRY(device.drawScene((*atlas_rts)[std::size_t(pair.page)], *alone));
+            alone->viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
+            SYNVIS_TRY(device.drawScene((*atlas_rts)[page], *alone));
         }
     }
     device.finish();
@@ -158,7 +199,7 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     }
     frame.timing_ms.compare = msSince(t_compare);
 
-    next_pair = 0;
+    std::size_t next_pair = 0;
     for (std::size_t k = 0; k < layout.observers.size(); ++k) {
         const ObserverSlot& o = layout.observers[k];
         QueryResult& result = frame.observers.emplace_back();

@@ -22,7 +22,7 @@ public:
     // desc.width x desc.height. Sizes are rounded up to kPageGranule and a page only grows, so a
     // frame whose rectangles change size every frame reuses the same few targets; `actual` gets
     // the size made.
-    static constexpr int kPageGranule = 256;
+    static constexpr int kPageGranule = 16;
     Result<rhi::RenderTargetId> page(const rhi::RenderTargetDesc& desc, int max_width, int max_height,
                                      rhi::RenderTargetDesc* actual);
     // The full-screen program whose fragment shader is shaders/<file>.glsl for each file, in

@@ -109,6 +109,12 @@ Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scen
     return pass;
 }
 
+bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const ShadowProjection& shadow,
+                             const PlannedTarget& planned) {
+    const Object& object = scene.objects[std::size_t(planned.object)];
+    return shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f;
+}
+
 Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
                                            const PassPlan& plan, const ShadowProjection& shadow,
                                            const PlannedTarget& planned, const glm::mat4& mvp,
@@ -121,7 +127,7 @@ Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& sce
     alone.eye = observer.eye;
     alone.fog = false;
     alone.draws = {{planned.object, targetId(planned.slot), mvp}};
-    if (shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f) {
+    if (targetAloneHasShadowMap(scene, plan, shadow, planned)) {
         auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
                                  shadow.texelRect(scene, planned.object));
         if (!map) return map.error();

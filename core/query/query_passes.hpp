@@ -42,6 +42,10 @@ Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scen
 // Every object's modelViewProjection for this observer.
 std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer);
 
+// Whether targetAlonePass draws the target's own shadow map (slot 1) first.
+bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const ShadowProjection& shadow,
+                             const PlannedTarget& planned);
+
 // One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
 // own map in slot 1, in the same projection, so its self-shadows fall where they fall in the whole
 // scene), limited to its screen rectangle.

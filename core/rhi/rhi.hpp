@@ -71,6 +71,12 @@ struct ObjectDraw {
     // With ScenePassDesc::shadow_map: the map's texture space from the object
     // (ShadowProjection::lookupMatrix), through which each fragment finds its shadow-map texel.
     glm::mat4 shadow_lookup{1.0f};
+    // A batched frame draws many targets alone, of many observers, in one pass: each draw then
+    // carries its own scissor (inside the pass's, which the pass clears), its observer's viewport and
+    // its observer's eye (for two-sided lighting and fog). A pass gives them to every draw or to none.
+    std::optional<Rect> scissor;
+    std::optional<Rect> viewport;
+    std::optional<glm::vec3> eye;
 };
 
 struct ScenePassDesc {

@@ -39,6 +39,7 @@ struct ScaleOptions {
     int walls = 40;
     std::string targets_mesh = "box";
     std::string models_dir = "../shared/models";
+    std::vector<std::string> only;  // "16x16x256": observers x targets x side, instead of the grid
 };
 
 namespace {
@@ -140,6 +141,9 @@ CLI::App* addScaleCommand(CLI::App& parent, ScaleOptions*& options) {
         ->type_name("box|models")
         ->check(CLI::IsMember({"box", "models"}))
         ->capture_default_str();
+    c->add_option("--only", storage.only,
+                  "Run only these configurations, each OBSERVERSxTARGETSxSIDE (e.g. 16x16x256 for F2)")
+        ->type_name("OxTxS");
     c->add_option("--models", storage.models_dir, "Where the figure meshes are (for --targets-mesh models)")
         ->type_name("DIR")
         ->capture_default_str();
@@ -176,7 +180,20 @@ int scaleCommand(const ScaleOptions& given) {
         return 1;
     }
     const ScaleRunInfo info{o.algorithm, o.targets_mesh, o.frames};
-    const std::vector<ScaleConfig> grid = scaleGrid(o.quick);
+    std::vector<ScaleConfig> grid = scaleGrid(o.quick);
+    if (!o.only.empty()) {
+        grid.clear();
+        for (const std::string& text : o.only) {
+            ScaleConfig config;
+            char tail = 0;
+            if (std::sscanf(text.c_str(), "%dx%dx%d%c", &config.observers, &config.targets, &config.side, &tail) != 3 ||
+                config.observers < 1 || config.targets < 0 || config.side < 1 || config.side > 4096) {
+                printMessage("--only " + text + ": expected OBSERVERSxTARGETSxSIDE, e.g. 16x16x256");
+                return kExitBadInput;
+            }
+            grid.push_back(config);
+        }
+    }
     printMessage("bench scale: " + std::to_string(grid.size()) + " configurations on " + (*session)->backendName() +
                  " (" + (*session)->contextName() + "), " + o.algorithm + ", " + o.targets_mesh + " targets, " +
                  std::to_string(o.walls) + " walls, " + std::to_string(o.frames) +
