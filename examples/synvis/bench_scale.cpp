@@ -215,7 +215,7 @@ int scaleCommand(const ScaleOptions& given) {
         csv.row(scaleCsvRow(*row, info));
         char progress[64];
         std::snprintf(progress, sizeof progress, "[%zu/%zu, %.0f s] ", i + 1, grid.size(), msSince(start) / 1000.0);
-        printMessage(progress + scaleSummaryLine(*row));
+        printMessage(progress + scaleSummaryLine(*row) + "; batched: " + row->batched_split);
         if (!row->counts_match) {
             mismatches.push_back(configText(config) + ": " + row->mismatch);
             printMessage("COUNTS DIFFER, batched vs one by one: " + mismatches.back());

@@ -106,7 +106,7 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
         row.one_by_one_note = "skipped: about " + seconds(o.one_by_one_estimate_ms) + " a frame, over the budget of " +
                               seconds(o.one_by_one_budget_ms);
     double single_warmup_ms = -1;
-    std::vector<double> batched_ms, single_ms, view_ms, rect_ms, los_ms;
+    std::vector<double> batched_ms, single_ms, view_ms, rect_ms, los_ms, render_ms, read_ms, compare_ms;
 
     // Frame -1 warms up (shaders, uploads, caches); each method runs once per frame, in turn.
     for (int frame = -1; frame < o.frames; ++frame) {
@@ -114,7 +114,12 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
         Result<FrameResult> batched = session.evaluateFrame(observers, o.algorithm, batched_frame);
         const double b_ms = msSince(t0);
         if (!batched) return framing("batched frame", batched.error());
-        if (frame >= 0) batched_ms.push_back(b_ms);
+        if (frame >= 0) {
+            batched_ms.push_back(b_ms);
+            render_ms.push_back(batched->timing_ms.render);
+            read_ms.push_back(batched->timing_ms.reduce);
+            compare_ms.push_back(batched->timing_ms.compare);
+        }
         if (frame == -1) {
             row.pairs_drawn = batched->pairs_drawn;
             row.scene_pages = batched->scene_pages;
@@ -155,6 +160,10 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
     }
 
     row.batched_ms = medianOf(batched_ms);
+    char split[128];
+    std::snprintf(split, sizeof split, "render %.2f, read-back %.2f, compare %.2f ms", medianOf(render_ms),
+                  medianOf(read_ms), medianOf(compare_ms));
+    row.batched_split = split;
     if (!single_ms.empty()) {
         row.one_by_one_ms = medianOf(single_ms);
         row.one_by_one_frames = int(single_ms.size());

@@ -36,6 +36,8 @@ struct ScaleRow {
     std::string not_batched_reason;
     std::string backend, context;
     double batched_ms = -1;
+    // Where the batched frame's time goes (medians): "render 9.1, read-back 0.8, compare 0.6 ms".
+    std::string batched_split;
     double one_by_one_ms = -1;
     int one_by_one_frames = 0;        // 0: skipped
     std::string one_by_one_note;      // why skipped, or that only the warm-up frame ran
