@@ -34,36 +34,32 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 TEST_SUITE_BEGIN("fuzz-regressions");
 
-TEST_CASE("a PNM header of 0 x 0 is refused, not taken for an empty texture") {
-    const auto image = loadImageRgba8((kCorpus / "image" / "regression-pnm-zero-size.ppm").string());
-    REQUIRE_FALSE(image.ok());
-    CHECK(image.error().kind == ErrorKind::BadInput);
-    CHECK(contains(image.error().message, "regression-pnm-zero-size.ppm"));
-    CHECK(contains(image.error().message, "is 0x0; expected at least 1x1"));
-}
-
-TEST_CASE("a JPEG Huffman table of more than 256 codes is refused before stb writes past its table") {
-    for (const char* name : {"regression-jpeg-huffman-overflow.jpg", "regression-jpeg-huffman-past-end.jpg"}) {
+TEST_CASE("images other than PNG are refused before the image library sees them") {
+    // Each a way stb 2.27 wrote or read past a buffer, or accepted nonsense, found by fuzz_image: a
+    // JPEG Huffman table of more than 256 codes (three variants, one after fill bytes before SOI),
+    // a JPEG whose Huffman decode indexes past its table, a 16-bit PNM, a PNM of 0 x 0.
+    for (const char* name : {"regression-jpeg-huffman-overflow.jpg", "regression-jpeg-huffman-past-end.jpg",
+                             "regression-jpeg-fill-before-soi.jpg", "regression-jpeg-huffman-decode.jpg",
+                             "regression-pnm-16bit-overflow.pgm", "regression-pnm-zero-size.ppm"}) {
         INFO(name);
         const auto image = loadImageRgba8((kCorpus / "image" / name).string());
         REQUIRE_FALSE(image.ok());
         CHECK(image.error().kind == ErrorKind::BadInput);
         CHECK(contains(image.error().message, name));
-        CHECK(contains(image.error().message, "a JPEG Huffman table of"));
-        CHECK(contains(image.error().message, "at most 256"));
+        CHECK(contains(image.error().message, "not a PNG file: textures must be PNG"));
     }
+    const auto wide = decodeImageRgba8("P6\n1234567890 1\n255\n", "wide.ppm");
+    REQUIRE_FALSE(wide.ok());
+    CHECK(contains(wide.error().message, "not a PNG file"));
 }
 
-TEST_CASE("a 16-bit PNM is refused before stb's 8-bit conversion reads past its buffer") {
-    const auto image = loadImageRgba8((kCorpus / "image" / "regression-pnm-16bit-overflow.pgm").string());
+TEST_CASE("a PNG chunk that claims more bytes than the file has is refused before stb allocates them") {
+    const char* name = "regression-png-chunk-past-end.png";
+    const auto image = loadImageRgba8((kCorpus / "image" / name).string());
     REQUIRE_FALSE(image.ok());
     CHECK(image.error().kind == ErrorKind::BadInput);
-    CHECK(contains(image.error().message, "a 16-bit PNM image (maximum value 265)"));
-    // Nine digits is a number stb reads; ten would overflow its int.
-    const std::string ten_digits = "P6\n1234567890 1\n255\n";
-    const auto wide = decodeImageRgba8(ten_digits, "wide.ppm");
-    REQUIRE_FALSE(wide.ok());
-    CHECK(contains(wide.error().message, "a PNM width of more than 9 digits"));
+    CHECK(contains(image.error().message, name));
+    CHECK(contains(image.error().message, "past the end of the file"));
 }
 
 TEST_CASE("a PNG whose first IDAT chunk is empty is refused as corrupt, as stb says") {
@@ -103,7 +99,7 @@ TEST_CASE("every input in the fuzz corpus loads or is refused as bad input") {
             if (entry.path().filename().string().rfind("regression-", 0) != 0) CHECK_MESSAGE(loaded, error.message);
         }
     }
-    CHECK(inputs >= 20);
+    CHECK(inputs >= 15);
 }
 
 TEST_SUITE_END();
