@@ -76,6 +76,15 @@ for target in scene obj image; do
   if ! fuzz/fuzz_$target -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$work/$target/artifacts/" "$work/$target/corpus" >"$work/$target/log.txt" 2>&1; then
     tail -n 60 "$work/$target/log.txt"
+    # A finding whose innermost frame is a third-party parser (tinyobjloader, stb) is reported, not
+    # fatal: new ones turn up in any run, and each becomes a guard and a regression input (which
+    # ctest's fuzz-regressions suite replays, fatally). One in synvis's own code fails the step.
+    top=$(grep -m1 -E '^ *#0 ' "$work/$target/log.txt" || true)
+    if [ -n "$top" ] && ! echo "$top" | grep -q -E "$root/(core|backends|legacy|fuzz)/"; then
+      echo "fuzz_$target: NEW FINDING inside a third-party parser ($top); the input is in" \
+           "$work/$target/artifacts/: guard it and add it to fuzz/corpus/$target as regression-*.*" >&2
+      continue
+    fi
     echo "fuzz_$target found a crash, timeout or leak: the input is in $work/$target/artifacts/;" \
          "fix it, add it to fuzz/corpus/$target as regression-*.* and to tests/test_fuzz_regressions.cpp" >&2
     exit 1

@@ -57,7 +57,9 @@ std::string drawableStatements(const std::string& text) {
     kept.reserve(text.size());
     std::size_t start = 0;
     while (start < text.size()) {
-        std::size_t end = text.find('\n', start);
+        // tinyobjloader ends a line at \r as well as \n: so must this filter, or a kept line could
+        // carry a statement it never sees past a lone \r (found by fuzz_obj: "vw" after a \r).
+        std::size_t end = text.find_first_of("\r\n", start);
         if (end == std::string::npos) end = text.size();
         std::size_t first = start;
         while (first < end && (text[first] == ' ' || text[first] == '\t')) ++first;
