@@ -220,15 +220,10 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
                 result.targets.push_back(skippedTarget(name, planned.skip));
                 continue;
             }
-            const ClassCounts& c = counts[next_pair++];
             TargetResult& target = result.targets.emplace_back();
             target.name = name;
             target.screen_rect = planned.rect;
-            target.total = c.covered;
-            target.visible = c.visible;
-            target.hazy = c.hazy;
-            finaliseCounts(target);
-            if (target.hazy > 0) target.mean_color_difference = double(c.difference_sum) / 255.0 / double(target.hazy);
+            applyCounts(target, counts[next_pair++]);
         }
     }
     frame.timing_ms.gpu = gpu_timer.stop();

@@ -146,6 +146,14 @@ TargetResult skippedTarget(const std::string& name, SkipReason skip) {
     return target;
 }
 
+void applyCounts(TargetResult& target, const ClassCounts& counts) {
+    target.total = counts.covered;
+    target.visible = counts.visible;
+    target.hazy = counts.hazy;
+    finaliseCounts(target);
+    if (target.hazy > 0) target.mean_color_difference = double(counts.difference_sum) / 255.0 / double(target.hazy);
+}
+
 std::string countEncodingText(const rhi::Device& device, const Reduction& reduction) {
     if (device.declaration().compares_on_cpu) return "cpu";
     switch (reduction.kind) {

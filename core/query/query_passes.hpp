@@ -9,6 +9,7 @@
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 
+#include "core/counting/class_counting.hpp"
 #include "core/query/pass_planner.hpp"
 #include "core/query/shadow_projection.hpp"
 #include "core/rhi/device_declaration.hpp"
@@ -56,6 +57,10 @@ Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& sce
 
 // The result of a target the plan gives no passes: counts 0, status out_of_range or not_in_view.
 TargetResult skippedTarget(const std::string& name, SkipReason skip);
+
+// Fills the target's counts, hidden, fractions, status and mean colour difference from its classes:
+// the one place both paths turn class counts into a result.
+void applyCounts(TargetResult& target, const ClassCounts& counts);
 
 // The name of what holds counts on the GPU for this reduction ("uint32", "samples-passed", "cpu").
 std::string countEncodingText(const rhi::Device& device, const Reduction& reduction);

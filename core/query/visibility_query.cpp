@@ -126,13 +126,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(frame_counts.resolve(resolve_times));
     result.timing_ms.reduce += resolve_times.reduce_ms;
     for (const auto& [index, ticket] : counted) {
-        TargetResult& target = result.targets[index];
-        const ClassCounts& counts = frame_counts.counts(ticket);
-        target.total = counts.covered;
-        target.visible = counts.visible;
-        target.hazy = counts.hazy;
-        finaliseCounts(target);
-        if (target.hazy > 0) target.mean_color_difference = double(counts.difference_sum) / 255.0 / double(target.hazy);
+        applyCounts(result.targets[index], frame_counts.counts(ticket));
     }
     result.timing_ms.gpu = gpu_timer.stop();
     // The GPU's interval lies inside the CPU's (the query ends after finish()), so a longer one is
