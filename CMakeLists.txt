@@ -28,6 +28,7 @@ pkg_check_modules(SYNVIS_STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(meshoptimizer REQUIRED)  # levels of detail (core/lod)
 if(SYNVIS_WITH_OSMESA)
   pkg_check_modules(SYNVIS_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()
@@ -101,7 +102,7 @@ target_compile_definitions(synvis
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
 # nlohmann_json is header-only and stays out of the exported interface; Debian's stb is a library.
 target_link_libraries(synvis PUBLIC glm::glm
-  PRIVATE PkgConfig::SYNVIS_EGL PkgConfig::SYNVIS_STB tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS}
+  PRIVATE PkgConfig::SYNVIS_EGL PkgConfig::SYNVIS_STB tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS}
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 if(SYNVIS_WITH_OSMESA)
   target_link_libraries(synvis PRIVATE PkgConfig::SYNVIS_OSMESA)

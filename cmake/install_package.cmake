@@ -25,7 +25,7 @@ install(FILES ${PROJECT_BINARY_DIR}/synvisConfig.cmake ${PROJECT_BINARY_DIR}/syn
 
 # pkg-config: a static library lists what it links privately.
 set(SYNVIS_PC_REQUIRES_PRIVATE "egl stb")
-set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader ${CMAKE_DL_LIBS}")
+set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader -lmeshoptimizer ${CMAKE_DL_LIBS}")
 if(SYNVIS_WITH_OSMESA)
   string(APPEND SYNVIS_PC_REQUIRES_PRIVATE " osmesa")
 endif()
@@ -36,7 +36,7 @@ if(SYNVIS_WITH_GLX)
   string(APPEND SYNVIS_PC_REQUIRES_PRIVATE " glx x11")
 endif()
 if(CMAKE_DL_LIBS)
-  set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader -l${CMAKE_DL_LIBS}")
+  set(SYNVIS_PC_LIBS_PRIVATE "-ltinyobjloader -lmeshoptimizer -l${CMAKE_DL_LIBS}")
 endif()
 file(RELATIVE_PATH SYNVIS_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/synvis.pc.in ${PROJECT_BINARY_DIR}/synvis.pc @ONLY)

@@ -19,6 +19,8 @@ add_library(synvis_fuzz_scene_loading STATIC
   ${PROJECT_SOURCE_DIR}/core/scene/scene.cpp
   ${PROJECT_SOURCE_DIR}/core/util/json_reader.cpp
   ${PROJECT_SOURCE_DIR}/core/util/status.cpp
+  ${PROJECT_SOURCE_DIR}/core/detection/detection_json.cpp
+  ${PROJECT_SOURCE_DIR}/core/detection/sensor_table.cpp
   fuzz_third_party.cpp)
 target_compile_features(synvis_fuzz_scene_loading PUBLIC cxx_std_17)
 target_include_directories(synvis_fuzz_scene_loading

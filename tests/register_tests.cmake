@@ -106,3 +106,16 @@ synvis_add_suite(growth LABEL gl UNSET ${SYNVIS_MESA_OVERRIDES} SYNVIS_DISABLE)
 # Batched frames: the packer (unit); batched counts against one at a time and the truth, the world (gl).
 synvis_add_suite(frame LABEL unit)
 synvis_add_suite(frame-gl LABEL gl)
+
+# Detection levels: the model, the sensor table and the scene file's parameters (unit); apparent
+# contrast and levels measured on a context, the world's thread rule (gl); `synvis batch`: its
+# --shard parsing and option errors (unit), its runs (gl).
+synvis_add_suite(detection LABEL unit)
+synvis_add_suite(detection-gl LABEL gl)
+synvis_add_suite(batch LABEL unit)
+synvis_add_suite(batch-cli LABEL gl)
+
+# Levels of detail: simplification, measured errors and the level choice (unit); counts within the
+# silhouette band the bound allows, bound 0 exact, batched equal to one at a time (gl).
+synvis_add_suite(lod LABEL unit)
+synvis_add_suite(lod-gl LABEL gl)

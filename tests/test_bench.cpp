@@ -363,7 +363,9 @@ TEST_CASE("synvis bench scale --quick writes a row per configuration, batched an
         "observers", "targets", "width", "height", "pairs", "pairs_drawn", "scene_pages", "atlas_pages", "batched",
         "frames", "batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup",
         "counts_match", "embree_view_ms", "embree_view_pairs_per_s", "embree_rect_ms", "embree_rect_pairs_per_s",
-        "embree_los12_ms", "embree_los12_pairs_per_s", "backend", "context", "algorithm", "targets_mesh", "note"};
+        "embree_los12_ms", "embree_los12_pairs_per_s", "backend", "context", "algorithm", "targets_mesh", "note",
+        "lod_error_px", "lod_batched_ms", "lod_batched_pairs_per_s", "lod_one_by_one_ms", "lod_speedup_vs_full_batched",
+        "lod_batched_vs_embree_view", "lod_mean_error_pp", "lod_worst_error_pp", "lod_build_ms"};
     REQUIRE(header == expected);
     const auto col = [&](const char* name) { return std::size_t(std::find(header.begin(), header.end(), name) - header.begin()); };
     const auto number = [](const std::string& text) { return !text.empty() && text.find_first_not_of("0123456789.") == std::string::npos; };
@@ -383,8 +385,13 @@ TEST_CASE("synvis bench scale --quick writes a row per configuration, batched an
         CHECK(f[col("counts_match")] == "1");
         CHECK(f[col("algorithm")] == "false-color");
         CHECK(f[col("targets_mesh")] == "box");
-        for (const char* c : {"batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup"})
+        for (const char* c : {"batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup",
+                              "lod_batched_ms", "lod_one_by_one_ms", "lod_build_ms"})
             CHECK_MESSAGE(number(f[col(c)]), c);
+        // The default bound, 0.5 px, on 12-triangle boxes: nothing to simplify, so not a pixel moves.
+        CHECK(f[col("lod_error_px")] == "0.50");
+        CHECK(f[col("lod_mean_error_pp")] == "0.0000");
+        CHECK(f[col("lod_worst_error_pp")] == "0.0000");
         for (const char* c : {"embree_view_ms", "embree_view_pairs_per_s", "embree_rect_ms", "embree_rect_pairs_per_s",
                               "embree_los12_ms", "embree_los12_pairs_per_s"})
 #if SYNVIS_WITH_EMBREE

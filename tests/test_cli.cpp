@@ -133,7 +133,12 @@ void checkResultSchema(const nlohmann::json& result) {
     for (const nlohmann::json& target : result["targets"]) {
         INFO("target: " << target.dump());
         REQUIRE(target.is_object());
-        CHECK(target.size() == 9);
+        // DESIGN.md's nine keys, then only the detection keys synvis/detection.hpp adds.
+        std::size_t detection_keys = 0;
+        for (const char* key : {"apparent_contrast", "contrast_absent_reason", "p_detect", "p_recognize", "p_identify",
+                                "level", "detection_inputs"})
+            detection_keys += target.contains(key) ? 1 : 0;
+        CHECK(target.size() == 9 + detection_keys);
         CHECK(target["name"].is_string());
         for (const char* key : {"total", "visible", "hazy", "hidden"})
             CHECK_MESSAGE(target[key].is_number_unsigned(), key);
@@ -359,7 +364,7 @@ TEST_CASE("synvis without or with an unknown subcommand is bad input") {
     CHECK(none.exit_code == 2);
     checkMessageLines(none);
     const CliRun unknown = runCli("frobnicate");
-    checkBadInput(unknown, {"frobnicate", "run, info, bench or calibrate"});
+    checkBadInput(unknown, {"frobnicate", "run, batch, info, bench or calibrate"});
 }
 
 TEST_CASE("a valid scene file is not bad input") {

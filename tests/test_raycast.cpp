@@ -258,7 +258,8 @@ TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision ag
     SKIP_WITHOUT_GL();
     const std::filesystem::path out = synvis::testing::scratchDir() / "accuracy";
     const synvis::testing::CliRun run =
-        runCli("bench accuracy --quick --sizes 64,512 --backends fbo-mrt,cpu-readback --out " + shellQuoted(out.string()));
+        runCli("bench accuracy --quick --sizes 64,512 --backends fbo-mrt,cpu-readback --lod-errors 1 --out " +
+               shellQuoted(out.string()));
     INFO("stderr: ", run.err);
     REQUIRE(run.exit_code == 0);
     CHECK(run.out.find("bar: at equal resolution") != std::string::npos);
@@ -268,13 +269,24 @@ TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision ag
     std::string header;
     std::getline(csv, header);
     CHECK(header == "scene,target,method,variant,backend,reduction,size,width,height,samples,measured_fraction,"
-                    "truth_fraction,error_pp,time_ms");
+                    "truth_fraction,error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px");
     std::map<std::string, double> measured;  // "method/variant/backend/size" on the default scene
-    int synthetic_rows = 0;
+    int synthetic_rows = 0, lod_rows = 0;
     for (std::string line; std::getline(csv, line);) {
         const std::vector<std::string> c = csvLine(line);
-        REQUIRE(c.size() == 14);
+        REQUIRE(c.size() == 17);
         if (c[0] != "default") continue;
+        if (c[3].find(" lod 1px") != std::string::npos) {
+            // The default scene's meshes are boxes and quads, too small to simplify: a bound draws them
+            // at full detail, so the row is full detail's to the last digit.
+            ++lod_rows;
+            CHECK(c[16] == "1");
+            CHECK(c[14] == c[10]);
+            CHECK(std::stod(c[15]) == 0.0);
+            continue;
+        }
+        CHECK(c[16] == "0");
+        CHECK(c[14].empty());
         const double error = std::stod(c[12]);
         measured[c[2] + "/" + c[3] + "/" + c[4] + "/" + c[6]] = std::stod(c[10]);
         if (c[2] == "synthetic-vision") {
@@ -284,6 +296,7 @@ TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision ag
         }
     }
     CHECK(synthetic_rows == 2 * 3 * 2);  // 2 back ends x 3 algorithms x 2 sizes
+    CHECK(lod_rows == 2 * 3 * 2);        // the same with the bound, one reduction each
     // Synthetic vision and one ray per pixel sample the same pixel centres: the same fraction.
     for (const char* size : {"64", "512"}) {
         const std::string key = std::string("/") + size;

@@ -28,9 +28,9 @@ namespace {
 // The issue asks for 1,000 of each. Measured here (llvmpipe, 2 cores, RelWithDebInfo): an evaluation
 // of the default scene takes about 3 ms, a create/evaluate/destroy cycle about 46 ms (context and
 // shader compilation dominate), per back end alike. 1,000 evaluations fit (about 9 s for three back
-// ends); 1,000 cycles would take about 140 s, so 500 (about 70 s) keep the suite near 90 s.
+// ends); 1,000 cycles take about 140 s, the longest suite, which ctest -j2 runs beside the others.
 constexpr int kEvaluations = 1000;
-constexpr int kCycles = 500;
+constexpr int kCycles = 1000;
 constexpr int kWarmUpFrames = 10;
 
 // Resident memory, from /proc/self/status (kB); -1 where there is none (not Linux).

@@ -203,7 +203,9 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
             gl_.Disable(GL_TEXTURE_2D);
             gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
         }
-        gl_.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
+        const std::vector<std::uint32_t>& indices =
+            levels_.empty() ? mesh.indices : levelIndices(mesh, levels_[std::size_t(object.mesh)], draw.level);
+        gl_.DrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, indices.data());
         ++counters_.draw_calls;
     }
     gl_.DisableClientState(GL_COLOR_ARRAY);

@@ -42,7 +42,8 @@ public:
     const rhi::DeviceDeclaration& declaration() const final { return declaration_; }
     std::string choices() const final { return choices_; }
 
-    Status uploadScene(const Scene& scene) override;
+    Status uploadScene(const Scene& scene, const std::vector<MeshLevels>& levels = {}) override;
+    const std::vector<MeshLevels>& meshLevels() const override { return levels_; }
     void destroyRenderTarget(rhi::RenderTargetId target) override;
     rhi::TextureId attachment(rhi::RenderTargetId target, int index) const override;
     rhi::TextureId depthAttachment(rhi::RenderTargetId target) const override;
@@ -146,6 +147,7 @@ protected:
     Lighting lighting_;
     std::vector<GLuint> scene_textures_;
     std::vector<MeshBuffers> meshes_;
+    std::vector<MeshLevels> levels_;  // one per mesh, or none
     ShadowSlot shadow_slots_[2];
     FullscreenTriangle fullscreen_;  // created by devices with full-screen passes
     PixelPackReads pixel_reads_;     // read-backs begun now and taken later

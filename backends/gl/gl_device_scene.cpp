@@ -6,12 +6,18 @@
 
 namespace synvis::gl {
 
-Status DeviceBase::uploadScene(const Scene& scene) {
+Status DeviceBase::uploadScene(const Scene& scene, const std::vector<MeshLevels>& levels) {
     SYNVIS_TRY(context_.makeCurrent());
     releaseScene();
+    if (!levels.empty() && levels.size() != scene.meshes.size())
+        return internalError(where("uploading the scene: levels of detail for " + std::to_string(levels.size()) +
+                                   " meshes, the scene has " + std::to_string(scene.meshes.size())));
+    levels_ = levels;
+    static const MeshLevels kNoLevels;
     if (mesh_storage_ != MeshStorage::ClientArrays)
-        for (const MeshData& mesh : scene.meshes)
-            meshes_.push_back(uploadMesh(gl_, mesh, mesh_storage_ == MeshStorage::VertexArrays));
+        for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+            meshes_.push_back(uploadMesh(gl_, scene.meshes[m], levels_.empty() ? kNoLevels : levels_[m],
+                                         mesh_storage_ == MeshStorage::VertexArrays));
     scene_textures_ = uploadSceneTextures(gl_, scene);
     scene_ = &scene;
     lighting_ = lightingOf(scene);
@@ -24,6 +30,7 @@ void DeviceBase::releaseScene() {
     if (!scene_textures_.empty()) gl_.DeleteTextures(GLsizei(scene_textures_.size()), scene_textures_.data());
     scene_textures_.clear();
     scene_ = nullptr;
+    levels_.clear();
 }
 
 Result<const TargetRecord*> DeviceBase::scenePassTarget(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) const {
@@ -61,7 +68,7 @@ const Material& DeviceBase::materialOf(const rhi::ObjectDraw& draw) const {
 
 void DeviceBase::drawObjectMesh(const rhi::ObjectDraw& draw, bool shadowed) {
     setObjectUniforms(gl_, scene_uniforms_, *scene_, draw, scene_textures_, shadowed);
-    drawMesh(gl_, meshes_[std::size_t(scene_->objects[std::size_t(draw.object)].mesh)]);
+    drawMesh(gl_, meshes_[std::size_t(scene_->objects[std::size_t(draw.object)].mesh)], draw.level);
     ++counters_.draw_calls;
 }
 

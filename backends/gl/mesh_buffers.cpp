@@ -20,7 +20,7 @@ std::vector<glm::vec2> uvsOrZeros(const MeshData& mesh) {
 
 }  // namespace
 
-MeshBuffers uploadMesh(const Functions& gl, const MeshData& mesh, bool vertex_array) {
+MeshBuffers uploadMesh(const Functions& gl, const MeshData& mesh, const MeshLevels& levels, bool vertex_array) {
     MeshBuffers m;
     if (vertex_array) {
         gl.GenVertexArrays(1, &m.vertex_array);
@@ -29,8 +29,13 @@ MeshBuffers uploadMesh(const Functions& gl, const MeshData& mesh, bool vertex_ar
     m.buffers[0] = uploadBuffer(gl, GL_ARRAY_BUFFER, mesh.positions);
     m.buffers[1] = uploadBuffer(gl, GL_ARRAY_BUFFER, mesh.normals);
     m.buffers[2] = uploadBuffer(gl, GL_ARRAY_BUFFER, uvsOrZeros(mesh));
-    m.buffers[3] = uploadBuffer(gl, GL_ELEMENT_ARRAY_BUFFER, mesh.indices);
-    m.index_count = GLsizei(mesh.indices.size());
+    std::vector<std::uint32_t> indices = mesh.indices;
+    m.levels.push_back({0, GLsizei(mesh.indices.size())});
+    for (const MeshLevel& level : levels.coarser) {
+        m.levels.push_back({GLsizei(indices.size()), GLsizei(level.indices.size())});
+        indices.insert(indices.end(), level.indices.begin(), level.indices.end());
+    }
+    m.buffers[3] = uploadBuffer(gl, GL_ELEMENT_ARRAY_BUFFER, indices);
     if (vertex_array) {
         bindMeshBuffers(gl, m);
         for (GLuint a = 0; a < 3; ++a) gl.EnableVertexAttribArray(a);
@@ -51,12 +56,14 @@ void bindMeshBuffers(const Functions& gl, const MeshBuffers& mesh) {
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.buffers[3]);
 }
 
-void drawMesh(const Functions& gl, const MeshBuffers& mesh) {
+void drawMesh(const Functions& gl, const MeshBuffers& mesh, int level) {
     if (mesh.vertex_array)
         gl.BindVertexArray(mesh.vertex_array);
     else
         bindMeshBuffers(gl, mesh);
-    gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    const IndexRange range = mesh.levels[std::size_t(level > 0 && level < int(mesh.levels.size()) ? level : 0)];
+    gl.DrawElements(GL_TRIANGLES, range.count, GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(std::uintptr_t(range.first) * sizeof(std::uint32_t)));
 }
 
 void releaseMesh(const Functions& gl, MeshBuffers& mesh) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/counting/class_counting.hpp"
+#include "core/detection/apparent_contrast.hpp"
 #include "core/frame/page_pixels.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/query/query_passes.hpp"
@@ -47,12 +48,22 @@ Result<std::vector<rhi::RenderTargetId>> pagesFor(FrameResources& resources, con
 }
 
 // One pair's classes: the scene page and the atlas page both hold the pair's pixels where they lie
-// in the observer's view.
-ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePixels& scene, const PagePixels& atlas) {
+// in the observer's view. Where the scene's colour was read back, also the apparent contrast of what
+// is seen of the target against the pixels around it.
+ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePixels& scene, const PagePixels& atlas,
+                      Algorithm asked, int ring_px, ContrastMeasure& contrast) {
     static const std::uint8_t kNone[4] = {0, 0, 0, 0};
     const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
     const std::uint32_t id = targetId(planned.slot);
     const rhi::Rect& r = planned.rect;
+    const bool measure = !scene.color.empty();
+    std::vector<std::uint8_t> shows_target, scene_colors;
+    if (measure) {
+        shows_target.assign(std::size_t(r.area()), 0);
+        scene_colors.reserve(std::size_t(r.area()) * 4);
+        for (int y = r.y; y < r.y + r.height; ++y)
+            for (int x = r.x; x < r.x + r.width; ++x) scene_colors.insert(scene_colors.end(), scene.colorAt(x, y), scene.colorAt(x, y) + 4);
+    }
     ClassCounts counts;
     for (int y = r.y; y < r.y + r.height; ++y) {
         for (int x = r.x; x < r.x + r.width; ++x) {
@@ -71,8 +82,19 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
             counts.visible += c.visible;
             counts.hazy += c.hazy;
             counts.difference_sum += std::uint64_t(c.color_difference);
+            if (measure && (c.visible || c.hazy))
+                shows_target[std::size_t(y - r.y) * std::size_t(r.width) + std::size_t(x - r.x)] = 1;
         }
     }
+    if (measure)
+        contrast = measureApparentContrast(r.width, r.height, shows_target, scene_colors, ring_px);
+    else if (o.plan.compare_as == asked)
+        contrast.absent_reason = "false-color draws no shaded scene to measure contrast in";
+    else
+        contrast.absent_reason = std::string(algorithmName(asked)) + " compares as " +
+                                 algorithmName(o.plan.compare_as) +
+                                 " here (the plan found them equal), which draws no shaded scene to measure "
+                                 "contrast in; the color algorithm always does";
     return counts;
 }
 
@@ -82,7 +104,7 @@ Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& s
                                        const std::vector<Observer>& observers, Algorithm algorithm,
                                        const FrameOptions& options) {
     for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
-    return layoutFrame(scene, observers, algorithm, options.plan);
+    return layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px));
 }
 
 Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resources, const Scene& scene,
@@ -156,6 +178,7 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
                 continue;
             }
             rhi::ObjectDraw draw{planned.object, targetId(planned.slot), mvps[k][std::size_t(planned.object)]};
+            draw.level = levelOf(o.plan, planned.object);
             draw.scissor = planned.rect;
             draw.viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
             draw.eye = o.observer.eye;
@@ -192,10 +215,12 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
 
     const auto t_compare = Clock::now();
     std::vector<ClassCounts> counts(layout.pairs.size());
+    std::vector<ContrastMeasure> contrasts(layout.pairs.size());
     for (std::size_t p = 0; p < layout.pairs.size(); ++p) {
         const PairSlot& pair = layout.pairs[p];
         const ObserverSlot& o = layout.observers[std::size_t(pair.observer)];
-        counts[p] = countPair(o, pair, scene_pixels[std::size_t(o.page)], atlas_pixels[std::size_t(pair.page)]);
+        counts[p] = countPair(o, pair, scene_pixels[std::size_t(o.page)], atlas_pixels[std::size_t(pair.page)],
+                              algorithm, scene.detection.ring_px, contrasts[p]);
     }
     frame.timing_ms.compare = msSince(t_compare);
 
@@ -223,8 +248,11 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
             TargetResult& target = result.targets.emplace_back();
             target.name = name;
             target.screen_rect = planned.rect;
+            target.contrast = contrasts[next_pair].contrast;
+            target.contrast_absent_reason = contrasts[next_pair].absent_reason;
             applyCounts(target, counts[next_pair++]);
         }
+        assessDetections(result, o.observer, scene.detection);
     }
     frame.timing_ms.gpu = gpu_timer.stop();
     frame.timing_ms.total = msSince(t_start);

@@ -50,7 +50,8 @@ bool drawn(const PlannedTarget& t) { return t.skip == SkipReason::None && !t.rec
 
 }  // namespace
 
-FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observers, Algorithm algorithm, bool plan) {
+FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observers, Algorithm algorithm,
+                        const PlanOptions& plan) {
     FrameLayout layout;
     layout.scene_desc = {"scene page", 0, 0, {}, true, false};
     layout.atlas_desc = {"atlas page", 0, 0, {}, false, false};
@@ -58,7 +59,7 @@ FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observe
     for (const Observer& observer : observers) {
         ObserverSlot& o = layout.observers.emplace_back();
         o.observer = observer;
-        o.plan = planPasses(scene, observer, algorithm, {plan});
+        o.plan = planPasses(scene, observer, algorithm, plan);
         layout.page_width = std::max(layout.page_width, observer.width);
         layout.page_height = std::max(layout.page_height, observer.height);
         if (o.plan.target_only_pass)
@@ -120,6 +121,11 @@ std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorit
     }
     out << "  " << ++step << ". read back what each page used, once (" << layout.scene_pages.size() << " scene, "
         << layout.atlas_pages.size() << " atlas pages), then compare and count every pair on the CPU\n";
+    for (const ObserverSlot& o : layout.observers) {
+        if (o.plan.lod_error_px <= 0.0 || o.page < 0) continue;
+        out << "levels of detail for " << o.observer.name << " (error at most " << o.plan.lod_error_px << " px):\n";
+        for (const std::string& line : o.plan.levels_chosen) out << "  " << line << "\n";
+    }
     std::vector<std::string> left_out;
     for (const ObserverSlot& o : layout.observers) {
         if (o.page < 0) left_out.push_back(o.observer.name + ": no target drawn, so no pass at all");

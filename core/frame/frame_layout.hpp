@@ -35,7 +35,8 @@ struct FrameLayout {
 };
 
 // Plans every observer, then assigns pages.
-FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observers, Algorithm algorithm, bool plan);
+FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observers, Algorithm algorithm,
+                        const PlanOptions& plan);
 
 // The layout as `--explain` prints it: pages, passes and pairs, the read-backs, what was left out.
 std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorithm algorithm);

@@ -6,6 +6,7 @@
 
 #include <synvis/observer.hpp>
 
+#include "core/lod/level_choice.hpp"
 #include "core/query/screen_rect.hpp"
 
 namespace synvis {
@@ -265,9 +266,23 @@ PassPlan unplannedPlan(const Scene& scene, const Observer& observer, const std::
     return plan;
 }
 
-}  // namespace
+// Levels apply to planned and unplanned runs alike: they change what is drawn, not what is kept.
+void planLevels(PassPlan& plan, const Scene& scene, const Observer& observer, const PlanOptions& options) {
+    plan.level_of.assign(scene.objects.size(), 0);
+    const bool usable = options.lod_error_px > 0.0 && options.levels && options.levels->size() == scene.meshes.size();
+    if (!usable) return;
+    plan.lod_error_px = options.lod_error_px;
+    for (int i : plan.scene_draws) {
+        const Object& object = scene.objects[std::size_t(i)];
+        const MeshData& mesh = scene.meshes[std::size_t(object.mesh)];
+        const MeshLevels& levels = (*options.levels)[std::size_t(object.mesh)];
+        const int level = chooseLevel(observer, object, mesh, levels, options.lod_error_px);
+        plan.level_of[std::size_t(i)] = level;
+        plan.levels_chosen.push_back(object.name + ": " + describeLevel(mesh, levels, level));
+    }
+}
 
-PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
+PassPlan planWithoutLevels(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
     const std::vector<Placement> placed = placeObjects(scene, observer);
     if (!options.enabled) {
         PassPlan plan = unplannedPlan(scene, observer, placed);
@@ -281,6 +296,14 @@ PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algo
     planBlending(plan, scene, algorithm);
     planShadows(plan, scene, placed, algorithm);
     planTargets(plan, scene, observer, placed);
+    return plan;
+}
+
+}  // namespace
+
+PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
+    PassPlan plan = planWithoutLevels(scene, observer, algorithm, options);
+    planLevels(plan, scene, observer, options);
     return plan;
 }
 
@@ -363,6 +386,10 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
             << targetAttachments(plan) << "\n";
         out << "  " << ++step << ". compare " << name << " in " << area << " " << compareText(plan.compare_as) << "\n";
         out << "  " << ++step << ". reduce " << name << ": " << area << " pixels -> counts\n";
+    }
+    if (plan.lod_error_px > 0.0) {
+        out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
+        for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";
     }
     if (!plan.left_out.empty()) {
         out << "left out:\n";

@@ -6,6 +6,7 @@
 
 #include <synvis/scene.hpp>
 
+#include "core/lod/mesh_levels.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/rhi.hpp"
 
@@ -45,10 +46,19 @@ struct PassPlan {
     std::vector<int> shadow_casters;
     std::vector<PlannedTarget> targets;
     std::vector<std::string> left_out;  // "what: why", one line each
+    // Per object, the level of detail it is drawn at in the scene pass and, for a target, alone
+    // (0: full detail; core/lod/level_choice.hpp). Shadow maps draw full detail.
+    std::vector<int> level_of;
+    double lod_error_px = 0.0;  // the bound the levels were chosen by (0: full detail everywhere)
+    std::vector<std::string> levels_chosen;  // "tank: level 3 of 9 (4312 of 69451 triangles)", per drawn object
 };
 
 struct PlanOptions {
     bool enabled = true;  // false: the unplanned run, for comparison
+    // > 0 with `levels` (one per scene mesh): each drawn object at the coarsest level whose error
+    // projects to at most this many pixels.
+    double lod_error_px = 0.0;
+    const std::vector<MeshLevels>* levels = nullptr;
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);

@@ -36,6 +36,10 @@ Result<rhi::TextureId> drawShadowMap(rhi::Device& device, const Scene& scene, co
 
 }  // namespace
 
+int levelOf(const PassPlan& plan, int object) {
+    return object >= 0 && object < int(plan.level_of.size()) ? plan.level_of[std::size_t(object)] : 0;
+}
+
 Status checkObserverSize(const Observer& o, const rhi::DeviceDeclaration& device) {
     const int max_w = device.max_target_width, max_h = device.max_target_height;
     if (o.width < 1 || o.height < 1 || o.width > max_w || o.height > max_h)
@@ -98,7 +102,10 @@ Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scen
     pass.label = "whole scene";
     pass.clear_color = glm::vec4(scene.background, 1.0f);
     pass.eye = observer.eye;
-    for (int i : plan.scene_draws) pass.draws.push_back({i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
+    for (int i : plan.scene_draws) {
+        rhi::ObjectDraw& draw = pass.draws.emplace_back(rhi::ObjectDraw{i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
+        draw.level = levelOf(plan, i);
+    }
     if (shadow.valid) {
         auto map = drawShadowMap(device, scene, shadow, plan.shadow_casters, 0, "shadow map: whole scene");
         if (!map) return map.error();
@@ -127,6 +134,7 @@ Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& sce
     alone.eye = observer.eye;
     alone.fog = false;
     alone.draws = {{planned.object, targetId(planned.slot), mvp}};
+    alone.draws[0].level = levelOf(plan, planned.object);
     if (targetAloneHasShadowMap(scene, plan, shadow, planned)) {
         auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",
                                  shadow.texelRect(scene, planned.object));

@@ -17,6 +17,14 @@
 
 namespace synvis {
 
+// The level of detail the plan draws the object at (0 where it chose none).
+int levelOf(const PassPlan& plan, int object);
+
+// The plan's options for a query or frame: the device's levels of detail go with the bound.
+inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px) {
+    return {plan, lod_error_px, &device.meshLevels()};
+}
+
 // Bad input naming the observer when its size is outside what the device renders.
 Status checkObserverSize(const Observer& observer, const rhi::DeviceDeclaration& device);
 

@@ -42,6 +42,43 @@ void finaliseCounts(TargetResult& target) {
 
 namespace {
 
+template <class T>
+nlohmann::ordered_json orNull(const std::optional<T>& value) {
+    return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+// Keys after DESIGN.md's: the apparent contrast and the detection model's answer (synvis/detection.hpp).
+void addDetectionKeys(nlohmann::ordered_json& j, const TargetResult& target) {
+    if (target.contrast) {
+        const ApparentContrast& c = *target.contrast;
+        j["apparent_contrast"] = {{"contrast", c.contrast},
+                                  {"target_luminance", c.target_luminance},
+                                  {"background_luminance", c.background_luminance},
+                                  {"target_pixels", c.target_pixels},
+                                  {"ring_pixels", c.ring_pixels}};
+    } else if (!target.contrast_absent_reason.empty()) {
+        j["apparent_contrast"] = nullptr;
+        j["contrast_absent_reason"] = target.contrast_absent_reason;
+    }
+    if (!target.detection) return;
+    const DetectionResult& d = *target.detection;
+    j["p_detect"] = orNull(d.p_detect);
+    j["p_recognize"] = orNull(d.p_recognize);
+    j["p_identify"] = orNull(d.p_identify);
+    if (d.time_seen_s) {
+        j["time_seen_s"] = *d.time_seen_s;
+        j["p_detect_t"] = orNull(d.p_detect_t);
+    }
+    j["level"] = d.level ? nlohmann::ordered_json(to_string(*d.level)) : nlohmann::ordered_json(nullptr);
+    j["detection_inputs"] = {{"presented_pixels", d.presented_pixels},
+                             {"critical_dimension_mrad", d.critical_dimension_mrad},
+                             {"contrast", orNull(d.contrast)},
+                             {"contrast_source", d.contrast_source},
+                             {"cycles_per_mrad", d.cycles_per_mrad},
+                             {"cycles", d.cycles},
+                             {"draw", d.draw}};
+}
+
 // ordered_json keeps DESIGN.md's key order, so the output reads like the documented schema.
 nlohmann::ordered_json targetObject(const TargetResult& target) {
     nlohmann::ordered_json j;
@@ -54,6 +91,7 @@ nlohmann::ordered_json targetObject(const TargetResult& target) {
     j["hazy_fraction"] = target.hazy_fraction;
     j["mean_color_difference"] = target.mean_color_difference;
     j["status"] = to_string(target.status);
+    addDetectionKeys(j, target);
     return j;
 }
 

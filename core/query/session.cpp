@@ -8,8 +8,11 @@
 #include "core/query/visibility_query.hpp"
 #include "core/frame/batched_frame.hpp"
 #include "core/frame/frame_layout.hpp"
+#include "core/lod/mesh_levels.hpp"
+#include "core/query/query_passes.hpp"
 #include "core/util/clock.hpp"
 
+#include <cmath>
 #include <optional>
 #include <set>
 #include <thread>
@@ -44,6 +47,7 @@ Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observe
     query.reduction = options.reduction;
     query.plan = options.plan;
     query.dump_images_dir = options.dump_images_dir;
+    query.lod_error_px = options.lod_error_px;
     for (const Observer& observer : observers) {
         auto result = session.evaluate(observer, algorithm, query);
         if (!result) {
@@ -76,6 +80,7 @@ struct Session::State {
     std::optional<CalibrationFile> calibration;
     std::string calibration_warning;
     std::set<std::string> said;  // each choice and warning is logged once
+    bool levels_uploaded = false;  // the scene's levels of detail are on the device
     // A GL context is current on one thread at a time, and the session's was made current where it
     // was created: a call from another thread would fail inside EGL, or worse inside GLX or OSMesa.
     std::thread::id owner = std::this_thread::get_id();
@@ -89,6 +94,29 @@ struct Session::State {
 
     void say(LogLevel level, const std::string& message) {
         if (log && said.insert(message).second) log(level, message);
+    }
+
+    // Levels of detail are built the first time they are asked for: most queries never need them,
+    // and simplifying a 69,000-triangle mesh costs a noticeable fraction of a second.
+    Status ensureLevels(double lod_error_px) {
+        if (!std::isfinite(lod_error_px) || lod_error_px < 0.0)
+            return badInput("lod_error_px must be a finite number of pixels, 0 or more (0: full detail); got " +
+                            std::to_string(lod_error_px));
+        if (lod_error_px == 0.0 || levels_uploaded) return {};
+        const auto t_start = Clock::now();
+        std::vector<MeshLevels> levels;
+        levels.reserve(scene->meshes.size());
+        std::size_t simplified = 0;
+        for (const MeshData& mesh : scene->meshes) {
+            levels.push_back(buildMeshLevels(mesh));
+            simplified += levels.back().coarser.empty() ? 0 : 1;
+        }
+        SYNVIS_TRY(device->uploadScene(*scene, levels));
+        levels_uploaded = true;
+        say(LogLevel::Debug, "levels of detail: " + std::to_string(simplified) + " of " +
+                                 std::to_string(scene->meshes.size()) + " meshes simplified in " +
+                                 std::to_string(int(msSince(t_start))) + " ms");
+        return {};
     }
 
     ReductionChoice chooseAuto(const Observer& observer, Algorithm algorithm) {
@@ -167,6 +195,7 @@ Status Session::setScene(std::shared_ptr<const Scene> scene) {
             return badInput(scene->source + ": object '" + o.name + "' names a mesh or material that does not exist");
     // A failed upload leaves no scene: evaluate then says so instead of drawing half of one.
     s.scene.reset();
+    s.levels_uploaded = false;
     SYNVIS_TRY(s.device->uploadScene(*scene));
     s.scene = std::move(scene);
     return {};
@@ -174,11 +203,20 @@ Status Session::setScene(std::shared_ptr<const Scene> scene) {
 
 const Scene* Session::scene() const { return state_->scene.get(); }
 
+Status Session::prepareLevelsOfDetail() {
+    State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("prepareLevelsOfDetail"));
+    if (!s.scene) return badInput("no scene: call Session::setScene before prepareLevelsOfDetail");
+    SYNVIS_TRY(s.context->makeCurrent());
+    return s.ensureLevels(1.0);
+}
+
 Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
     State& s = *state_;
     SYNVIS_TRY(s.onOwnerThread("evaluate"));
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
     SYNVIS_TRY(s.context->makeCurrent());
+    SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
     // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
     QueryOptions chosen = options;
     std::optional<ReductionChoice> choice;
@@ -201,7 +239,8 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
 std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
     if (Status thread = state_->onOwnerThread("explain"); !thread) return thread.error().message;
     if (!state_->scene) return "no scene: call Session::setScene first";
-    const PassPlan plan = planPasses(*state_->scene, observer, algorithm, {options.plan});
+    const PassPlan plan = planPasses(*state_->scene, observer, algorithm,
+                                     planOptions(*state_->device, options.plan, options.lod_error_px));
     std::string text = explainPlan(plan, *state_->scene, observer, algorithm);
     if (options.reduction.kind == Reduction::Kind::Auto) {
         const ReductionChoice choice = state_->chooseAuto(observer, algorithm);
@@ -216,6 +255,7 @@ Result<FrameResult> Session::evaluateFrame(const std::vector<Observer>& observer
     SYNVIS_TRY(s.onOwnerThread("evaluateFrame"));
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluateFrame");
     SYNVIS_TRY(s.context->makeCurrent());
+    SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
     if (!options.batch || !options.dump_images_dir.empty()) return evaluateOneByOne(*this, observers, algorithm, options);
     auto frame = runBatchedFrame(*s.device, *s.resources, *s.scene, observers, algorithm, options);
     if (!frame) return frame.error();

@@ -23,7 +23,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(checkObserverSize(observer, declared));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
-    const PassPlan plan = planPasses(scene, observer, algorithm, {options.plan});
+    const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px));
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;
     SYNVIS_TRY(prepareReduction(device, resources, *reduction, compared));
@@ -127,7 +127,11 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     result.timing_ms.reduce += resolve_times.reduce_ms;
     for (const auto& [index, ticket] : counted) {
         applyCounts(result.targets[index], frame_counts.counts(ticket));
+        // Contrast is measured where the scene's colour is on the CPU: the batched frame.
+        result.targets[index].contrast_absent_reason =
+            "one query at a time counts on the GPU and reads no scene colour back (the batched frame measures it)";
     }
+    assessDetections(result, observer, scene.detection);
     result.timing_ms.gpu = gpu_timer.stop();
     // The GPU's interval lies inside the CPU's (the query ends after finish()), so a longer one is
     // a broken timer: llvmpipe answers a context's first real query with a timestamp (hours).

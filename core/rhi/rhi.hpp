@@ -15,6 +15,7 @@
 #include <synvis/pixel_rect.hpp>
 #include <synvis/status.hpp>
 
+#include "core/lod/mesh_levels.hpp"
 #include "core/rhi/caps.hpp"
 
 namespace synvis {
@@ -77,6 +78,8 @@ struct ObjectDraw {
     std::optional<Rect> scissor;
     std::optional<Rect> viewport;
     std::optional<glm::vec3> eye;
+    // The object's mesh at this level of detail (Device::meshLevels; 0: the mesh itself).
+    int level = 0;
 };
 
 struct ScenePassDesc {
@@ -227,7 +230,10 @@ public:
     virtual std::string choices() const = 0;
 
     // Meshes, textures and materials of the scene go to the device; later draws name objects by index.
-    virtual Status uploadScene(const Scene& scene) = 0;
+    // `levels`: empty, or one per mesh, the coarser index lists ObjectDraw::level draws.
+    virtual Status uploadScene(const Scene& scene, const std::vector<MeshLevels>& levels = {}) = 0;
+    // What the last uploadScene was given (empty: every mesh at full detail only).
+    virtual const std::vector<MeshLevels>& meshLevels() const = 0;
 
     virtual Result<RenderTargetId> createRenderTarget(const RenderTargetDesc& desc) = 0;
     virtual void destroyRenderTarget(RenderTargetId target) = 0;

@@ -17,7 +17,9 @@
 //   background     [0.4, 0.6, 0.8]
 //   observers      required, at least one:
 //                          [{"name": "eye", "eye" required, "look_at" required, "up": [0, 1, 0],
-//                            "fov_y_deg": 60, "width": 512, "height": 512, "near": 0.1, "far": 5000}]
+//                            "fov_y_deg": 60, "width": 512, "height": 512, "near": 0.1, "far": 5000,
+//                            "range": none, "sensor": the detection model's}]
+//   detection      DetectionModel's defaults (core/detection/detection_json.hpp lists the keys)
 // Colours (material, fog, background) are in [0, 1]; light colours are >= 0 (they may brighten).
 // A directional light's direction is stored normalised.
 #include <synvis/scene_file.hpp>
@@ -38,6 +40,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/detection/detection_json.hpp"
 #include "core/scene/image_io.hpp"
 #include "core/scene/input_limits.hpp"
 #include "core/scene/mesh_primitives.hpp"
@@ -151,7 +154,7 @@ public:
         SYNVIS_TRY(readVersion(root));
         SYNVIS_TRY(checkKeys(
             root, "",
-            {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers"}));
+            {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers", "detection"}));
         noteWhatObjectsUse(root);
         SYNVIS_TRY(readMeshes(root, scene));
         SYNVIS_TRY(readMaterials(root, scene));
@@ -164,6 +167,8 @@ public:
             scene.background = *color;
         }
         SYNVIS_TRY(readObservers(root, scene));
+        if (const json* detection = find(root, "detection"))
+            SYNVIS_TRY(readDetectionModel(*this, *detection, "detection", scene.detection));
         return scene;
     }
 
@@ -593,6 +598,11 @@ private:
                                 "a name no other observer has (observers[" + std::to_string(earlier->second) +
                                     "] is already called that)",
                                 find((*observers)[i], "name"));
+            if (const json* sensor = (*observers)[i].is_object() ? find((*observers)[i], "sensor") : nullptr) {
+                auto table = readSensorTable(*this, *sensor, jsonMember(path, "sensor"));
+                SYNVIS_TRY(table);
+                scene.detection.observer_sensors[observer->name] = std::move(*table);
+            }
             scene.observers.push_back(std::move(*observer));
         }
         return {};
@@ -601,7 +611,8 @@ private:
     Result<Observer> readObserver(const json& spec, const std::string& path) const {
         if (!spec.is_object()) return expected(path, "an object with \"eye\", \"look_at\", ...", &spec);
         SYNVIS_TRY(checkKeys(
-            spec, path, {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far", "range"}));
+            spec, path,
+            {"name", "eye", "look_at", "up", "fov_y_deg", "width", "height", "near", "far", "range", "sensor"}));
         Observer observer;
         if (const json* name = find(spec, "name")) {
             auto parsed = readString(*name, jsonMember(path, "name"), "a non-empty string");

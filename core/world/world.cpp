@@ -4,6 +4,7 @@
 #include <synvis/world.hpp>
 
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include <synvis/session.hpp>
@@ -12,6 +13,9 @@ namespace synvis {
 
 struct World::State {
     Session* session = nullptr;
+    // Its session's GL context is current on the thread that made the world, and the entities are
+    // not guarded: every call from elsewhere is refused before it touches either.
+    std::thread::id owner = std::this_thread::get_id();
     std::shared_ptr<Scene> scene;
     std::vector<std::optional<Entity>> entities;
     std::vector<std::optional<Observer>> observers;
@@ -19,7 +23,17 @@ struct World::State {
 
     std::string idText(const char* kind, std::size_t id) const { return std::string(kind) + " " + std::to_string(id); }
 
+    Status onOwnerThread(const char* call) const {
+        if (std::this_thread::get_id() == owner) return {};
+        return badInput(std::string("World::") + call +
+                        ": called from a thread other than the one that created the world; its session's GL "
+                        "context belongs to that thread: call it from there, or make a session and a world on "
+                        "each thread");
+    }
+    bool elsewhere() const { return std::this_thread::get_id() != owner; }
+
     Result<Entity*> live(EntityId id, const char* call) {
+        SYNVIS_TRY(onOwnerThread(call));
         if (id >= entities.size() || !entities[id])
             return badInput(std::string("World::") + call + ": no entity " + std::to_string(id) +
                             " (removed, or never made: addEntity gives the ids)");
@@ -96,6 +110,7 @@ Result<std::unique_ptr<World>> World::create(Session& session, Scene scene) {
 
 Result<EntityId> World::addEntity(const Entity& entity) {
     State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("addEntity"));
     SYNVIS_TRY(s.checkEntity(entity, "addEntity"));
     s.entities.push_back(entity);
     s.objects_dirty = true;
@@ -136,22 +151,26 @@ Status World::setTarget(EntityId id, bool target) {
 }
 
 std::optional<EntityId> World::findEntity(const std::string& name) const {
+    if (state_->elsewhere()) return std::nullopt;  // the accessors answer "none" off the owner thread
     for (std::size_t i = 0; i < state_->entities.size(); ++i)
         if (state_->entities[i] && state_->entities[i]->name == name) return i;
     return std::nullopt;
 }
 
 const Entity* World::entity(EntityId id) const {
+    if (state_->elsewhere()) return nullptr;
     return id < state_->entities.size() && state_->entities[id] ? &*state_->entities[id] : nullptr;
 }
 
 Result<ObserverId> World::addObserver(const Observer& observer) {
+    SYNVIS_TRY(state_->onOwnerThread("addObserver"));
     state_->observers.push_back(observer);
     state_->objects_dirty = true;
     return state_->observers.size() - 1;
 }
 
 Status World::setObserver(ObserverId id, const Observer& observer) {
+    SYNVIS_TRY(state_->onOwnerThread("setObserver"));
     if (id >= state_->observers.size() || !state_->observers[id])
         return badInput("World::setObserver: no observer " + std::to_string(id) + " (removed, or never made)");
     state_->observers[id] = observer;
@@ -160,6 +179,7 @@ Status World::setObserver(ObserverId id, const Observer& observer) {
 }
 
 Status World::removeObserver(ObserverId id) {
+    SYNVIS_TRY(state_->onOwnerThread("removeObserver"));
     if (id >= state_->observers.size() || !state_->observers[id])
         return badInput("World::removeObserver: no observer " + std::to_string(id) + " (removed, or never made)");
     state_->observers[id].reset();
@@ -169,6 +189,7 @@ Status World::removeObserver(ObserverId id) {
 
 std::vector<ObserverId> World::observerIds() const {
     std::vector<ObserverId> ids;
+    if (state_->elsewhere()) return ids;
     for (std::size_t i = 0; i < state_->observers.size(); ++i)
         if (state_->observers[i]) ids.push_back(i);
     return ids;
@@ -176,6 +197,7 @@ std::vector<ObserverId> World::observerIds() const {
 
 std::vector<EntityId> World::targetIds() const {
     std::vector<EntityId> ids;
+    if (state_->elsewhere()) return ids;
     for (std::size_t i = 0; i < state_->entities.size(); ++i)
         if (state_->entities[i] && state_->entities[i]->visible && state_->entities[i]->target) ids.push_back(i);
     return ids;
@@ -188,6 +210,7 @@ Result<FrameResult> World::evaluate(Algorithm algorithm, const FrameOptions& opt
 Result<FrameResult> World::evaluate(const std::vector<ObserverId>& ids, Algorithm algorithm,
                                     const FrameOptions& options) {
     State& s = *state_;
+    SYNVIS_TRY(s.onOwnerThread("evaluate"));
     SYNVIS_TRY(s.stillTheScene("evaluate"));
     std::string problem;
     const std::vector<Observer> observers = s.liveObservers(ids, problem);
@@ -198,6 +221,7 @@ Result<FrameResult> World::evaluate(const std::vector<ObserverId>& ids, Algorith
 
 std::string World::explain(Algorithm algorithm, const FrameOptions& options) {
     State& s = *state_;
+    if (Status thread = s.onOwnerThread("explain"); !thread) return thread.error().message;
     if (Status same = s.stillTheScene("explain"); !same) return same.error().message;
     std::string problem;
     const std::vector<Observer> observers = s.liveObservers(observerIds(), problem);
@@ -206,6 +230,8 @@ std::string World::explain(Algorithm algorithm, const FrameOptions& options) {
 }
 
 const Scene& World::scene() {
+    static const Scene kNone{"<World::scene called from a thread other than the world's own: no scene>"};
+    if (state_->elsewhere()) return kNone;
     state_->rebuildObjects();
     return *state_->scene;
 }

@@ -16,6 +16,9 @@
 namespace synvis::cli {
 
 double AccuracyRow::errorPoints() const { return 100.0 * std::fabs(measured - truth); }
+double AccuracyRow::fullDetailErrorPoints() const {
+    return full_detail < 0.0 ? -1.0 : 100.0 * std::fabs(measured - full_detail);
+}
 
 namespace {
 
@@ -52,15 +55,22 @@ std::vector<AccuracySummary> summarise(const std::vector<AccuracyRow>& rows) {
         AccuracySummary s;
         std::tie(s.method, s.variant, s.backend, s.reduction, s.size) = key;
         std::map<std::string, double> scene_time;
-        double sum = 0.0;
+        double sum = 0.0, sum_vs_full = 0.0;
+        int with_full = 0;
         for (const AccuracyRow* row : members) {
             const double e = row->errorPoints();
             sum += e;
             s.worst_error = std::max(s.worst_error, e);
             scene_time[row->scene] = row->time_ms;
+            if (row->full_detail >= 0.0) {
+                sum_vs_full += row->fullDetailErrorPoints();
+                s.worst_vs_full = std::max(s.worst_vs_full, row->fullDetailErrorPoints());
+                ++with_full;
+            }
         }
         s.targets = int(members.size());
         s.mean_error = members.empty() ? 0.0 : sum / double(members.size());
+        if (with_full > 0) s.mean_vs_full = sum_vs_full / double(with_full);
         for (const auto& entry : scene_time) s.time_ms += entry.second;
         s.time_ms /= double(std::max<std::size_t>(1, scene_time.size()));
         summaries.push_back(s);
@@ -75,11 +85,14 @@ std::vector<AccuracySummary> summarise(const std::vector<AccuracyRow>& rows) {
 }
 
 void printSummaryTable(std::ostream& out, const std::vector<AccuracySummary>& summaries) {
-    const char* headers[] = {"method", "variant", "backend", "reduction", "size", "targets", "mean err pp", "worst err pp", "ms", "pareto"};
+    const char* headers[] = {"method", "variant", "backend", "reduction", "size", "targets", "mean err pp", "worst err pp",
+                             "vs full mean", "vs full worst", "ms", "pareto"};
+    const auto orDash = [](double value) { return value < 0.0 ? std::string("-") : fixed(value, 2); };
     std::vector<std::vector<std::string>> cells;
     for (const AccuracySummary& s : summaries)
         cells.push_back({s.method, s.variant, s.backend, s.reduction, sizeLabel(s), std::to_string(s.targets),
-                         fixed(s.mean_error, 2), fixed(s.worst_error, 2), fixed(s.time_ms, 3), s.pareto ? "*" : ""});
+                         fixed(s.mean_error, 2), fixed(s.worst_error, 2), orDash(s.mean_vs_full),
+                         orDash(s.worst_vs_full), fixed(s.time_ms, 3), s.pareto ? "*" : ""});
     std::vector<std::size_t> widths;
     for (const char* h : headers) widths.push_back(std::string(h).size());
     for (const auto& row : cells)
@@ -99,23 +112,26 @@ Status writeRowsCsv(const std::string& path, const std::vector<AccuracyRow>& row
     std::ofstream out(path);
     if (!out) return badInput(path + ": cannot write");
     out << "scene,target,method,variant,backend,reduction,size,width,height,samples,measured_fraction,truth_fraction,"
-           "error_pp,time_ms\n";
+           "error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px\n";
     for (const AccuracyRow& r : rows)
         out << csvField(r.scene) << ',' << csvField(r.target) << ',' << r.method << ',' << csvField(r.variant) << ','
             << r.backend << ',' << r.reduction << ',' << r.size << ',' << r.width << ',' << r.height << ',' << r.samples
             << ',' << fixed(r.measured, 6) << ',' << fixed(r.truth, 6) << ',' << fixed(r.errorPoints(), 4) << ','
-            << fixed(r.time_ms, 4) << '\n';
+            << fixed(r.time_ms, 4) << ',' << (r.full_detail < 0.0 ? "" : fixed(r.full_detail, 6)) << ','
+            << (r.full_detail < 0.0 ? "" : fixed(r.fullDetailErrorPoints(), 4)) << ',' << r.lod_error_px << '\n';
     return out ? Status{} : Status(badInput(path + ": write failed"));
 }
 
 Status writeSummaryCsv(const std::string& path, const std::vector<AccuracySummary>& summaries) {
     std::ofstream out(path);
     if (!out) return badInput(path + ": cannot write");
-    out << "method,variant,backend,reduction,size,targets,mean_error_pp,worst_error_pp,time_ms,pareto\n";
+    out << "method,variant,backend,reduction,size,targets,mean_error_pp,worst_error_pp,time_ms,pareto,"
+           "mean_vs_full_detail_pp,worst_vs_full_detail_pp\n";
+    const auto orEmpty = [](double value) { return value < 0.0 ? std::string() : fixed(value, 4); };
     for (const AccuracySummary& s : summaries)
         out << s.method << ',' << csvField(s.variant) << ',' << s.backend << ',' << s.reduction << ',' << s.size << ','
             << s.targets << ',' << fixed(s.mean_error, 4) << ',' << fixed(s.worst_error, 4) << ',' << fixed(s.time_ms, 4)
-            << ',' << (s.pareto ? 1 : 0) << '\n';
+            << ',' << (s.pareto ? 1 : 0) << ',' << orEmpty(s.mean_vs_full) << ',' << orEmpty(s.worst_vs_full) << '\n';
     return out ? Status{} : Status(badInput(path + ": write failed"));
 }
 

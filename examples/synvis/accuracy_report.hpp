@@ -22,8 +22,12 @@ struct AccuracyRow {
     double measured = 0.0;  // visible fraction the method reports
     double truth = 0.0;     // the truth it is compared with (see the command's help)
     double time_ms = 0.0;   // median time of the whole query on this scene (every target together)
+    double lod_error_px = 0.0;  // the level-of-detail bound drawn with (0: full detail)
+    // With a bound: what the same configuration measured at full detail; -1 otherwise.
+    double full_detail = -1.0;
 
     double errorPoints() const;  // |measured - truth| in percentage points
+    double fullDetailErrorPoints() const;  // |measured - full_detail| in percentage points; -1 without one
 };
 
 struct AccuracySummary {
@@ -31,6 +35,8 @@ struct AccuracySummary {
     int size = 0;
     int targets = 0;
     double mean_error = 0.0, worst_error = 0.0;  // percentage points, over every target of the suite
+    // With a level-of-detail bound: the error against full detail's own measurement; -1 without one.
+    double mean_vs_full = -1.0, worst_vs_full = -1.0;
     double time_ms = 0.0;                         // mean over the scenes of each scene's median
     bool pareto = false;                          // no other row is both faster and more accurate
 };

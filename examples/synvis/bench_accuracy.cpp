@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
@@ -46,8 +48,9 @@ struct AccuracyOptions {
     std::string context = "auto";
     int runs = 3;
     int truth_supersampling = 4;
+    std::string lod_errors = "0,0.5,1,2";  // level-of-detail bounds in pixels; 0 is full detail
     bool quick = false;
-    bool sizes_given = false;
+    bool sizes_given = false, lod_errors_given = false;
     std::string data_dir, models_dir;
 };
 
@@ -254,10 +257,30 @@ struct BackendRun {
     std::unique_ptr<Session> session;
 };
 
-// Every size x algorithm x reduction of one back end on one scene (already set on the session).
+// "0,0.5,1": bounds in pixels, 0 first (the full detail the others are compared with), each once.
+Result<std::vector<double>> parseLodErrors(const std::string& text) {
+    std::vector<double> bounds = {0.0};
+    for (const std::string& item : splitList(text)) {
+        char* end = nullptr;
+        const double value = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !std::isfinite(value) || value < 0.0 || value > 1000.0)
+            return badInput("--lod-errors: '" + item + "' is not a bound in pixels from 0 to 1000");
+        if (std::find(bounds.begin(), bounds.end(), value) == bounds.end()) bounds.push_back(value);
+    }
+    return bounds;
+}
+
+std::string boundText(double bound) {
+    std::ostringstream s;
+    s << bound;
+    return s.str();
+}
+
+// Every size x algorithm x reduction x level-of-detail bound of one back end on one scene (already
+// set on the session).
 Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, const std::vector<int>& sizes,
-                              const std::vector<std::string>& algorithms, const AccuracyOptions& options,
-                              std::vector<AccuracyRow>& rows, Progress& progress) {
+                              const std::vector<std::string>& algorithms, const std::vector<double>& lod_errors,
+                              const AccuracyOptions& options, std::vector<AccuracyRow>& rows, Progress& progress) {
     const Observer& base = scene.source->scene.observers.front();
     for (int size : sizes) {
         const Observer observer = resized(base, size);
@@ -270,9 +293,15 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
         }
         for (const std::string& algorithm_name : algorithms) {
             const Algorithm algorithm = *parseAlgorithm(algorithm_name);
-            for (const std::string& reduction_name : reductionsFor(backend.name, options.quick)) {
+            const std::vector<std::string> reductions = reductionsFor(backend.name, options.quick);
+            std::vector<double> full_detail;  // per target: the first reduction's measurement at full detail
+            for (double lod : lod_errors)
+            for (const std::string& reduction_name : reductions) {
+                if (lod > 0.0 && reduction_name != reductions.front()) continue;  // the bound changes drawing only
                 QueryOptions query;
                 query.reduction = *parseReduction(reduction_name);
+                query.lod_error_px = lod;
+                const std::string variant = lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name;
                 QueryResult last;
                 Error failure;
                 const double ms = timed(options.runs, [&] {
@@ -285,20 +314,25 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
                     return true;
                 });
                 progress.step(scene.source->name + ", " + backend.name + ", " + std::to_string(observer.width) + "x" +
-                              std::to_string(observer.height) + ", " + algorithm_name + ", " + reduction_name);
+                              std::to_string(observer.height) + ", " + variant + ", " + reduction_name);
                 if (ms < 0) {
-                    printMessage("warning: " + scene.source->name + ", " + backend.name + ", " + algorithm_name + ", " +
+                    printMessage("warning: " + scene.source->name + ", " + backend.name + ", " + variant + ", " +
                                  reduction_name + " at " + std::to_string(size) + ": " + failure.message + "; left out");
                     continue;
                 }
+                if (lod == 0.0 && reduction_name == reductions.front()) full_detail.assign(last.targets.size(), -1.0);
                 for (std::size_t k = 0; k < scene.truth.size() && k < last.targets.size(); ++k) {
                     if (scene.truth[k].total == 0) continue;
                     const TargetResult& t = last.targets[k];
                     const bool hazy = algorithm == Algorithm::Hazy;
-                    rows.push_back({scene.source->name, t.name, "synthetic-vision", algorithm_name, backend.name,
+                    const double measured = hazy ? t.visible_fraction + t.hazy_fraction : t.visible_fraction;
+                    AccuracyRow row{scene.source->name, t.name, "synthetic-vision", variant, backend.name,
                                     reduction_name, size, observer.width, observer.height, (long long)t.total,
-                                    hazy ? t.visible_fraction + t.hazy_fraction : t.visible_fraction,
-                                    hazy ? scene.truth[k].reached : scene.truth[k].clear, ms});
+                                    measured, hazy ? scene.truth[k].reached : scene.truth[k].clear, ms};
+                    row.lod_error_px = lod;
+                    if (lod == 0.0 && reduction_name == reductions.front()) full_detail[k] = measured;
+                    if (lod > 0.0 && k < full_detail.size()) row.full_detail = full_detail[k];
+                    rows.push_back(row);
                 }
             }
         }
@@ -423,6 +457,16 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
     app->add_option("--models", storage.models_dir,
                     "Directory holding stanford-bunny.obj, spot.obj, spot_texture.png [default: ../shared/models]")
         ->type_name("DIR");
+    app->add_option_function<std::string>(
+           "--lod-errors",
+           [](const std::string& value) {
+               storage.lod_errors = value;
+               storage.lod_errors_given = true;
+           },
+           "Level-of-detail bounds in pixels, comma-separated (0: full detail, always measured; the others with "
+           "the first reduction of each back end, their error also against full detail's) [default: " +
+               storage.lod_errors + "; 0 with --quick]")
+        ->type_name("LIST");
     app->add_flag("--quick", storage.quick,
                   "A tiny run for tests: the default scene only, sizes 64,256, one run, one reduction per back end");
     return app;
@@ -437,6 +481,7 @@ int accuracyCommand(const AccuracyOptions& given) {
     AccuracyOptions options = given;
     if (options.quick) {
         if (!options.sizes_given) options.sizes = "64,256";
+        if (!options.lod_errors_given) options.lod_errors = "0";
         options.runs = 1;
     }
     Result<std::vector<int>> sizes = parseSizes(options.sizes);
@@ -475,9 +520,12 @@ int accuracyCommand(const AccuracyOptions& given) {
         if (!p) return reportError(p.error());
         prepared.push_back(std::move(*p));
     }
+    Result<std::vector<double>> lod_errors = parseLodErrors(options.lod_errors);
+    if (!lod_errors) return reportError(lod_errors.error());
     int steps_per_scene = 3 + int(sizes->size());
     for (const std::string& b : *backend_names)
-        steps_per_scene += int(sizes->size() * algorithms->size() * reductionsFor(b, options.quick).size());
+        steps_per_scene += int(sizes->size() * algorithms->size() *
+                               (reductionsFor(b, options.quick).size() + lod_errors->size() - 1));
     const int steps = steps_per_scene * int(prepared.size());
     Progress progress(steps);
     std::vector<AccuracyRow> rows;
@@ -503,7 +551,11 @@ int accuracyCommand(const AccuracyOptions& given) {
                 printMessage("warning: " + name + ": scene " + p.source->name + ": " + set.error().message + "; left out");
                 continue;
             }
-            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, options, rows, progress); !added)
+            // Simplified once per scene, before anything is timed.
+            if (lod_errors->size() > 1)
+                if (Status levels = run.session->prepareLevelsOfDetail(); !levels) return reportError(levels.error());
+            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, *lod_errors, options, rows, progress);
+                !added)
                 return reportError(added.error());
         }
         runs.push_back(std::move(run));

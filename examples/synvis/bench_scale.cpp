@@ -4,6 +4,7 @@
 // run or the batched and one-by-one counts differ (that is a wrong answer, not a slow one).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -40,6 +41,7 @@ struct ScaleOptions {
     std::string targets_mesh = "box";
     std::string models_dir = "../shared/models";
     std::vector<std::string> only;  // "16x16x256": observers x targets x side, instead of the grid
+    double lod_error_px = 0.5;  // the LOD columns' bound; 0: none measured
 };
 
 namespace {
@@ -144,7 +146,14 @@ CLI::App* addScaleCommand(CLI::App& parent, ScaleOptions*& options) {
     c->add_option("--only", storage.only,
                   "Run only these configurations, each OBSERVERSxTARGETSxSIDE (e.g. 16x16x256 for F2)")
         ->type_name("OxTxS");
-    c->add_option("--models", storage.models_dir, "Where the figure meshes are (for --targets-mesh models)")
+    c->add_option("--lod-error", storage.lod_error_px,
+                  "Also time every frame with this level-of-detail bound (pixels) and measure its visible-fraction "
+                  "error against full detail (0: leave the LOD columns out)")
+        ->type_name("PX")
+        ->check(CLI::Range(0.0, 1000.0))
+        ->capture_default_str();
+    c->add_option("--models", storage.models_dir,
+                  "Where the figure meshes are (for --targets-mesh models), or one OBJ file that every figure is")
         ->type_name("DIR")
         ->capture_default_str();
     return c;
@@ -158,8 +167,11 @@ int scaleCommand(const ScaleOptions& given) {
     measure.frames = o.frames;
     measure.walls = o.walls;
     measure.one_by_one_budget_ms = o.one_by_one_budget_s * 1000.0;
+    measure.lod_error_px = o.lod_error_px;
     if (o.targets_mesh == "models") {
-        measure.target_models = scaleSceneModels(o.models_dir);
+        // One OBJ file: every figure is that mesh (the bunny for L1 and L2).
+        measure.target_models = std::filesystem::is_regular_file(o.models_dir) ? std::vector<std::string>{o.models_dir}
+                                                                               : scaleSceneModels(o.models_dir);
         if (measure.target_models.empty()) {
             printMessage("--targets-mesh models: no figure meshes (stanford-bunny.obj, spot.obj, ...) in '" +
                          o.models_dir + "'; give --models DIR");
@@ -179,7 +191,7 @@ int scaleCommand(const ScaleOptions& given) {
         printMessage("cannot write " + o.csv_path);
         return 1;
     }
-    const ScaleRunInfo info{o.algorithm, o.targets_mesh, o.frames};
+    const ScaleRunInfo info{o.algorithm, o.targets_mesh, o.frames, o.lod_error_px};
     std::vector<ScaleConfig> grid = scaleGrid(o.quick);
     if (!o.only.empty()) {
         grid.clear();

@@ -1,5 +1,7 @@
 #include "examples/synvis/bench_scale_measure.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 
@@ -50,6 +52,24 @@ std::string firstDifference(const FrameResult& batched, const FrameResult& singl
 
 Error framing(const std::string& what, const Error& error) { return {error.kind, what + ": " + error.message}; }
 
+// Mean and worst |visible fraction with levels - at full detail| in percentage points, over the pairs
+// full detail sees.
+void lodErrors(const FrameResult& full, const FrameResult& lod, ScaleRow& row) {
+    double sum = 0, worst = 0;
+    long n = 0;
+    for (std::size_t o = 0; o < full.observers.size() && o < lod.observers.size(); ++o)
+        for (std::size_t t = 0; t < full.observers[o].targets.size() && t < lod.observers[o].targets.size(); ++t) {
+            const TargetResult& a = full.observers[o].targets[t];
+            if (a.total == 0) continue;
+            const double e = 100.0 * std::fabs(lod.observers[o].targets[t].visible_fraction - a.visible_fraction);
+            sum += e;
+            worst = std::max(worst, e);
+            ++n;
+        }
+    row.lod_mean_error_pp = n > 0 ? sum / double(n) : 0.0;
+    row.lod_worst_error_pp = worst;
+}
+
 #if SYNVIS_WITH_EMBREE
 // Every observer's rays, one observer after another, as a ray-casting simulation would run a frame.
 Result<double> pixelRaysMs(const raycast::EmbreeScene& embree, const std::vector<Observer>& observers,
@@ -91,6 +111,12 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
     const Scene scene = std::move(*made);  // outlives the Embree scene, which reads its meshes
     SYNVIS_TRY(session.setScene(scene));
     const std::vector<Observer>& observers = scene.observers;
+    double lod_build_ms = -1;
+    if (o.lod_error_px > 0.0) {
+        const auto t_levels = Clock::now();
+        SYNVIS_TRY(session.prepareLevelsOfDetail());
+        lod_build_ms = msSince(t_levels);
+    }
 #if SYNVIS_WITH_EMBREE
     auto embree = raycast::EmbreeScene::build(scene);
     if (!embree) return framing("embree", embree.error());
@@ -98,9 +124,13 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
 
     ScaleRow row;
     row.config = config;
+    row.lod_build_ms = lod_build_ms;
     FrameOptions batched_frame, single_frame;
     batched_frame.batch = true;
     single_frame.batch = false;
+    FrameOptions lod_batched = batched_frame, lod_single = single_frame;
+    lod_batched.lod_error_px = lod_single.lod_error_px = o.lod_error_px;
+    std::vector<double> lod_batched_ms, lod_single_ms;
     bool run_single = o.one_by_one_estimate_ms < 0 || o.one_by_one_estimate_ms <= o.one_by_one_budget_ms;
     if (!run_single)
         row.one_by_one_note = "skipped: about " + seconds(o.one_by_one_estimate_ms) + " a frame, over the budget of " +
@@ -128,6 +158,27 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
             row.not_batched_reason = batched->not_batched_reason;
             if (!batched->observers.empty())
                 row.backend = batched->observers.front().backend, row.context = batched->observers.front().context;
+        }
+
+        if (o.lod_error_px > 0.0) {
+            t0 = Clock::now();
+            Result<FrameResult> lod = session.evaluateFrame(observers, o.algorithm, lod_batched);
+            const double l_ms = msSince(t0);
+            if (!lod) return framing("batched frame with levels of detail", lod.error());
+            if (frame >= 0) lod_batched_ms.push_back(l_ms);
+            if (frame == -1) lodErrors(*batched, *lod, row);
+            if (run_single) {
+                t0 = Clock::now();
+                Result<FrameResult> lod_one = session.evaluateFrame(observers, o.algorithm, lod_single);
+                const double s_ms = msSince(t0);
+                if (!lod_one) return framing("one-by-one frame with levels of detail", lod_one.error());
+                if (frame >= 0) lod_single_ms.push_back(s_ms);
+                if (row.lod_counts_match && !firstDifference(*lod, *lod_one).empty()) {
+                    row.lod_counts_match = false;
+                    row.counts_match = false;
+                    row.mismatch = "with levels of detail: " + firstDifference(*lod, *lod_one);
+                }
+            }
         }
 
         if (run_single) {
@@ -160,6 +211,8 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
     }
 
     row.batched_ms = medianOf(batched_ms);
+    if (!lod_batched_ms.empty()) row.lod_batched_ms = medianOf(lod_batched_ms);
+    if (!lod_single_ms.empty()) row.lod_one_by_one_ms = medianOf(lod_single_ms);
     char split[128];
     std::snprintf(split, sizeof split, "render %.2f, read-back %.2f, compare %.2f ms", medianOf(render_ms),
                   medianOf(read_ms), medianOf(compare_ms));

@@ -26,6 +26,8 @@ struct ScaleMeasureOptions {
     double one_by_one_budget_ms = 20000;
     // The caller's guess at one one-by-one frame (from earlier configurations); < 0: no guess.
     double one_by_one_estimate_ms = -1;
+    // > 0: the batched frame (and one by one, where it runs) also with this level-of-detail bound.
+    double lod_error_px = 0.0;
 };
 
 // Milliseconds are medians per frame (all observers); -1 where not measured.
@@ -44,6 +46,12 @@ struct ScaleRow {
     bool counts_checked = false, counts_match = true;
     std::string mismatch;             // the first differing (observer, target), when they differ
     double embree_view_ms = -1, embree_rect_ms = -1, embree_los_ms = -1;
+    // With a level-of-detail bound (ScaleMeasureOptions::lod_error_px): its frames, the build of the
+    // levels (once per scene), and how far its visible fractions lie from full detail's, in
+    // percentage points over every pair full detail sees.
+    double lod_batched_ms = -1, lod_one_by_one_ms = -1, lod_build_ms = -1;
+    double lod_mean_error_pp = -1, lod_worst_error_pp = -1;
+    bool lod_counts_match = true;  // batched with the bound equals one by one with it
 };
 
 Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config, const ScaleMeasureOptions& options);

@@ -36,7 +36,9 @@ const std::vector<std::string>& scaleCsvColumns() {
         "observers", "targets", "width", "height", "pairs", "pairs_drawn", "scene_pages", "atlas_pages", "batched",
         "frames", "batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup",
         "counts_match", "embree_view_ms", "embree_view_pairs_per_s", "embree_rect_ms", "embree_rect_pairs_per_s",
-        "embree_los12_ms", "embree_los12_pairs_per_s", "backend", "context", "algorithm", "targets_mesh", "note"};
+        "embree_los12_ms", "embree_los12_pairs_per_s", "backend", "context", "algorithm", "targets_mesh", "note",
+        "lod_error_px", "lod_batched_ms", "lod_batched_pairs_per_s", "lod_one_by_one_ms", "lod_speedup_vs_full_batched",
+        "lod_batched_vs_embree_view", "lod_mean_error_pp", "lod_worst_error_pp", "lod_build_ms"};
     return columns;
 }
 
@@ -76,7 +78,16 @@ std::vector<std::string> scaleCsvRow(const ScaleRow& r, const ScaleRunInfo& info
             r.context,
             info.algorithm,
             info.targets_mesh,
-            note};
+            note,
+            fixed(info.lod_error_px, 2),
+            ms(r.lod_batched_ms),
+            rate(r.lod_batched_ms),
+            ms(r.lod_one_by_one_ms),
+            r.lod_batched_ms > 0 ? fixed(r.batched_ms / r.lod_batched_ms, 3) : "-1",
+            r.lod_batched_ms > 0 && embree ? fixed(r.lod_batched_ms / std::max(r.embree_view_ms, 1e-6), 3) : "-1",
+            fixed(r.lod_mean_error_pp, 4),
+            fixed(r.lod_worst_error_pp, 4),
+            ms(r.lod_build_ms)};
 }
 
 std::string scaleSummaryLine(const ScaleRow& r) {
@@ -92,6 +103,10 @@ std::string scaleSummaryLine(const ScaleRow& r) {
     if (r.embree_view_ms >= 0)
         line += ", embree view " + number(r.embree_view_ms, "%.1f") + " ms, rect " + number(r.embree_rect_ms, "%.1f") +
                 " ms, los12 " + number(r.embree_los_ms, "%.2f") + " ms";
+    if (r.lod_batched_ms > 0)
+        line += "; with levels of detail: batched " + number(r.lod_batched_ms, "%.1f") + " ms (" +
+                number(r.batched_ms / r.lod_batched_ms, "%.1f") + "x full detail), visible-fraction error mean " +
+                number(r.lod_mean_error_pp, "%.2f") + " / worst " + number(r.lod_worst_error_pp, "%.2f") + " pp";
     return line + "; counts " + countsText(r);
 }
 
@@ -116,6 +131,22 @@ void printScaleTable(std::ostream& out, const std::vector<ScaleRow>& rows, const
             << " | " << number(r.embree_rect_ms, "%.1f") << " | "
             << number(pairsPerSecond(pairs, r.embree_rect_ms), "%.0f") << " | "
             << number(pairsPerSecond(pairs, r.embree_los_ms), "%.0f") << " | " << countsText(r) << " |\n";
+    }
+    if (info.lod_error_px > 0) {
+        out << "\nWith levels of detail (--lod-error " << number(info.lod_error_px, "%g")
+            << " px), the same frames; error = |visible fraction - full detail's| over every pair full detail sees:\n\n"
+            << "| observers | targets | size | LOD batched ms | x full-detail batched | x Embree view | LOD 1-by-1 ms "
+               "| mean err pp | worst err pp | levels built ms |\n"
+            << "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        for (const ScaleRow& r : rows)
+            out << "| " << r.config.observers << " | " << r.config.targets << " | " << sizeText(r.config.side) << " | "
+                << number(r.lod_batched_ms, "%.1f") << " | "
+                << (r.lod_batched_ms > 0 ? number(r.batched_ms / r.lod_batched_ms, "%.2fx") : "-") << " | "
+                << (r.lod_batched_ms > 0 && r.embree_view_ms > 0
+                        ? number(r.lod_batched_ms / r.embree_view_ms, "%.2fx")
+                        : "-")
+                << " | " << number(r.lod_one_by_one_ms, "%.1f") << " | " << number(r.lod_mean_error_pp, "%.2f")
+                << " | " << number(r.lod_worst_error_pp, "%.2f") << " | " << number(r.lod_build_ms, "%.0f") << " |\n";
     }
     out << "\nEmbree: a ray per pixel over each whole view and over each target's rectangle on 2 threads (BVH built "
            "beforehand); 12-ray line of sight on 1 thread. \"-\": not measured (no Embree in this build).\n";
@@ -151,6 +182,9 @@ std::string writeScalePlot(const std::string& png_path, const std::vector<ScaleR
                                       [](const ScaleRow& r) { return r.embree_rect_ms; }));
         panel.series.push_back(series("Embree 12-ray line of sight", list,
                                       [](const ScaleRow& r) { return r.embree_los_ms; }));
+        if (info.lod_error_px > 0)
+            panel.series.push_back(series("batched, levels of detail", list,
+                                          [](const ScaleRow& r) { return r.lod_batched_ms; }));
         spec.panels.push_back(std::move(panel));
     }
     return writePlot(spec);

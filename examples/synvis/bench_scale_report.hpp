@@ -12,6 +12,7 @@ namespace synvis::cli {
 struct ScaleRunInfo {
     std::string algorithm, targets_mesh;  // "false-color", "box" | "models"
     int frames = 3;
+    double lod_error_px = 0.0;  // > 0: the level-of-detail columns were measured with this bound
 };
 
 const std::vector<std::string>& scaleCsvColumns();

@@ -166,6 +166,12 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->type_name("N")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
+    run.add_option("--lod-error", options.lod_error_px,
+                   "Draw each object at the coarsest simplified level whose measured error projects to at most PX "
+                   "pixels (0: full detail and exact counts; counts near silhouettes change by up to that much)")
+        ->type_name("PX")
+        ->check(CLI::Range(0.0, 1000.0))
+        ->capture_default_str();
     run.add_flag("-v,--verbose", options.verbose, "Say everything the library chose and why (by default one line says what it chose)");
 }
 

@@ -30,6 +30,7 @@ struct RunOptions {
     bool no_plan = false;  // the unplanned run: everything drawn, every target over the whole view
     bool no_batch = false;  // each observer and target its own passes (the reference path), not one batched frame
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
+    double lod_error_px = 0.0;  // > 0: levels of detail within this many pixels of error (0: full detail)
     std::string disable;
     std::vector<std::string> limits;  // --limit NAME=VALUE, SceneLimits fields
     bool verbose = false;

@@ -1,4 +1,4 @@
-// The `synvis` command line: subcommands `run`, `info`, `bench` and `calibrate`, and exit codes as
+// The `synvis` command line: subcommands `run`, `batch`, `info`, `bench` and `calibrate`, and exit codes as
 // DESIGN.md says.
 #include <exception>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <synvis/version.hpp>
 
+#include "examples/synvis/batch_command.hpp"
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_report.hpp"
@@ -51,6 +52,8 @@ int runCli(int argc, char** argv) {
     CLI::App* scale = addScaleCommand(*bench, scale_options);
     CalibrateOptions* calibrate_options = nullptr;
     CLI::App* calibrate = addCalibrateCommand(app, calibrate_options);
+    BatchOptions* batch_options = nullptr;
+    CLI::App* batch = addBatchCommand(app, batch_options);
 
     try {
         app.parse(argc, argv);
@@ -64,12 +67,13 @@ int runCli(int argc, char** argv) {
                            : scale->parsed()     ? "synvis bench scale --help"
                            : bench->parsed()     ? "synvis bench --help"
                            : calibrate->parsed() ? "synvis calibrate --help"
+                           : batch->parsed()     ? "synvis batch --help"
                                                  : "synvis --help";
         // CLI11 reports a mistyped subcommand as a missing one; say what was typed instead.
         const bool unknown_subcommand = !run->parsed() && !info->parsed() && !bench->parsed() &&
-                                        !calibrate->parsed() && argc > 1 && argv[1][0] != '-';
+                                        !calibrate->parsed() && !batch->parsed() && argc > 1 && argv[1][0] != '-';
         if (unknown_subcommand)
-            printMessage(std::string("'") + argv[1] + "' is not a subcommand; expected run, info, bench or calibrate");
+            printMessage(std::string("'") + argv[1] + "' is not a subcommand; expected run, batch, info, bench or calibrate");
         else
             printMessage(error.what());
         printMessage(std::string("run '") + help + "'");
@@ -83,6 +87,7 @@ int runCli(int argc, char** argv) {
     if (bars->parsed()) return barsCommand(*bars_options);
     if (scale->parsed()) return scaleCommand(*scale_options);
     if (calibrate->parsed()) return calibrateCommand(*calibrate_options);
+    if (batch->parsed()) return batchCommand(*batch_options);
     return infoCommand(info_options);
 }
 

@@ -184,6 +184,7 @@ FrameOptions frameOptionsFor(const RunOptions& options) {
     frame.batch = !options.no_batch && frame.reduction.kind == Reduction::Kind::Auto;
     frame.plan = !options.no_plan;
     frame.dump_images_dir = options.dump_images_dir;
+    frame.lod_error_px = options.lod_error_px;
     return frame;
 }
 
@@ -224,6 +225,9 @@ int runCommand(const RunOptions& options) {
     if (Status fits = checkSizesFit(*observers, scene, options, session); !fits)
         return reportError(fits.error());
     if (Status uploaded = session.setScene(shared_scene); !uploaded) return reportError(uploaded.error());
+    // Simplified before the first frame, so no frame's time includes it (-v says how long it took).
+    if (options.lod_error_px > 0.0)
+        if (Status levels = session.prepareLevelsOfDetail(); !levels) return reportError(levels.error());
 
     // One frame per algorithm, every selected observer in it; printed observer by observer.
     std::vector<std::vector<QueryResult>> by_algorithm;

@@ -19,6 +19,9 @@ struct FrameOptions {
     bool plan = true;     // false: the unplanned run (everything drawn), for comparison
     // Non-empty: a PNG of every pass there; such a frame runs one at a time, which has the passes.
     std::string dump_images_dir;
+    // As QueryOptions::lod_error_px: 0 (the default) full detail; > 0 the coarsest level whose error
+    // projects to at most this many pixels, per (observer, object).
+    double lod_error_px = 0.0;
 };
 
 struct FrameResult {

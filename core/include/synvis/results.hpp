@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <synvis/detection.hpp>
 #include <synvis/pixel_rect.hpp>
 
 namespace synvis {
@@ -26,6 +27,11 @@ struct TargetResult {
     TargetStatus status = TargetStatus::Ok;
     std::string not_in_view_reason;  // why no pass ran: "outside the view frustum", "behind the eye", ...
     PixelRect screen_rect;           // where its passes ran (empty when not in view)
+    // The visible surface against a ring around it in the scene pass (core/detection); none where
+    // the scene's shaded colour was not read back, and then the reason.
+    std::optional<ApparentContrast> contrast;
+    std::string contrast_absent_reason;
+    std::optional<DetectionResult> detection;  // assessDetection's answer, where it was asked
 };
 
 struct TimingMs {

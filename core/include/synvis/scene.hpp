@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <synvis/detection.hpp>
 #include <synvis/observer.hpp>
 
 namespace synvis {
@@ -71,6 +72,7 @@ struct Scene {
     Fog fog;
     glm::vec3 background{0.4f, 0.6f, 0.8f};
     std::vector<Observer> observers;
+    DetectionModel detection;  // how counts and contrast become detection levels (synvis/detection.hpp)
 
     std::vector<int> targetIndices() const;  // indices into objects, in file order
     const Observer* findObserver(const std::string& name) const;

@@ -32,6 +32,11 @@ struct QueryOptions {
     // Set: every pass's picture is handed here as well (in memory, on the calling thread, during
     // evaluate()); with or without dump_images_dir. Costs a read-back per pass: off by default.
     std::function<void(const PassImage&)> pass_images;
+    // Level of detail (`--lod-error PX`): > 0 draws each object at the coarsest simplified level
+    // whose measured geometric error projects to at most this many pixels at its distance, the
+    // same level in the scene pass and alone. Counts then differ from full detail's near
+    // silhouettes (bench accuracy measures by how much). 0, the default: full detail, exact.
+    double lod_error_px = 0.0;
 };
 
 // A session belongs to the thread that created it (its GL context is current there): setScene,
@@ -49,6 +54,11 @@ public:
     Status setScene(Scene scene);
     Status setScene(std::shared_ptr<const Scene> scene);
     const Scene* scene() const;  // the scene set last; null before the first setScene
+
+    // Simplifies every mesh of the scene (once per mesh, however many objects use it) and uploads
+    // the levels. The first query with lod_error_px > 0 does it if this was not called; a host calls
+    // it at set-up so no frame pays for it. Kept until the next setScene.
+    Status prepareLevelsOfDetail();
 
     Result<QueryResult> evaluate(const Observer& observer, Algorithm algorithm, const QueryOptions& options = {});
 

@@ -3,6 +3,7 @@
 
 #include <synvis/algorithm.hpp>
 #include <synvis/default_scene.hpp>
+#include <synvis/detection.hpp>
 #include <synvis/frame.hpp>
 #include <synvis/log.hpp>
 #include <synvis/observer.hpp>

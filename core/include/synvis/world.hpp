@@ -1,6 +1,9 @@
 // A world a simulation steps: meshes, textures and materials uploaded once; entities that move,
 // appear and disappear; observers with their own eye, view, resolution and sight range; and one
 // call per frame that answers who sees whom.
+// One world per session, context and thread: a call from a thread other than the world's own is
+// refused (a BadInput error saying so; the accessors answer "none": nullopt, null, empty), never
+// undefined behaviour.
 #pragma once
 #include <cstddef>
 #include <memory>

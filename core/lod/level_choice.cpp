@@ -1,0 +1,58 @@
+#include "core/lod/level_choice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/query/screen_rect.hpp"
+
+namespace synvis {
+
+double pixelsPerMetre(const Observer& observer, double distance) {
+    const double half_fov = glm::radians(double(observer.fov_y_deg)) / 2.0;
+    return double(observer.height) / (2.0 * distance * std::tan(half_fov));
+}
+
+double pixelsPerMetreBound(const Observer& observer, double distance) {
+    // A length at eye distance d at angle theta off the axis has depth d cos(theta) and, across the
+    // ray, projects 1/cos(theta) larger again: 1/cos^2 at most, at the view's corner.
+    const double tan_y = std::tan(glm::radians(double(observer.fov_y_deg)) / 2.0);
+    const double tan_x = tan_y * double(observer.width) / double(observer.height);
+    const double tan_corner2 = tan_x * tan_x + tan_y * tan_y;
+    return pixelsPerMetre(observer, distance) * (1.0 + tan_corner2);
+}
+
+double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::mat4& model) {
+    const Bounds b = meshBounds(mesh);
+    if (b.empty) return 0.0;
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
+        const glm::dvec3 world = glm::dmat4(model) * glm::dvec4(local, 1.0);
+        lo = glm::min(lo, world);
+        hi = glm::max(hi, world);
+    }
+    const glm::dvec3 eye(observer.eye);
+    return glm::length(glm::max(glm::max(lo - eye, eye - hi), glm::dvec3(0.0)));
+}
+
+double largestScale(const glm::mat4& model) {
+    // The spectral norm of the linear part, bounded by its Frobenius norm would overstate a plain
+    // scale by sqrt(3); the largest column length is exact for rotation * scale, which is what
+    // scene transforms are (translate * rotate * scale).
+    const glm::dmat3 m(model);
+    return std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
+}
+
+int chooseLevel(const Observer& observer, const Object& object, const MeshData& mesh, const MeshLevels& levels,
+                double bound_px) {
+    if (!(bound_px > 0.0) || levels.coarser.empty()) return 0;
+    const double distance = nearestDistance(observer, mesh, object.model);
+    if (!(distance > 0.0)) return 0;
+    const double px_per_unit = pixelsPerMetreBound(observer, distance) * largestScale(object.model);
+    int chosen = 0;
+    for (int level = 1; level < levels.count(); ++level)
+        if (levelError(levels, level) * px_per_unit <= bound_px) chosen = level;
+    return chosen;
+}
+
+}  // namespace synvis

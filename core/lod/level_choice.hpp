@@ -1,0 +1,32 @@
+// Which level of detail an object is drawn at for an observer: the coarsest whose error, projected
+// at the object's nearest distance from the eye, stays within the bound in pixels.
+#pragma once
+#include <vector>
+
+#include <synvis/observer.hpp>
+#include <synvis/scene.hpp>
+
+#include "core/lod/mesh_levels.hpp"
+
+namespace synvis {
+
+// How many pixels one metre spans at `distance` from the eye, at the centre of the view (where a
+// length projects smallest; off-axis it projects larger by at most 1/cos^2 of the half-angle, which
+// the error model leaves to the bound's margin: see pixelsPerMetreBound).
+double pixelsPerMetre(const Observer& observer, double distance);
+// The same anywhere in the view: off-axis, a length at a given eye distance can span up to
+// 1/cos^2(half diagonal angle) more pixels than at the centre.
+double pixelsPerMetreBound(const Observer& observer, double distance);
+
+// The nearest distance from the observer's eye to the object's world-space bounding box (0 inside).
+double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::mat4& model);
+
+// The largest factor by which the model matrix stretches a length.
+double largestScale(const glm::mat4& model);
+
+// The level for the object; 0 (full detail) when bound_px <= 0, the mesh has no coarser levels, or
+// the eye is inside its bounds.
+int chooseLevel(const Observer& observer, const Object& object, const MeshData& mesh, const MeshLevels& levels,
+                double bound_px);
+
+}  // namespace synvis
