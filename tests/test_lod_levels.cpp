@@ -214,21 +214,30 @@ TEST_CASE("the level chosen is the coarsest whose error projects within the boun
     for (double error : {0.1, 0.2, 0.4, 0.8}) levels.coarser.push_back({mesh.indices, error});
     Object object;
     object.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -101));
-    // 0.3, 0.6, 1.2 and 2.4 px.
-    CHECK(chooseLevel(observer, object, mesh, levels, 1.0) == 2);
-    CHECK(chooseLevel(observer, object, mesh, levels, 0.29) == 0);
-    CHECK(chooseLevel(observer, object, mesh, levels, 2.5) == 4);
+    // On the axis: least depth 100, tan^2 at most (1 + 1) / 100^2, so a metre spans at most
+    // 100 / 100 * sqrt(1.0002) px: the levels cost 0.1, 0.2, 0.4 and 0.8 px (and a hair).
+    CHECK(pixelsPerMetreOver(observer, mesh, object.model) == doctest::Approx(std::sqrt(1.0002)));
+    CHECK(chooseLevel(observer, object, mesh, levels, 1.0) == 4);
+    CHECK(chooseLevel(observer, object, mesh, levels, 0.5) == 3);
+    CHECK(chooseLevel(observer, object, mesh, levels, 0.29) == 2);
+    CHECK(chooseLevel(observer, object, mesh, levels, 0.05) == 0);
     CHECK(chooseLevel(observer, object, mesh, levels, 0.0) == 0);
     // Scaled twice as large (and 201 m away, so again 100 m to its nearest face): twice the pixels.
     object.model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -102)), glm::vec3(2.0f));
     CHECK(nearestDistance(observer, mesh, object.model) == doctest::Approx(100.0));
-    CHECK(chooseLevel(observer, object, mesh, levels, 1.0) == 1);
+    CHECK(chooseLevel(observer, object, mesh, levels, 1.0) == 3);
+    // At the edge of the view (x = 99..101 at depth 100..102): tan^2 up to 10202 / 100^2, so a metre
+    // spans up to sqrt(2.0202) = 1.421 px; from the nearest distance, 100 / 140.72 * 2.0202 = 1.436.
+    object.model = glm::translate(glm::mat4(1.0f), glm::vec3(100, 0, -101));
+    CHECK(pixelsPerMetreOver(observer, mesh, object.model) == doctest::Approx(std::sqrt(2.0202)));
+    CHECK(chooseLevel(observer, object, mesh, levels, 1.0) == 3);
+    CHECK(chooseLevel(observer, object, mesh, levels, 0.5) == 2);
     // The eye inside the bounds: full detail whatever the bound.
     object.model = glm::mat4(1.0f);
     CHECK(chooseLevel(observer, object, mesh, levels, 100.0) == 0);
 }
 
-TEST_CASE("the pixels-per-metre bound holds for short segments anywhere in the view, any direction") {
+TEST_CASE("the pixels-per-metre bounds hold for short segments anywhere in the view, any direction") {
     Observer observer;
     observer.eye = {1, 2, 3};
     observer.look_at = {4, 1, -7};
@@ -242,6 +251,7 @@ TEST_CASE("the pixels-per-metre bound holds for short segments anywhere in the v
     };
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const MeshData box = makeBox({1, 1, 1});
     const glm::dvec3 eye(observer.eye);
     const glm::dvec3 forward = glm::normalize(glm::dvec3(observer.look_at) - eye);
     int inside = 0;
@@ -253,6 +263,16 @@ TEST_CASE("the pixels-per-metre bound holds for short segments anywhere in the v
         const glm::dvec3 d = 1e-4 * glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
         const double pixels = glm::length(window(p + d) - window(p));
         CHECK(pixels <= pixelsPerMetreBound(observer, glm::length(p - eye)) * glm::length(d) * (1.0 + 1e-6));
+        // A 1 m box around p, turned at random: no segment in it and in view projects longer than its
+        // bound (which the view's corner caps: what lies outside the view is not drawn).
+        const glm::mat4 model = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(p)), float(unit(rng) * 3.0),
+                                            glm::normalize(glm::vec3(unit(rng), unit(rng), 1.0f)));
+        const double bound = pixelsPerMetreOver(observer, box, model);
+        const glm::dvec3 in_box =
+            glm::dvec3(glm::dmat4(model) * glm::dvec4(0.4 * unit(rng), 0.4 * unit(rng), 0.4 * unit(rng), 1.0));
+        const glm::dvec4 in_box_clip = vp * glm::dvec4(in_box, 1.0);
+        if (std::abs(in_box_clip.x) > in_box_clip.w || std::abs(in_box_clip.y) > in_box_clip.w) continue;
+        CHECK(glm::length(window(in_box + d) - window(in_box)) <= bound * glm::length(d) * (1.0 + 1e-6));
     }
     CHECK(inside > 500);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/query/screen_rect.hpp"
 
@@ -43,12 +44,41 @@ double largestScale(const glm::mat4& model) {
     return std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
 }
 
+double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::mat4& model) {
+    const Bounds b = meshBounds(mesh);
+    if (b.empty) return 0.0;
+    // In view space the eye looks down -z. Over the box, x^2 + y^2 (convex) peaks at a corner and
+    // the depth (linear) is least at one: their ratio bounds tan^2 of every point's angle off the axis.
+    const glm::dmat4 to_view = glm::dmat4(observer.view()) * glm::dmat4(model);
+    double radial2 = 0.0, depth = std::numeric_limits<double>::max();
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
+        const glm::dvec3 v = glm::dvec3(to_view * glm::dvec4(local, 1.0));
+        radial2 = std::max(radial2, v.x * v.x + v.y * v.y);
+        depth = std::min(depth, -v.z);
+    }
+    const double tan_y = std::tan(glm::radians(double(observer.fov_y_deg)) / 2.0);
+    const double tan_x = tan_y * double(observer.width) / double(observer.height);
+    const double view_corner2 = tan_x * tan_x + tan_y * tan_y;
+    const double nearest = nearestDistance(observer, mesh, model);
+    if (!(nearest > 0.0)) return std::numeric_limits<double>::infinity();
+    // Where the box reaches the eye plane, only the view's own corner bounds the angle.
+    const double tan2 = depth > 0.0 ? std::min(radial2 / (depth * depth), view_corner2) : view_corner2;
+    // The projection's Jacobian at depth z and off-axis tangent t stretches by at most
+    // (f / z) sqrt(1 + t^2), f the focal length in pixels; z >= the box's least depth.
+    const double focal = double(observer.height) / (2.0 * tan_y);
+    const double by_depth = depth > 0.0 ? focal / depth * std::sqrt(1.0 + tan2) : std::numeric_limits<double>::infinity();
+    // The same bound from the nearest distance d (z = d cos, so f / z = (f / d) sqrt(1 + t^2)).
+    const double by_distance = focal / nearest * (1.0 + tan2);
+    return std::min(by_depth, by_distance);
+}
+
 int chooseLevel(const Observer& observer, const Object& object, const MeshData& mesh, const MeshLevels& levels,
                 double bound_px) {
     if (!(bound_px > 0.0) || levels.coarser.empty()) return 0;
-    const double distance = nearestDistance(observer, mesh, object.model);
-    if (!(distance > 0.0)) return 0;
-    const double px_per_unit = pixelsPerMetreBound(observer, distance) * largestScale(object.model);
+    const double px_per_metre = pixelsPerMetreOver(observer, mesh, object.model);
+    if (!std::isfinite(px_per_metre)) return 0;
+    const double px_per_unit = px_per_metre * largestScale(object.model);
     int chosen = 0;
     for (int level = 1; level < levels.count(); ++level)
         if (levelError(levels, level) * px_per_unit <= bound_px) chosen = level;

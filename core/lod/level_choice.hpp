@@ -18,6 +18,11 @@ double pixelsPerMetre(const Observer& observer, double distance);
 // 1/cos^2(half diagonal angle) more pixels than at the centre.
 double pixelsPerMetreBound(const Observer& observer, double distance);
 
+// How many pixels a metre anywhere on the object (its model-space box placed by `model`) can span at
+// most: the projection's largest stretch over the box, from its least depth and greatest angle off
+// the axis; infinity where the eye is inside the box.
+double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::mat4& model);
+
 // The nearest distance from the observer's eye to the object's world-space bounding box (0 inside).
 double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::mat4& model);
 

@@ -150,7 +150,7 @@ CLI::App* addScaleCommand(CLI::App& parent, ScaleOptions*& options) {
                   "Also time every frame with this level-of-detail bound (pixels) and measure its visible-fraction "
                   "error against full detail (0: leave the LOD columns out)")
         ->type_name("PX")
-        ->check(CLI::Range(0.0, 1000.0))
+        ->check(lodErrorValidator())
         ->capture_default_str();
     c->add_option("--models", storage.models_dir,
                   "Where the figure meshes are (for --targets-mesh models), or one OBJ file that every figure is")

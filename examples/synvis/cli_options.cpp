@@ -1,5 +1,6 @@
 #include "examples/synvis/cli_options.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -170,9 +171,22 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
                    "Draw each object at the coarsest simplified level whose measured error projects to at most PX "
                    "pixels (0: full detail and exact counts; counts near silhouettes change by up to that much)")
         ->type_name("PX")
-        ->check(CLI::Range(0.0, 1000.0))
+        ->check(lodErrorValidator())
         ->capture_default_str();
     run.add_flag("-v,--verbose", options.verbose, "Say everything the library chose and why (by default one line says what it chose)");
+}
+
+CLI::Validator lodErrorValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            // NaN passes a plain range check: every comparison with it is false.
+            if (text.empty() || *end != '\0' || !std::isfinite(value) || value < 0.0 || value > 1000.0)
+                return "a bound in pixels from 0 (full detail) to 1000 is expected, not '" + text + "'";
+            return {};
+        },
+        "PX in [0, 1000]");
 }
 
 void addInfoOptions(CLI::App& info, InfoOptions& options) {

@@ -5,6 +5,7 @@
 
 namespace CLI {
 class App;
+class Validator;
 }
 
 namespace synvis::cli {
@@ -46,6 +47,8 @@ void addRunOptions(CLI::App& run, RunOptions& options);
 // --context, one of "auto" and the context providers, as every command spells it.
 void addContextOption(CLI::App& command, std::string& context, const std::string& help = "Context provider");
 void addInfoOptions(CLI::App& info, InfoOptions& options);
+// A level-of-detail bound in pixels: finite, 0 to 1000 (NaN passes CLI11's plain range check).
+CLI::Validator lodErrorValidator();
 
 // Parses "WxH" with both positive; an empty string on success, else what is wrong with it.
 std::string parseSize(const std::string& text, ImageSize& size);
