@@ -103,7 +103,10 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
 Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& scene,
                                        const std::vector<Observer>& observers, Algorithm algorithm,
                                        const FrameOptions& options) {
-    for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
+    for (const Observer& observer : observers) {
+        SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
+        SYNVIS_TRY(checkObserverDepthRange(observer));
+    }
     return layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px));
 }
 

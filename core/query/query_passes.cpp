@@ -40,6 +40,12 @@ int levelOf(const PassPlan& plan, int object) {
     return object >= 0 && object < int(plan.level_of.size()) ? plan.level_of[std::size_t(object)] : 0;
 }
 
+Status checkObserverDepthRange(const Observer& o) {
+    if (const std::string problem = depthRangeProblem(o); !problem.empty())
+        return badInput("observer '" + o.name + "': " + problem);
+    return {};
+}
+
 Status checkObserverSize(const Observer& o, const rhi::DeviceDeclaration& device) {
     const int max_w = device.max_target_width, max_h = device.max_target_height;
     if (o.width < 1 || o.height < 1 || o.width > max_w || o.height > max_h)

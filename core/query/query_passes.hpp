@@ -25,6 +25,10 @@ inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_
     return {plan, lod_error_px, &device.meshLevels()};
 }
 
+// Bad input naming the observer when its near and far are past what 24-bit depth draws
+// (depthRangeProblem).
+Status checkObserverDepthRange(const Observer& observer);
+
 // Bad input naming the observer when its size is outside what the device renders.
 Status checkObserverSize(const Observer& observer, const rhi::DeviceDeclaration& device);
 

@@ -21,6 +21,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     const auto t_start = Clock::now();
     const rhi::DeviceDeclaration& declared = device.declaration();
     SYNVIS_TRY(checkObserverSize(observer, declared));
+    SYNVIS_TRY(checkObserverDepthRange(observer));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
     const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px));

@@ -1,6 +1,7 @@
 #include "core/scene/obj_loader.hpp"
 
 #include "core/scene/input_limits.hpp"
+#include "core/scene/obj_numbers.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -82,6 +83,7 @@ Result<MeshData> loadObjMesh(const std::string& path, std::uint64_t max_file_byt
 }
 
 Result<MeshData> parseObjMesh(const std::string& obj_text, const std::string& path) {
+    SYNVIS_TRY(checkObjNumbers(obj_text, path));
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

@@ -1,8 +1,27 @@
 #include <synvis/observer.hpp>
 
+#include <cmath>
+#include <sstream>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace synvis {
+
+std::string depthRangeProblem(const Observer& o) {
+    const double near = o.near_plane, far = o.far_plane;
+    if (!(near > 0.0) || !std::isfinite(near) || !(far > near) || !std::isfinite(far)) {
+        std::ostringstream what;
+        what << "near (" << near << ") and far (" << far << ") must be finite with 0 < near < far";
+        return what.str();
+    }
+    if (far / near <= kMaxFarOverNear) return {};
+    std::ostringstream what;
+    what << "far / near = " << far / near << " is deeper than a 24-bit depth buffer draws (2^24 = 16777216): "
+         << "every surface beyond near x 2^24 = " << near * kMaxFarOverNear
+         << " m gets the far plane's depth and is not drawn at all; raise near to at least far / 2^24 = "
+         << far / kMaxFarOverNear << " m (or bring far in)";
+    return what.str();
+}
 
 glm::mat4 Observer::view() const { return glm::lookAt(eye, look_at, up); }
 
