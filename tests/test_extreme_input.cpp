@@ -66,47 +66,60 @@ TEST_CASE("OBJ numbers in every legal form still load: exponents, signs, w, vert
     CHECK(mesh->positions[1].x == 1.5f);
 }
 
-TEST_CASE("far / near up to 2^24 is accepted; deeper is refused naming the JSON path and the limit") {
-    CHECK(depthRangeProblem(Observer{}).empty());  // 0.1 .. 5000
-    Observer deep;
-    deep.near_plane = 1.0f;
-    deep.far_plane = float(kMaxFarOverNear);
-    CHECK(depthRangeProblem(deep).empty());
-    deep.far_plane = float(2.0 * kMaxFarOverNear);
-    CHECK(depthRangeProblem(deep).find("raise near to at least") != std::string::npos);
-
-    CHECK(parseSceneJson(sceneWithNear("0.01", "100000"), "", "scope.json").ok());  // 1e7: within
-    const Result<Scene> refused = parseSceneJson(sceneWithNear("1e-30", "100"), "", "scope.json");
-    REQUIRE_FALSE(refused.ok());
-    CHECK(refused.error().kind == ErrorKind::BadInput);
-    CHECK_MESSAGE(says(refused.error(), "scope.json: observers[0].near: far / near = 1e+32"), refused.error().message);
-    CHECK(says(refused.error(), "2^24"));
-    CHECK(says(refused.error(), "5.96046e-06"));  // 100 / 2^24
+TEST_CASE("far / near up to 2^24 can be drawn; deeper is a problem naming the limit and the near that would do") {
+    CHECK(depthRangeProblem(0.1, 5000.0).empty());
+    CHECK(depthRangeProblem(1.0, kMaxFarOverNear).empty());
+    const std::string deep = depthRangeProblem(1e-30, 100.0);
+    CHECK(deep.find("far / near = 1e+32") != std::string::npos);
+    CHECK(deep.find("2^24") != std::string::npos);
+    CHECK(deep.find("5.96046e-06") != std::string::npos);  // 100 / 2^24
+    CHECK_FALSE(depthRangeProblem(0.0, 1.0).empty());
+    CHECK_FALSE(depthRangeProblem(2.0, 1.0).empty());
+    // A scene file may ask for it: the query pulls near in to what it draws before judging.
+    CHECK(parseSceneJson(sceneWithNear("1e-30", "100"), "", "scope.json").ok());
 }
 
 }  // TEST_SUITE
 
 TEST_SUITE("library-gl") {
 
-TEST_CASE("an observer whose near and far 24-bit depth cannot draw is refused by evaluate and by a frame") {
+TEST_CASE("near 1e-30: fitted to what is drawn it counts as near 0.1 does; where nothing lets it be fitted, refused") {
     SKIP_WITHOUT_GL();
     std::unique_ptr<Session> session = synvis::testing::requireSession("auto", "auto");
+    // A box 4.5 to 5.5 m out, alone: near is pulled out to just short of it.
+    const Result<Scene> box = parseSceneJson(sceneWithNear("1e-30", "100"), "", "scope.json");
+    const Result<Scene> plain = parseSceneJson(sceneWithNear("0.1", "100"), "", "plain.json");
+    REQUIRE(box.ok());
+    REQUIRE(plain.ok());
+    for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color}) {
+        REQUIRE(session->setScene(*plain).ok());
+        const auto expected = session->evaluate(plain->observers[0], algorithm);
+        REQUIRE(session->setScene(*box).ok());
+        const auto one = session->evaluate(box->observers[0], algorithm);
+        const auto frame = session->evaluateFrame(box->observers, algorithm);
+        REQUIRE(expected.ok());
+        REQUIRE_MESSAGE(one.ok(), one.error().message);
+        REQUIRE_MESSAGE(frame.ok(), frame.error().message);
+        CHECK(expected->targets[0].total == 144);  // the box's face: 12 x 12 pixels
+        CHECK(one->targets[0].total == expected->targets[0].total);
+        CHECK(one->targets[0].visible == expected->targets[0].visible);
+        CHECK(frame->observers[0].targets[0].visible == expected->targets[0].visible);
+    }
+    CHECK(session->explain(box->observers[0], Algorithm::FalseColor).find("depth range: near") != std::string::npos);
+
+    // The default scene's ground runs under the eye: nothing to fit near to, so it is refused.
     const Scene scene = defaultScene(5.0f);
     REQUIRE(session->setScene(scene).ok());
     Observer scope = scene.observers[0];
     scope.near_plane = 1e-30f;
-    const auto one = session->evaluate(scope, Algorithm::FalseColor);
-    REQUIRE_FALSE(one.ok());
-    CHECK(one.error().kind == ErrorKind::BadInput);
-    CHECK_MESSAGE(says(one.error(), "observer '" + scope.name + "': far / near"), one.error().message);
-    const auto frame = session->evaluateFrame({scope}, Algorithm::FalseColor);
-    REQUIRE_FALSE(frame.ok());
-    CHECK(says(frame.error(), "raise near"));
-    // The same observer with near at the limit draws the figure.
-    scope.near_plane = float(double(scope.far_plane) / kMaxFarOverNear);
-    const auto fine = session->evaluate(scope, Algorithm::FalseColor);
-    REQUIRE_MESSAGE(fine.ok(), fine.error().message);
-    CHECK(fine->targets[0].total > 0);
+    const auto refused = session->evaluate(scope, Algorithm::FalseColor);
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().kind == ErrorKind::BadInput);
+    CHECK_MESSAGE(says(refused.error(), "observer '" + scope.name + "'"), refused.error().message);
+    CHECK(says(refused.error(), "raise near"));
+    const auto refused_frame = session->evaluateFrame({scope}, Algorithm::FalseColor);
+    REQUIRE_FALSE(refused_frame.ok());
+    CHECK(says(refused_frame.error(), "2^24"));
 }
 
 }  // TEST_SUITE

@@ -103,11 +103,10 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
 Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& scene,
                                        const std::vector<Observer>& observers, Algorithm algorithm,
                                        const FrameOptions& options) {
-    for (const Observer& observer : observers) {
-        SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
-        SYNVIS_TRY(checkObserverDepthRange(observer));
-    }
-    return layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px));
+    for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
+    FrameLayout layout = layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px));
+    for (const ObserverSlot& o : layout.observers) SYNVIS_TRY(checkDepthRange(o.observer, o.plan));
+    return layout;
 }
 
 Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resources, const Scene& scene,
@@ -146,7 +145,7 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
         const ObserverSlot& o = layout.observers[k];
         if (o.page < 0) continue;
         shadows[k] = shadowProjectionFor(o.plan, scene, o.observer, device, warnings[k]);
-        mvps[k] = objectMatrices(scene, o.observer);
+        mvps[k] = objectMatrices(scene, o.observer, o.plan);
         on_scene_page[std::size_t(o.page)].push_back(k);
     }
     for (std::size_t p = 0; p < layout.pairs.size(); ++p) on_atlas_page[std::size_t(layout.pairs[p].page)].push_back(p);

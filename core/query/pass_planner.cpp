@@ -304,6 +304,7 @@ PassPlan planWithoutLevels(const Scene& scene, const Observer& observer, Algorit
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
     PassPlan plan = planWithoutLevels(scene, observer, algorithm, options);
     planLevels(plan, scene, observer, options);
+    plan.depth = fitDepthRange(scene, observer, plan.scene_draws);
     return plan;
 }
 
@@ -387,6 +388,10 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
         out << "  " << ++step << ". compare " << name << " in " << area << " " << compareText(plan.compare_as) << "\n";
         out << "  " << ++step << ". reduce " << name << ": " << area << " pixels -> counts\n";
     }
+    if (plan.depth.fitted)
+        out << "depth range: near " << plan.depth.near_plane << ", far " << plan.depth.far_plane
+            << " (the observer's " << observer.near_plane << " and " << observer.far_plane
+            << ", pulled in to what is drawn: finer depth, the same coverage)\n";
     if (plan.lod_error_px > 0.0) {
         out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
         for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";

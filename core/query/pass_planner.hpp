@@ -7,6 +7,7 @@
 #include <synvis/scene.hpp>
 
 #include "core/lod/mesh_levels.hpp"
+#include "core/query/depth_fit.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/rhi/rhi.hpp"
 
@@ -51,6 +52,9 @@ struct PassPlan {
     std::vector<int> level_of;
     double lod_error_px = 0.0;  // the bound the levels were chosen by (0: full detail everywhere)
     std::vector<std::string> levels_chosen;  // "tank: level 3 of 9 (4312 of 69451 triangles)", per drawn object
+    // The near and far the passes draw with: the observer's, pulled in to the drawn objects
+    // (core/query/depth_fit.hpp). Coverage is the observer's own either way.
+    DepthRange depth;
 };
 
 struct PlanOptions {

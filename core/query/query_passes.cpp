@@ -40,9 +40,12 @@ int levelOf(const PassPlan& plan, int object) {
     return object >= 0 && object < int(plan.level_of.size()) ? plan.level_of[std::size_t(object)] : 0;
 }
 
-Status checkObserverDepthRange(const Observer& o) {
-    if (const std::string problem = depthRangeProblem(o); !problem.empty())
-        return badInput("observer '" + o.name + "': " + problem);
+Status checkDepthRange(const Observer& o, const PassPlan& plan) {
+    if (plan.scene_draws.empty()) return {};  // nothing drawn, nothing lost
+    const Observer drawn = withDepthRange(o, plan.depth);
+    if (const std::string problem = depthRangeProblem(drawn.near_plane, drawn.far_plane); !problem.empty())
+        return badInput("observer '" + o.name + "': " + (plan.depth.fitted ? "fitted to what is drawn, " : "") +
+                        problem);
     return {};
 }
 
@@ -91,10 +94,11 @@ ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, c
                                std::min(device.declaration().max_target_width, device.declaration().max_target_height));
 }
 
-std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer) {
+std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan) {
+    const Observer drawn = withDepthRange(observer, plan.depth);
     std::vector<glm::mat4> mvp_of;
     mvp_of.reserve(scene.objects.size());
-    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(observer, object.model));
+    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(drawn, object.model));
     return mvp_of;
 }
 

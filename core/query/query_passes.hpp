@@ -25,9 +25,9 @@ inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_
     return {plan, lod_error_px, &device.meshLevels()};
 }
 
-// Bad input naming the observer when its near and far are past what 24-bit depth draws
-// (depthRangeProblem).
-Status checkObserverDepthRange(const Observer& observer);
+// Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is
+// drawn) is still past what 24-bit depth draws (depthRangeProblem).
+Status checkDepthRange(const Observer& observer, const PassPlan& plan);
 
 // Bad input naming the observer when its size is outside what the device renders.
 Status checkObserverSize(const Observer& observer, const rhi::DeviceDeclaration& device);
@@ -52,8 +52,8 @@ Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scen
                                           const PassPlan& plan, const ShadowProjection& shadow,
                                           const std::vector<glm::mat4>& mvp_of);
 
-// Every object's modelViewProjection for this observer.
-std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer);
+// Every object's modelViewProjection for this observer, with the plan's depth range.
+std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan);
 
 // Whether targetAlonePass draws the target's own shadow map (slot 1) first.
 bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const ShadowProjection& shadow,

@@ -21,10 +21,10 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     const auto t_start = Clock::now();
     const rhi::DeviceDeclaration& declared = device.declaration();
     SYNVIS_TRY(checkObserverSize(observer, declared));
-    SYNVIS_TRY(checkObserverDepthRange(observer));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
     const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px));
+    SYNVIS_TRY(checkDepthRange(observer, plan));
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;
     SYNVIS_TRY(prepareReduction(device, resources, *reduction, compared));
@@ -44,7 +44,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     GpuTimerScope gpu_timer(device);
     const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device, result.warnings);
 
-    const std::vector<glm::mat4> mvp_of = objectMatrices(scene, observer);
+    const std::vector<glm::mat4> mvp_of = objectMatrices(scene, observer, plan);
     const auto t_render = Clock::now();
     auto whole = wholeScenePass(device, scene, observer, plan, shadow, mvp_of);
     if (!whole) return whole.error();

@@ -7,8 +7,7 @@
 
 namespace synvis {
 
-std::string depthRangeProblem(const Observer& o) {
-    const double near = o.near_plane, far = o.far_plane;
+std::string depthRangeProblem(double near, double far) {
     if (!(near > 0.0) || !std::isfinite(near) || !(far > near) || !std::isfinite(far)) {
         std::ostringstream what;
         what << "near (" << near << ") and far (" << far << ") must be finite with 0 < near < far";
@@ -16,9 +15,10 @@ std::string depthRangeProblem(const Observer& o) {
     }
     if (far / near <= kMaxFarOverNear) return {};
     std::ostringstream what;
-    what << "far / near = " << far / near << " is deeper than a 24-bit depth buffer draws (2^24 = 16777216): "
-         << "every surface beyond near x 2^24 = " << near * kMaxFarOverNear
-         << " m gets the far plane's depth and is not drawn at all; raise near to at least far / 2^24 = "
+    what << "far / near = " << far / near << " (near " << near << ", far " << far
+         << ") is deeper than a 24-bit depth buffer draws (2^24 = 16777216): every surface beyond near x 2^24 = "
+         << near * kMaxFarOverNear
+         << " m would get the far plane's depth and not be drawn at all; raise near to at least far / 2^24 = "
          << far / kMaxFarOverNear << " m (or bring far in)";
     return what.str();
 }

@@ -680,8 +680,6 @@ private:
             const json default_far = observer.far_plane;
             return expected(jsonMember(path, "far"), what.str(), far_value ? far_value : &default_far);
         }
-        if (const std::string depth_problem = depthRangeProblem(observer); !depth_problem.empty())
-            return problem(jsonMember(path, "near"), depth_problem);
         if (const json* range = find(spec, "range")) {
             auto parsed = readPositive(*range, jsonMember(path, "range"));
             SYNVIS_TRY(parsed);

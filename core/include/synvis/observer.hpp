@@ -27,10 +27,11 @@ struct Observer {
 
 // The deepest view a 24-bit depth buffer draws whole: beyond near x 2^24 a surface's depth rounds to
 // the far plane's (1.0), which the cleared buffer already holds, so it fails the depth test and is
-// not drawn at all. Every back end's depth is 24 bits; far / near above this is refused.
+// not drawn at all. Every back end's depth is 24 bits. A query first pulls near and far in to what it
+// draws; where far / near is still above this, it is refused.
 constexpr double kMaxFarOverNear = 16777216.0;  // 2^24
-// Why the observer's near and far cannot be drawn with, naming the limit and the fix; "" when they can.
-std::string depthRangeProblem(const Observer& observer);
+// Why these near and far cannot be drawn with, naming the limit and the fix; "" when they can.
+std::string depthRangeProblem(double near_plane, double far_plane);
 
 // proj * view * model, computed in double and rounded once, so every back end transforms
 // vertices by the very same float matrix (identical coverage across back ends).
