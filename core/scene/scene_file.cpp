@@ -43,6 +43,7 @@
 #include "core/detection/detection_json.hpp"
 #include "core/scene/image_io.hpp"
 #include "core/scene/input_limits.hpp"
+#include "core/scene/transform_json.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
 #include "core/util/json_reader.hpp"
@@ -171,6 +172,9 @@ public:
             SYNVIS_TRY(readDetectionModel(*this, *detection, "detection", scene.detection));
         return scene;
     }
+
+    // An object's "transform" (translate * rotateX,Y,Z * scale), checked finite in float.
+    Result<glm::mat4> transform(const json& spec, const std::string& path) const { return readTransform(spec, path); }
 
 private:
     // Names the objects give for meshes and materials: only those are built (a malformed object is
@@ -708,6 +712,10 @@ glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale
             rotationAbout(0, rotate_deg.x);
     model = glm::scale(model, glm::dvec3(scale));
     return glm::mat4(model);
+}
+
+Result<glm::mat4> readTransformJson(const json& spec, const std::string& source, const std::string& path) {
+    return SceneReader(source, "", SceneLimits{}).transform(spec, path);
 }
 
 Result<Scene> parseSceneJson(const std::string& json_text, const std::string& base_dir,

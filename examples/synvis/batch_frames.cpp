@@ -1,11 +1,8 @@
 #include "examples/synvis/batch_frames.hpp"
 
-#include <cmath>
-
 #include <nlohmann/json.hpp>
 
-#include <synvis/scene_file.hpp>
-
+#include "core/scene/transform_json.hpp"
 #include "core/util/json_reader.hpp"
 
 namespace synvis::cli {
@@ -67,38 +64,7 @@ private:
     }
 
     Result<glm::mat4> readTransform(const json& spec, const std::string& path) const {
-        if (!spec.is_object()) return expected(path, "an object with \"translate\", \"rotate_deg\", \"scale\"", &spec);
-        SYNVIS_TRY(checkKeys(spec, path, {"translate", "rotate_deg", "scale"}));
-        glm::vec3 translate(0.0f), rotate_deg(0.0f), scale(1.0f);
-        if (const json* t = find(spec, "translate")) {
-            auto v = readVec3(*t, jsonMember(path, "translate"));
-            SYNVIS_TRY(v);
-            translate = *v;
-        }
-        if (const json* r = find(spec, "rotate_deg")) {
-            auto v = readVec3(*r, jsonMember(path, "rotate_deg"));
-            SYNVIS_TRY(v);
-            rotate_deg = *v;
-        }
-        if (const json* s = find(spec, "scale")) {
-            const std::string scale_path = jsonMember(path, "scale");
-            const char* what = "a positive finite number or [sx, sy, sz]";
-            if (s->is_array()) {
-                auto v = readVec3(*s, scale_path);
-                if (!v) return expected(scale_path, what, s);
-                scale = *v;
-            } else {
-                auto number = readNumber(*s, scale_path, what);
-                SYNVIS_TRY(number);
-                scale = glm::vec3(float(*number));
-            }
-            if (!(scale.x > 0.0f && scale.y > 0.0f && scale.z > 0.0f)) return expected(scale_path, what, s);
-        }
-        const glm::mat4 model = modelMatrix(translate, rotate_deg, scale);
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-                if (!std::isfinite(model[c][r])) return expected(path, "a transform whose matrix is finite in float", &spec);
-        return model;
+        return readTransformJson(spec, source(), path);  // the scene file's rules and messages
     }
 
     Result<EntityUpdate> readEntity(const std::string& name, const json& spec, const std::string& path) const {
