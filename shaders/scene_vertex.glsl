@@ -8,13 +8,12 @@ SV_ATTRIBUTE vec3 a_normal;
 SV_ATTRIBUTE vec2 a_uv;
 
 uniform mat4 u_mvp;            // proj * view * model, rounded once on the CPU
-uniform mat4 u_model;
+uniform mat4 u_eye_model;      // the model with the eye at the origin (no world position in float)
 uniform mat3 u_normal_matrix;  // inverse transpose of the model's upper 3x3
 uniform vec3 u_ambient;
 uniform int u_light_count;
 uniform vec3 u_to_light[4];    // unit vectors toward each directional light
 uniform vec3 u_light_color[4];
-uniform vec3 u_eye;
 uniform float u_fog_density;
 uniform int u_shadow_light;    // index of the light a shadow map gates; -1: none
 uniform mat4 u_shadow_lookup;  // the shadow map's texture space from the object
@@ -29,8 +28,7 @@ SV_INVARIANT_POSITION
 
 void main() {
     gl_Position = u_mvp * vec4(a_position, 1.0);
-    vec3 world = (u_model * vec4(a_position, 1.0)).xyz;
-    vec3 to_eye = u_eye - world;
+    vec3 to_eye = -(u_eye_model * vec4(a_position, 1.0)).xyz;
     vec3 n = u_normal_matrix * a_normal;
     n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
     if (dot(n, to_eye) < 0.0) n = -n;

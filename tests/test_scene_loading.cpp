@@ -342,7 +342,7 @@ TEST_CASE("a full scene file loads with every field") {
     REQUIRE(scene.observers.size() == 2);
     const Observer* side = scene.findObserver("side");
     REQUIRE(side != nullptr);
-    CHECK(side->eye == glm::vec3(50, 10, 0));
+    CHECK(side->eye == glm::dvec3(50, 10, 0));
     CHECK(side->fov_y_deg == 45.0f);
     CHECK(side->width == 640);
     CHECK(side->height == 480);
@@ -367,7 +367,7 @@ TEST_CASE("optional keys take their documented defaults") {
     REQUIRE(scene.observers.size() == 1);
     const Observer& o = scene.observers[0];
     CHECK(o.name == "eye");
-    CHECK(o.up == glm::vec3(0, 1, 0));
+    CHECK(o.up == glm::dvec3(0, 1, 0));
     CHECK(o.fov_y_deg == 60.0f);
     CHECK(o.width == 512);
     CHECK(o.height == 512);
@@ -382,7 +382,7 @@ TEST_CASE("optional keys take their documented defaults") {
         "", "unlit.json");
     REQUIRE_MESSAGE(unlit.ok(), (unlit.ok() ? std::string() : unlit.error().message));
     CHECK(unlit->lights.empty());
-    CHECK(unlit->objects[0].model == glm::mat4(1.0f));
+    CHECK(unlit->objects[0].model == glm::dmat4(1.0));
     CHECK_FALSE(unlit->objects[0].target);
     CHECK(unlit->materials[0].color == glm::vec3(0.8f));
     CHECK(unlit->materials[0].alpha == 1.0f);
@@ -574,13 +574,13 @@ TEST_CASE("default scene: layout, one target figure, distinct colours") {
     REQUIRE(scene.observers.size() == 1);
     const Observer& eye = scene.observers[0];
     CHECK(eye.name == "eye");
-    CHECK(eye.eye == glm::vec3(0, 0, -100));
-    CHECK(eye.look_at == glm::vec3(0));
+    CHECK(eye.eye == glm::dvec3(0, 0, -100));
+    CHECK(eye.look_at == glm::dvec3(0));
     CHECK(eye.fov_y_deg == 60.0f);
     CHECK(eye.width == 512);
     CHECK(eye.height == 512);
     CHECK(eye.far_plane == 5000.0f);
-    CHECK(defaultScene(5.0f).observers[0].eye == glm::vec3(5, 0, -100));
+    CHECK(defaultScene(5.0f).observers[0].eye == glm::dvec3(5, 0, -100));
 
     REQUIRE(scene.objects.size() == 4);
     REQUIRE(scene.targetIndices().size() == 1);

@@ -152,7 +152,7 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
         const Material& material = scene_->materials[std::size_t(object.material)];
         // The very matrix the shader back ends use, with an identity model-view: same coverage.
         gl_.LoadMatrixf(&draw.mvp[0][0]);
-        gl::applyDrawOverrides(gl_, nullptr, draw);
+        gl::applyDrawOverrides(gl_, draw);
         gl_.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
         const bool cut_out = material.alpha_cutoff > 0.0f && material.texture >= 0 && !mesh.uvs.empty();
         const bool textured = (shaded || cut_out) && material.texture >= 0 && !mesh.uvs.empty();
@@ -172,11 +172,12 @@ void CpuReadbackDevice::drawObjects(const rhi::ScenePassDesc& pass, rhi::Attachm
             gl_.Disable(GL_ALPHA_TEST);
         }
         if (shaded) {
-            const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
+            const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(draw.eye_model)));
             vertex_colors_.resize(mesh.positions.size() * 4);
             for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-                const glm::vec3 p = glm::vec3(object.model * glm::vec4(mesh.positions[v], 1.0f));
-                const glm::vec3 c = shadePoint(lighting, material.color, p, normal_matrix * mesh.normals[v], draw.eye.value_or(pass.eye));
+                // From an eye at the origin, as the shader back ends light (ObjectDraw::eye_model).
+                const glm::vec3 p = glm::vec3(draw.eye_model * glm::vec4(mesh.positions[v], 1.0f));
+                const glm::vec3 c = shadePoint(lighting, material.color, p, normal_matrix * mesh.normals[v], glm::vec3(0.0f));
                 std::memcpy(&vertex_colors_[v * 4], &c[0], sizeof(float) * 3);
                 vertex_colors_[v * 4 + 3] = material.alpha;
             }

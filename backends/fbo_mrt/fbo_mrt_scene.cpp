@@ -53,7 +53,7 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
             gl_.Disablei(GL_BLEND, 0);
         }
         gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
-        gl::applyDrawOverrides(gl_, &scene_uniforms_, draw);
+        gl::applyDrawOverrides(gl_, draw);
         drawObjectMesh(draw, shadow_texture != 0);
     }
     gl_.BindVertexArray(0);

@@ -9,9 +9,9 @@ namespace synvis::gl {
 
 SceneShaderUniforms SceneShaderUniforms::lookUp(const Functions& gl, GLuint program) {
     const auto loc = [&](const char* n) { return gl.GetUniformLocation(program, n); };
-    return {loc("u_mvp"),         loc("u_model"),       loc("u_normal_matrix"), loc("u_color"),
+    return {loc("u_mvp"),         loc("u_eye_model"),       loc("u_normal_matrix"), loc("u_color"),
             loc("u_has_texture"), loc("u_texture"),     loc("u_ambient"),       loc("u_light_count"),
-            loc("u_to_light"),    loc("u_light_color"), loc("u_eye"),           loc("u_fog_color"),
+            loc("u_to_light"),    loc("u_light_color"), loc("u_fog_color"),
             loc("u_fog_density"), loc("u_id_color"),    loc("u_alpha_cutoff"),  loc("u_write_id"),
             loc("u_shadow_light"), loc("u_shadow_lookup"), loc("u_receives_shadow"), loc("u_shadow_map")};
 }
@@ -22,7 +22,6 @@ void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Li
     gl.Uniform1i(u.light_count, lighting.directional_count);
     gl.Uniform3fv(u.to_light, kMaxDirectionalLights, glm::value_ptr(lighting.to_light[0]));
     gl.Uniform3fv(u.light_color, kMaxDirectionalLights, glm::value_ptr(lighting.color[0]));
-    gl.Uniform3fv(u.eye, 1, glm::value_ptr(pass.eye));
     gl.Uniform3fv(u.fog_color, 1, glm::value_ptr(lighting.fog_color));
     gl.Uniform1f(u.fog_density, pass.fog ? lighting.fog_density : 0.0f);
     gl.Uniform1i(u.shadow_light, shadow_texture ? lighting.shadow_light : -1);
@@ -38,9 +37,9 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
                        const rhi::ObjectDraw& draw, const std::vector<GLuint>& scene_textures, bool shadowed) {
     const Object& object = scene.objects[std::size_t(draw.object)];
     const Material& material = scene.materials[std::size_t(object.material)];
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(object.model)));
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(draw.eye_model)));
     gl.UniformMatrix4fv(u.mvp, 1, GL_FALSE, glm::value_ptr(draw.mvp));
-    gl.UniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(object.model));
+    gl.UniformMatrix4fv(u.eye_model, 1, GL_FALSE, glm::value_ptr(draw.eye_model));
     gl.UniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
     gl.Uniform4f(u.color, material.color.r, material.color.g, material.color.b, material.alpha);
     gl.Uniform1i(u.has_texture, material.texture >= 0 ? 1 : 0);
@@ -70,13 +69,12 @@ Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char*
     return *name;
 }
 
-void applyDrawOverrides(const Functions& gl, const SceneShaderUniforms* uniforms, const rhi::ObjectDraw& draw) {
+void applyDrawOverrides(const Functions& gl, const rhi::ObjectDraw& draw) {
     if (draw.scissor) {
         gl.Enable(GL_SCISSOR_TEST);
         gl.Scissor(draw.scissor->x, draw.scissor->y, draw.scissor->width, draw.scissor->height);
     }
     if (draw.viewport) gl.Viewport(draw.viewport->x, draw.viewport->y, draw.viewport->width, draw.viewport->height);
-    if (draw.eye && uniforms) gl.Uniform3fv(uniforms->eye, 1, glm::value_ptr(*draw.eye));
 }
 
 void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor) {

@@ -13,8 +13,8 @@
 namespace synvis::gl {
 
 struct SceneShaderUniforms {
-    GLint mvp, model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light, light_color,
-        eye, fog_color, fog_density, id_color, alpha_cutoff, write_id, shadow_light, shadow_lookup,
+    GLint mvp, eye_model, normal_matrix, color, has_texture, texture, ambient, light_count, to_light, light_color,
+        fog_color, fog_density, id_color, alpha_cutoff, write_id, shadow_light, shadow_lookup,
         receives_shadow, shadow_map;
 
     static SceneShaderUniforms lookUp(const Functions& gl, GLuint program);
@@ -23,7 +23,7 @@ struct SceneShaderUniforms {
 // The texture unit a scene pass's shadow map is bound to; material textures use unit 0.
 constexpr int kShadowMapUnit = 1;
 
-// Lights, eye and fog (none for a target alone); the material texture goes to unit 0, the shadow
+// Lights and fog (none for a target alone); the material texture goes to unit 0, the shadow
 // map (`shadow_texture`, 0 when the pass has none) to kShadowMapUnit.
 void setPassUniforms(const Functions& gl, const SceneShaderUniforms& u, const Lighting& lighting,
                      const rhi::ScenePassDesc& pass, GLuint shadow_texture);
@@ -37,9 +37,8 @@ void setObjectUniforms(const Functions& gl, const SceneShaderUniforms& u, const 
 Result<GLuint> createShadowMapTexture(const Functions& gl, int size, const char* device);
 
 // The scissor test on, limited to `scissor`, or off where there is none.
-// A draw's own scissor, viewport and eye (ObjectDraw::scissor, ::viewport, ::eye), where it carries them; `uniforms` null
-// for fixed function (no eye uniform).
-void applyDrawOverrides(const Functions& gl, const SceneShaderUniforms* uniforms, const rhi::ObjectDraw& draw);
+// A draw's own scissor and viewport (ObjectDraw::scissor, ::viewport), where it carries them.
+void applyDrawOverrides(const Functions& gl, const rhi::ObjectDraw& draw);
 
 void scissorTo(const Functions& gl, const std::optional<rhi::Rect>& scissor);
 

@@ -25,7 +25,7 @@ Status RttCopyDevice::drawObjects(const rhi::ScenePassDesc& pass, bool write_id)
             gl_.Disable(GL_BLEND);
         }
         gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
-        gl::applyDrawOverrides(gl_, &scene_uniforms_, draw);
+        gl::applyDrawOverrides(gl_, draw);
         drawObjectMesh(draw, shadow_texture != 0);
     }
     for (GLuint a = 0; a < 3; ++a) gl_.DisableVertexAttribArray(a);

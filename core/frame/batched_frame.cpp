@@ -139,20 +139,20 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     // nothing waits in between.
     const glm::vec4 background(scene.background, 1.0f);
     std::vector<ShadowProjection> shadows(layout.observers.size());
-    std::vector<std::vector<glm::mat4>> mvps(layout.observers.size());
+    std::vector<std::vector<ObjectMatrices>> matrices(layout.observers.size());
     std::vector<std::vector<std::size_t>> on_scene_page(layout.scene_pages.size()), on_atlas_page(layout.atlas_pages.size());
     for (std::size_t k = 0; k < layout.observers.size(); ++k) {
         const ObserverSlot& o = layout.observers[k];
         if (o.page < 0) continue;
         shadows[k] = shadowProjectionFor(o.plan, scene, o.observer, device, warnings[k]);
-        mvps[k] = objectMatrices(scene, o.observer, o.plan);
+        matrices[k] = objectMatrices(scene, o.observer, o.plan);
         on_scene_page[std::size_t(o.page)].push_back(k);
     }
     for (std::size_t p = 0; p < layout.pairs.size(); ++p) on_atlas_page[std::size_t(layout.pairs[p].page)].push_back(p);
     for (std::size_t page = 0; page < on_scene_page.size(); ++page) {
         for (std::size_t k : on_scene_page[page]) {
             const ObserverSlot& o = layout.observers[k];
-            auto whole = wholeScenePass(device, scene, o.observer, o.plan, shadows[k], mvps[k]);
+            auto whole = wholeScenePass(device, scene, o.plan, shadows[k], matrices[k]);
             if (!whole) return whole.error();
             whole->label = "whole scene: " + o.observer.name;
             whole->viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
@@ -162,7 +162,7 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     }
     for (std::size_t page = 0; page < on_atlas_page.size(); ++page) {
         // The page's targets that need no shadow map of their own are one pass, cleared once over
-        // what the page uses, each drawn in its rectangle with its observer's viewport and eye. Then
+        // what the page uses, each drawn in its rectangle with its observer's viewport and eye-relative model. Then
         // the others, a pass each right after its own map (slot 1); rectangles never overlap.
         rhi::ScenePassDesc together;
         together.label = "targets alone: atlas page " + std::to_string(page);
@@ -179,12 +179,11 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
                 apart.push_back(p);
                 continue;
             }
-            rhi::ObjectDraw draw{planned.object, targetId(planned.slot), mvps[k][std::size_t(planned.object)]};
+            rhi::ObjectDraw draw = objectDraw(planned.object, targetId(planned.slot),
+                                              matrices[k][std::size_t(planned.object)]);
             draw.level = levelOf(o.plan, planned.object);
             draw.scissor = planned.rect;
             draw.viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
-            draw.eye = o.observer.eye;
-            together.eye = o.observer.eye;
             together.draws.push_back(draw);
         }
         if (!together.draws.empty()) SYNVIS_TRY(device.drawScene((*atlas_rts)[page], together));
@@ -193,8 +192,8 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
             const std::size_t k = std::size_t(pair.observer);
             const ObserverSlot& o = layout.observers[k];
             const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
-            auto alone = targetAlonePass(device, scene, o.observer, o.plan, shadows[k], planned,
-                                         mvps[k][std::size_t(planned.object)], background);
+            auto alone = targetAlonePass(device, scene, o.plan, shadows[k], planned,
+                                         matrices[k][std::size_t(planned.object)], background);
             if (!alone) return alone.error();
             alone->viewport = rhi::Rect{0, 0, o.observer.width, o.observer.height};
             SYNVIS_TRY(device.drawScene((*atlas_rts)[page], *alone));

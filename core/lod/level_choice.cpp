@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/query/eye_box.hpp"
 #include "core/query/screen_rect.hpp"
 
 namespace synvis {
@@ -22,21 +23,11 @@ double pixelsPerMetreBound(const Observer& observer, double distance) {
     return pixelsPerMetre(observer, distance) * (1.0 + tan_corner2);
 }
 
-double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::mat4& model) {
-    const Bounds b = meshBounds(mesh);
-    if (b.empty) return 0.0;
-    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
-        const glm::dvec3 world = glm::dmat4(model) * glm::dvec4(local, 1.0);
-        lo = glm::min(lo, world);
-        hi = glm::max(hi, world);
-    }
-    const glm::dvec3 eye(observer.eye);
-    return glm::length(glm::max(glm::max(lo - eye, eye - hi), glm::dvec3(0.0)));
+double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::dmat4& model) {
+    return synvis::nearestDistance(eyeRelativeBox(meshBounds(mesh), eyeRelativeModel(model, observer.eye)));
 }
 
-double largestScale(const glm::mat4& model) {
+double largestScale(const glm::dmat4& model) {
     // The spectral norm of the linear part, bounded by its Frobenius norm would overstate a plain
     // scale by sqrt(3); the largest column length is exact for rotation * scale, which is what
     // scene transforms are (translate * rotate * scale).
@@ -44,12 +35,12 @@ double largestScale(const glm::mat4& model) {
     return std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
 }
 
-double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::mat4& model) {
+double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::dmat4& model) {
     const Bounds b = meshBounds(mesh);
     if (b.empty) return 0.0;
     // In view space the eye looks down -z. Over the box, x^2 + y^2 (convex) peaks at a corner and
     // the depth (linear) is least at one: their ratio bounds tan^2 of every point's angle off the axis.
-    const glm::dmat4 to_view = glm::dmat4(observer.view()) * glm::dmat4(model);
+    const glm::dmat4 to_view = observer.viewRotation() * eyeRelativeModel(model, observer.eye);
     double radial2 = 0.0, depth = std::numeric_limits<double>::max();
     for (int corner = 0; corner < 8; ++corner) {
         const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);

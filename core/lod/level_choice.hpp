@@ -21,13 +21,13 @@ double pixelsPerMetreBound(const Observer& observer, double distance);
 // How many pixels a metre anywhere on the object (its model-space box placed by `model`) can span at
 // most: the projection's largest stretch over the box, from its least depth and greatest angle off
 // the axis; infinity where the eye is inside the box.
-double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::mat4& model);
+double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const glm::dmat4& model);
 
 // The nearest distance from the observer's eye to the object's world-space bounding box (0 inside).
-double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::mat4& model);
+double nearestDistance(const Observer& observer, const MeshData& mesh, const glm::dmat4& model);
 
 // The largest factor by which the model matrix stretches a length.
-double largestScale(const glm::mat4& model);
+double largestScale(const glm::dmat4& model);
 
 // The level for the object; 0 (full detail) when bound_px <= 0, the mesh has no coarser levels, or
 // the eye is inside its bounds.

@@ -16,13 +16,13 @@ constexpr double kMargin = 1e-3;
 
 DepthRange fitDepthRange(const Scene& scene, const Observer& observer, const std::vector<int>& drawn) {
     DepthRange own{observer.near_plane, observer.far_plane, false};
-    const glm::dmat4 view(observer.view());
+    const glm::dmat4 view = observer.viewRotation();
     double nearest = std::numeric_limits<double>::max(), farthest = 0.0;
     for (int i : drawn) {
         const Object& object = scene.objects[std::size_t(i)];
         const Bounds b = meshBounds(scene.meshes[std::size_t(object.mesh)]);
         if (b.empty) continue;
-        const glm::dmat4 to_view = view * glm::dmat4(object.model);
+        const glm::dmat4 to_view = view * eyeRelativeModel(object.model, observer.eye);
         for (int corner = 0; corner < 8; ++corner) {
             const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
             const double depth = -(to_view * glm::dvec4(local, 1.0)).z;  // the eye looks down -z

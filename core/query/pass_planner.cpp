@@ -7,6 +7,7 @@
 #include <synvis/observer.hpp>
 
 #include "core/lod/level_choice.hpp"
+#include "core/query/eye_box.hpp"
 #include "core/query/screen_rect.hpp"
 
 namespace synvis {
@@ -32,20 +33,6 @@ struct Placement {
     double eye_distance = 0.0;  // from the eye to its bounding box's centre, for sorting translucent draws
     double nearest_distance = 0.0;  // from the eye to the nearest point of its world-space bounding box
 };
-
-// Distance from `eye` to the nearest point of the box's eight corners' world-space bounds, in double.
-double nearestDistance(const Bounds& bounds, const glm::mat4& model, const glm::vec3& eye) {
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec4 local((corner & 1) ? bounds.hi.x : bounds.lo.x, (corner & 2) ? bounds.hi.y : bounds.lo.y,
-                               (corner & 4) ? bounds.hi.z : bounds.lo.z, 1.0);
-        const glm::dvec3 world(glm::dmat4(model) * local);
-        lo = glm::min(lo, world);
-        hi = glm::max(hi, world);
-    }
-    const glm::dvec3 e(eye);
-    return glm::length(glm::max(glm::max(lo - e, e - hi), glm::dvec3(0.0)));
-}
 
 void leaveOut(PassPlan& plan, const std::string& what, const std::string& why) {
     plan.left_out.push_back(what + ": " + why);
@@ -98,9 +85,9 @@ std::vector<Placement> placeObjects(const Scene& scene, const Observer& observer
         const Bounds& bounds = mesh_bounds[std::size_t(object.mesh)];
         p.extent = screenExtent(bounds, modelViewProjection(observer, object.model), observer.width, observer.height);
         p.skip = skipFor(p.extent, observer.width, observer.height);
-        const glm::vec3 centre(object.model * glm::vec4(bounds.centre(), 1.0f));
-        p.eye_distance = double(glm::length(centre - observer.eye));
-        if (observer.range > 0.0f) p.nearest_distance = nearestDistance(bounds, object.model, observer.eye);
+        const glm::dmat4 eye_model = eyeRelativeModel(object.model, observer.eye);
+        p.eye_distance = glm::length(glm::dvec3(eye_model * glm::dvec4(glm::dvec3(bounds.centre()), 1.0)));
+        if (observer.range > 0.0f) p.nearest_distance = nearestDistance(eyeRelativeBox(bounds, eye_model));
     }
     return placed;
 }

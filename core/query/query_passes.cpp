@@ -94,26 +94,33 @@ ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, c
                                std::min(device.declaration().max_target_width, device.declaration().max_target_height));
 }
 
-std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan) {
+std::vector<ObjectMatrices> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan) {
     const Observer drawn = withDepthRange(observer, plan.depth);
-    std::vector<glm::mat4> mvp_of;
-    mvp_of.reserve(scene.objects.size());
-    for (const Object& object : scene.objects) mvp_of.push_back(modelViewProjection(drawn, object.model));
-    return mvp_of;
+    std::vector<ObjectMatrices> matrices_of;
+    matrices_of.reserve(scene.objects.size());
+    for (const Object& object : scene.objects)
+        matrices_of.push_back({modelViewProjection(drawn, object.model),
+                               glm::mat4(eyeRelativeModel(object.model, drawn.eye))});
+    return matrices_of;
 }
 
-Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scene, const Observer& observer,
-                                          const PassPlan& plan, const ShadowProjection& shadow,
-                                          const std::vector<glm::mat4>& mvp_of) {
+rhi::ObjectDraw objectDraw(int object, std::uint32_t id, const ObjectMatrices& matrices) {
+    rhi::ObjectDraw draw{object, id, matrices.mvp};
+    draw.eye_model = matrices.eye_model;
+    return draw;
+}
+
+Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scene, const PassPlan& plan,
+                                          const ShadowProjection& shadow,
+                                          const std::vector<ObjectMatrices>& matrices_of) {
     const std::vector<int> targets = scene.targetIndices();
     std::vector<std::uint32_t> id_of(scene.objects.size(), kOtherId);
     for (std::size_t slot = 0; slot < targets.size(); ++slot) id_of[std::size_t(targets[slot])] = targetId(int(slot));
     rhi::ScenePassDesc pass;
     pass.label = "whole scene";
     pass.clear_color = glm::vec4(scene.background, 1.0f);
-    pass.eye = observer.eye;
     for (int i : plan.scene_draws) {
-        rhi::ObjectDraw& draw = pass.draws.emplace_back(rhi::ObjectDraw{i, id_of[std::size_t(i)], mvp_of[std::size_t(i)]});
+        rhi::ObjectDraw& draw = pass.draws.emplace_back(objectDraw(i, id_of[std::size_t(i)], matrices_of[std::size_t(i)]));
         draw.level = levelOf(plan, i);
     }
     if (shadow.valid) {
@@ -132,18 +139,16 @@ bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const Sha
     return shadow.valid && plan.target_only_color && scene.materials[std::size_t(object.material)].alpha >= 1.0f;
 }
 
-Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
-                                           const PassPlan& plan, const ShadowProjection& shadow,
-                                           const PlannedTarget& planned, const glm::mat4& mvp,
-                                           const glm::vec4& clear_color) {
+Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const PassPlan& plan,
+                                           const ShadowProjection& shadow, const PlannedTarget& planned,
+                                           const ObjectMatrices& matrices, const glm::vec4& clear_color) {
     const Object& object = scene.objects[std::size_t(planned.object)];
     rhi::ScenePassDesc alone;
     alone.label = "target only: " + object.name;
     alone.scissor = planned.rect;
     alone.clear_color = clear_color;
-    alone.eye = observer.eye;
     alone.fog = false;
-    alone.draws = {{planned.object, targetId(planned.slot), mvp}};
+    alone.draws = {objectDraw(planned.object, targetId(planned.slot), matrices)};
     alone.draws[0].level = levelOf(plan, planned.object);
     if (targetAloneHasShadowMap(scene, plan, shadow, planned)) {
         auto map = drawShadowMap(device, scene, shadow, {planned.object}, 1, "shadow map: " + object.name + " alone",

@@ -46,14 +46,24 @@ rhi::TextureId attachmentWithRole(const rhi::Device& device, rhi::RenderTargetId
 ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, const Observer& observer,
                                      const rhi::Device& device, std::vector<std::string>& warnings);
 
-// The whole-scene pass as planned: targets in their own IDs, everything else "other"; its shadow map
-// (slot 0) drawn first where `shadow` is valid. `mvp_of` holds each object's matrix for this observer.
-Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scene, const Observer& observer,
-                                          const PassPlan& plan, const ShadowProjection& shadow,
-                                          const std::vector<glm::mat4>& mvp_of);
+// An object's matrices for one observer, all made from the eye-relative model in double and
+// rounded once: what its draws carry.
+struct ObjectMatrices {
+    glm::mat4 mvp{1.0f};        // modelViewProjection, with the plan's depth range
+    glm::mat4 eye_model{1.0f};  // eyeRelativeModel, for lighting and fog
+};
 
-// Every object's modelViewProjection for this observer, with the plan's depth range.
-std::vector<glm::mat4> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan);
+// Every object's matrices for this observer.
+std::vector<ObjectMatrices> objectMatrices(const Scene& scene, const Observer& observer, const PassPlan& plan);
+
+// A draw of `object` with `id` and its matrices.
+rhi::ObjectDraw objectDraw(int object, std::uint32_t id, const ObjectMatrices& matrices);
+
+// The whole-scene pass as planned: targets in their own IDs, everything else "other"; its shadow map
+// (slot 0) drawn first where `shadow` is valid. `matrices_of` holds each object's for this observer.
+Result<rhi::ScenePassDesc> wholeScenePass(rhi::Device& device, const Scene& scene, const PassPlan& plan,
+                                          const ShadowProjection& shadow,
+                                          const std::vector<ObjectMatrices>& matrices_of);
 
 // Whether targetAlonePass draws the target's own shadow map (slot 1) first.
 bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const ShadowProjection& shadow,
@@ -62,10 +72,9 @@ bool targetAloneHasShadowMap(const Scene& scene, const PassPlan& plan, const Sha
 // One target as it looks with nothing between it and the eye: no fog, shadowed only by itself (its
 // own map in slot 1, in the same projection, so its self-shadows fall where they fall in the whole
 // scene), limited to its screen rectangle.
-Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const Observer& observer,
-                                           const PassPlan& plan, const ShadowProjection& shadow,
-                                           const PlannedTarget& planned, const glm::mat4& mvp,
-                                           const glm::vec4& clear_color);
+Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& scene, const PassPlan& plan,
+                                           const ShadowProjection& shadow, const PlannedTarget& planned,
+                                           const ObjectMatrices& matrices, const glm::vec4& clear_color);
 
 // The result of a target the plan gives no passes: counts 0, status out_of_range or not_in_view.
 TargetResult skippedTarget(const std::string& name, SkipReason skip);

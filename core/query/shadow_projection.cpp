@@ -26,7 +26,7 @@ struct LightBox {
 
 // The objects' bounding-box corners in the light's view space.
 LightBox boundsInLightView(const Scene& scene, const std::vector<Bounds>& bounds, const std::vector<int>& objects,
-                           const glm::dmat4& light_view) {
+                           const glm::dmat4& light_view, const glm::dvec3& anchor) {
     LightBox box;
     for (int index : objects) {
         const Object& object = scene.objects[std::size_t(index)];
@@ -35,7 +35,7 @@ LightBox boundsInLightView(const Scene& scene, const std::vector<Bounds>& bounds
         for (int corner = 0; corner < 8; ++corner) {
             const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
                                    corner & 4 ? b.hi.z : b.lo.z);
-            box.add(glm::dvec3(light_view * glm::dmat4(object.model) * glm::dvec4(local, 1.0)));
+            box.add(glm::dvec3(light_view * eyeRelativeModel(object.model, anchor) * glm::dvec4(local, 1.0)));
         }
     }
     return box;
@@ -43,22 +43,22 @@ LightBox boundsInLightView(const Scene& scene, const std::vector<Bounds>& bounds
 
 }  // namespace
 
-glm::mat4 ShadowProjection::casterMatrix(const glm::mat4& model) const {
-    return glm::mat4(view_proj * glm::dmat4(model));
+glm::mat4 ShadowProjection::casterMatrix(const glm::dmat4& model) const {
+    return glm::mat4(view_proj * eyeRelativeModel(model, anchor));
 }
 
-glm::mat4 ShadowProjection::lookupMatrix(const glm::mat4& model) const {
+glm::mat4 ShadowProjection::lookupMatrix(const glm::dmat4& model) const {
     // [-1, 1] -> [0, 1] in x, y and z, and z moved toward the light by the bias.
     glm::dmat4 to_texture(0.5);
     to_texture[3] = glm::dvec4(0.5, 0.5, 0.5 - kShadowDepthBias, 1.0);
-    return glm::mat4(to_texture * view_proj * glm::dmat4(model));
+    return glm::mat4(to_texture * view_proj * eyeRelativeModel(model, anchor));
 }
 
 rhi::Rect ShadowProjection::texelRect(const Scene& scene, int index) const {
     const Object& object = scene.objects[std::size_t(index)];
     const Bounds& b = object_bounds[std::size_t(index)];
     if (b.empty) return {};
-    const glm::dmat4 to_clip = view_proj * glm::dmat4(object.model);
+    const glm::dmat4 to_clip = view_proj * eyeRelativeModel(object.model, anchor);
     glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (int corner = 0; corner < 8; ++corner) {
         const glm::dvec3 local(corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y, corner & 4 ? b.hi.z : b.lo.z);
@@ -94,8 +94,9 @@ ShadowProjection fitShadowProjection(const Scene& scene, const Observer& observe
     const glm::dvec3 up = std::abs(dir.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
     // Looking from the light toward the scene: view-space z is negative in front.
     const glm::dmat4 light_view = glm::lookAt(glm::dvec3(0.0), -dir, up);
-    const LightBox receiving = boundsInLightView(scene, p.object_bounds, receivers, light_view);
-    const LightBox casting = boundsInLightView(scene, p.object_bounds, casters, light_view);
+    p.anchor = observer.eye;
+    const LightBox receiving = boundsInLightView(scene, p.object_bounds, receivers, light_view, p.anchor);
+    const LightBox casting = boundsInLightView(scene, p.object_bounds, casters, light_view, p.anchor);
     if (receiving.empty() || casting.empty()) return p;
     // Across: the receivers (with a little margin so their silhouettes keep whole texels).
     const glm::dvec2 span = glm::dvec2(receiving.hi) - glm::dvec2(receiving.lo);

@@ -35,14 +35,17 @@ constexpr float kShadowSlopeOffset = 2.0f, kShadowUnitsOffset = 4.0f;
 
 struct ShadowProjection {
     bool valid = false;        // false: nothing to fit (no receivers or no casters)
-    glm::dmat4 view_proj{1.0}; // world -> the light's clip space ([-1, 1]^3 inside the map)
+    // World positions relative to `anchor` (the observer's eye) -> the light's clip space ([-1, 1]^3
+    // inside the map): relative, so a geocentric world fits its map as it does at the origin.
+    glm::dmat4 view_proj{1.0};
+    glm::dvec3 anchor{0.0};
     int size = kMinShadowMapSize;
     std::vector<Bounds> object_bounds;  // per scene object, in model space
 
     // The caster's matrix for the map pass: the light's clip space from the object.
-    glm::mat4 casterMatrix(const glm::mat4& model) const;
+    glm::mat4 casterMatrix(const glm::dmat4& model) const;
     // The receiver's lookup matrix: the map's texture space ([0, 1]^3, depth biased) from the object.
-    glm::mat4 lookupMatrix(const glm::mat4& model) const;
+    glm::mat4 lookupMatrix(const glm::dmat4& model) const;
     // The map texels an object's bounding box covers, one texel of margin around: all that its own
     // lookups can read, so a map of that object alone needs only this much cleared and drawn.
     rhi::Rect texelRect(const Scene& scene, int object) const;

@@ -44,9 +44,9 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     GpuTimerScope gpu_timer(device);
     const ShadowProjection shadow = shadowProjectionFor(plan, scene, observer, device, result.warnings);
 
-    const std::vector<glm::mat4> mvp_of = objectMatrices(scene, observer, plan);
+    const std::vector<ObjectMatrices> matrices_of = objectMatrices(scene, observer, plan);
     const auto t_render = Clock::now();
-    auto whole = wholeScenePass(device, scene, observer, plan, shadow, mvp_of);
+    auto whole = wholeScenePass(device, scene, plan, shadow, matrices_of);
     if (!whole) return whole.error();
     const rhi::ScenePassDesc& scene_pass = *whole;
     const rhi::RenderTargetDesc scene_desc = sceneTargetDesc(plan, w, h);
@@ -84,11 +84,11 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         TargetResult& target = result.targets.emplace_back();
         target.name = object.name;
         target.screen_rect = planned.rect;
-        const glm::mat4 mvp = mvp_of[std::size_t(planned.object)];
 
         // The target alone, limited to its screen rectangle.
         const auto t_target = Clock::now();
-        auto alone = targetAlonePass(device, scene, observer, plan, shadow, planned, mvp, scene_pass.clear_color);
+        auto alone = targetAlonePass(device, scene, plan, shadow, planned, matrices_of[std::size_t(planned.object)],
+                                     scene_pass.clear_color);
         if (!alone) return alone.error();
         SYNVIS_TRY(device.drawScene(target_rt, *alone));
         device.finish();

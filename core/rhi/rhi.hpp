@@ -69,15 +69,17 @@ struct ObjectDraw {
     int object = -1;          // index into Scene::objects
     std::uint32_t id = 0;     // written to ObjectId attachments (24 bits used)
     glm::mat4 mvp{1.0f};      // see modelViewProjection(): identical for every back end
+    // The object's model with its observer's eye at the origin (eyeRelativeModel), rounded once:
+    // lighting and fog need only the way to the eye, so no world position is formed in float.
+    glm::mat4 eye_model{1.0f};
     // With ScenePassDesc::shadow_map: the map's texture space from the object
     // (ShadowProjection::lookupMatrix), through which each fragment finds its shadow-map texel.
     glm::mat4 shadow_lookup{1.0f};
     // A batched frame draws many targets alone, of many observers, in one pass: each draw then
-    // carries its own scissor (inside the pass's, which the pass clears), its observer's viewport and
-    // its observer's eye (for two-sided lighting and fog). A pass gives them to every draw or to none.
+    // carries its own scissor (inside the pass's, which the pass clears) and its observer's
+    // viewport (its eye is in eye_model). A pass gives them to every draw or to none.
     std::optional<Rect> scissor;
     std::optional<Rect> viewport;
-    std::optional<glm::vec3> eye;
     // The object's mesh at this level of detail (Device::meshLevels; 0: the mesh itself).
     int level = 0;
 };
@@ -91,7 +93,6 @@ struct ScenePassDesc {
     // own shifted by whole pixels (tests/test_batched_frame.cpp holds every back end to that).
     std::optional<Rect> viewport;
     glm::vec4 clear_color{0.0f};  // for ShadedColor attachments (ObjectId clears to 0)
-    glm::vec3 eye{0.0f};          // world-space eye, for two-sided lighting and fog
     bool fog = true;              // false for a target alone: fog lies between eye and target
     // Non-zero: the map from drawShadowMap gates the shadowing light's term (Lighting::shadow_light)
     // on opaque surfaces; translucent surfaces receive no shadows.

@@ -23,15 +23,26 @@ std::string depthRangeProblem(double near, double far) {
     return what.str();
 }
 
-glm::mat4 Observer::view() const { return glm::lookAt(eye, look_at, up); }
+glm::dmat4 Observer::view() const { return glm::lookAt(eye, look_at, up); }
 
-glm::mat4 Observer::projection() const {
-    return glm::perspective(glm::radians(fov_y_deg), float(width) / float(height), near_plane, far_plane);
+glm::dmat4 Observer::viewRotation() const { return glm::lookAt(glm::dvec3(0.0), look_at - eye, up); }
+
+glm::dmat4 Observer::projection() const {
+    return glm::perspective(glm::radians(double(fov_y_deg)), double(width) / double(height), double(near_plane),
+                            double(far_plane));
 }
 
-glm::mat4 modelViewProjection(const Observer& observer, const glm::mat4& model) {
-    const glm::dmat4 mvp = glm::dmat4(observer.projection()) * glm::dmat4(observer.view()) * glm::dmat4(model);
-    return glm::mat4(mvp);
+glm::dmat4 eyeRelativeModel(const glm::dmat4& model, const glm::dvec3& eye) {
+    // translate(-eye) * model, written out so that an affine model's linear part is copied, not
+    // multiplied by ones and zeros, and its translation is one subtraction per coordinate.
+    glm::dmat4 relative = model;
+    for (int c = 0; c < 4; ++c)
+        if (model[c].w != 0.0) relative[c] -= glm::dvec4(eye * model[c].w, 0.0);
+    return relative;
+}
+
+glm::mat4 modelViewProjection(const Observer& observer, const glm::dmat4& model) {
+    return glm::mat4(observer.projection() * observer.viewRotation() * eyeRelativeModel(model, observer.eye));
 }
 
 }  // namespace synvis

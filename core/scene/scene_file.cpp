@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -173,8 +174,8 @@ public:
         return scene;
     }
 
-    // An object's "transform" (translate * rotateX,Y,Z * scale), checked finite in float.
-    Result<glm::mat4> transform(const json& spec, const std::string& path) const { return readTransform(spec, path); }
+    // An object's "transform" (translate * rotateX,Y,Z * scale), in double, within float's range.
+    Result<glm::dmat4> transform(const json& spec, const std::string& path) const { return readTransform(spec, path); }
 
 private:
     // Names the objects give for meshes and materials: only those are built (a malformed object is
@@ -238,10 +239,17 @@ private:
         return out;
     }
 
-    Result<glm::vec3> readVec3(const json& value, const std::string& path, const std::string& what) const {
+    // Positions stay double (geocentric coordinates); directions and colours are float.
+    Result<glm::dvec3> readPoint(const json& value, const std::string& path, const std::string& what) const {
         auto v = readNumbers(value, path, 3, what);
         SYNVIS_TRY(v);
-        return glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
+        return glm::dvec3((*v)[0], (*v)[1], (*v)[2]);
+    }
+
+    Result<glm::vec3> readVec3(const json& value, const std::string& path, const std::string& what) const {
+        auto v = readPoint(value, path, what);
+        SYNVIS_TRY(v);
+        return glm::vec3(*v);
     }
 
     Result<glm::vec3> readColor(const json& value, const std::string& path) const {
@@ -475,18 +483,18 @@ private:
         return it->second;
     }
 
-    Result<glm::mat4> readTransform(const json& spec, const std::string& path) const {
+    Result<glm::dmat4> readTransform(const json& spec, const std::string& path) const {
         if (!spec.is_object())
             return expected(path, "an object with \"translate\", \"rotate_deg\", \"scale\"", &spec);
         SYNVIS_TRY(checkKeys(spec, path, {"translate", "rotate_deg", "scale"}));
-        glm::vec3 translate(0.0f), rotate_deg(0.0f), scale(1.0f);
+        glm::dvec3 translate(0.0), rotate_deg(0.0), scale(1.0);
         if (const json* t = find(spec, "translate")) {
-            auto parsed = readVec3(*t, jsonMember(path, "translate"), "[x, y, z] of finite numbers");
+            auto parsed = readPoint(*t, jsonMember(path, "translate"), "[x, y, z] of finite numbers");
             SYNVIS_TRY(parsed);
             translate = *parsed;
         }
         if (const json* r = find(spec, "rotate_deg")) {
-            auto parsed = readVec3(*r, jsonMember(path, "rotate_deg"), "[x, y, z] degrees, finite numbers");
+            auto parsed = readPoint(*r, jsonMember(path, "rotate_deg"), "[x, y, z] degrees, finite numbers");
             SYNVIS_TRY(parsed);
             rotate_deg = *parsed;
         }
@@ -496,21 +504,24 @@ private:
             if (s->is_array()) {
                 auto parsed = readNumbers(*s, scale_path, 3, what, 0.0, HUGE_VAL, true);
                 SYNVIS_TRY(parsed);
-                scale = glm::vec3(float((*parsed)[0]), float((*parsed)[1]), float((*parsed)[2]));
+                scale = glm::dvec3((*parsed)[0], (*parsed)[1], (*parsed)[2]);
             } else {
                 auto parsed = readNumber(*s, scale_path, what);
                 SYNVIS_TRY(parsed);
                 if (!(*parsed > 0.0)) return expected(scale_path, what, s);
-                scale = glm::vec3(float(*parsed));
+                scale = glm::dvec3(*parsed);
             }
-            // A positive double can still round to a float 0 (1e-50): a zero scale all the same.
-            if (!(scale.x > 0.0f && scale.y > 0.0f && scale.z > 0.0f)) return expected(scale_path, what, s);
+            // A positive double can still round to a float 0 (1e-50): the draw's float matrix would
+            // have a zero scale all the same.
+            if (!(float(scale.x) > 0.0f && float(scale.y) > 0.0f && float(scale.z) > 0.0f))
+                return expected(scale_path, what, s);
         }
-        const glm::mat4 model = modelMatrix(translate, rotate_deg, scale);
+        const glm::dmat4 model = modelMatrix(translate, rotate_deg, scale);
+        // Each draw rounds its eye-relative matrix to float: beyond float's range it would be infinite.
         for (int column = 0; column < 4; ++column)
             for (int row = 0; row < 4; ++row)
-                if (!std::isfinite(model[column][row]))
-                    return expected(path, "a transform whose matrix is finite in float", &spec);
+                if (!(std::abs(model[column][row]) <= double(std::numeric_limits<float>::max())))
+                    return expected(path, "a transform whose matrix is within float's range", &spec);
         return model;
     }
 
@@ -627,17 +638,17 @@ private:
             const json* point = find(spec, key);
             const char* point_what = "[x, y, z] of finite numbers";
             if (!point) return expected(jsonMember(path, key), point_what, point);
-            auto parsed = readVec3(*point, jsonMember(path, key), point_what);
+            auto parsed = readPoint(*point, jsonMember(path, key), point_what);
             SYNVIS_TRY(parsed);
             (std::string(key) == "eye" ? observer.eye : observer.look_at) = *parsed;
         }
-        const glm::dvec3 view_direction = glm::dvec3(observer.look_at) - glm::dvec3(observer.eye);
+        const glm::dvec3 view_direction = observer.look_at - observer.eye;
         const double view_length = glm::length(view_direction);
         if (!(view_length > 1e-6 * std::max(1.0, double(glm::length(observer.eye)))))
             return expected(jsonMember(path, "look_at"), "a point different from eye", find(spec, "look_at"));
 
         if (const json* up = find(spec, "up")) {
-            auto parsed = readVec3(*up, jsonMember(path, "up"), "[x, y, z] of finite numbers");
+            auto parsed = readPoint(*up, jsonMember(path, "up"), "[x, y, z] of finite numbers");
             SYNVIS_TRY(parsed);
             observer.up = *parsed;
         }
@@ -706,15 +717,14 @@ const json SceneReader::kDefaultUp = json::array({0, 1, 0});
 
 }  // namespace
 
-glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale) {
-    glm::dmat4 model = glm::translate(glm::dmat4(1.0), glm::dvec3(translate));
+glm::dmat4 modelMatrix(const glm::dvec3& translate, const glm::dvec3& rotate_deg, const glm::dvec3& scale) {
+    glm::dmat4 model = glm::translate(glm::dmat4(1.0), translate);
     model = model * rotationAbout(2, rotate_deg.z) * rotationAbout(1, rotate_deg.y) *
             rotationAbout(0, rotate_deg.x);
-    model = glm::scale(model, glm::dvec3(scale));
-    return glm::mat4(model);
+    return glm::scale(model, scale);
 }
 
-Result<glm::mat4> readTransformJson(const json& spec, const std::string& source, const std::string& path) {
+Result<glm::dmat4> readTransformJson(const json& spec, const std::string& source, const std::string& path) {
     return SceneReader(source, "", SceneLimits{}).transform(spec, path);
 }
 

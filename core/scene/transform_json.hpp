@@ -12,6 +12,6 @@ namespace synvis {
 
 // {"translate": [x, y, z], "rotate_deg": [x, y, z], "scale": s | [sx, sy, sz]} as the scene file
 // reads it; errors start with `source` and name `path`.
-Result<glm::mat4> readTransformJson(const nlohmann::json& spec, const std::string& source, const std::string& path);
+Result<glm::dmat4> readTransformJson(const nlohmann::json& spec, const std::string& source, const std::string& path);
 
 }  // namespace synvis

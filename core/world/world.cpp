@@ -4,6 +4,7 @@
 #include <synvis/world.hpp>
 
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <utility>
 
@@ -52,12 +53,17 @@ struct World::State {
         return checkTransform(e.model, e.name, call);
     }
 
-    static Status checkTransform(const glm::mat4& m, const std::string& name, const char* call) {
+    static Status checkTransform(const glm::dmat4& m, const std::string& name, const char* call) {
         for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
+            for (int r = 0; r < 4; ++r) {
                 if (!std::isfinite(m[c][r]))
                     return badInput(std::string("World::") + call + ": entity '" + name +
                                     "': the transform has a NaN or infinite element");
+                // Each draw rounds its eye-relative matrix to float.
+                if (!(std::abs(m[c][r]) <= double(std::numeric_limits<float>::max())))
+                    return badInput(std::string("World::") + call + ": entity '" + name +
+                                    "': the transform has an element beyond float's range");
+            }
         return {};
     }
 
@@ -125,7 +131,7 @@ Status World::removeEntity(EntityId id) {
     return {};
 }
 
-Status World::setTransform(EntityId id, const glm::mat4& model) {
+Status World::setTransform(EntityId id, const glm::dmat4& model) {
     auto e = state_->live(id, "setTransform");
     if (!e) return e.error();
     SYNVIS_TRY(State::checkTransform(model, (*e)->name, "setTransform"));

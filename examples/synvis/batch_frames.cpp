@@ -51,19 +51,19 @@ public:
     }
 
 private:
-    Result<glm::vec3> readVec3(const json& value, const std::string& path) const {
+    Result<glm::dvec3> readPoint(const json& value, const std::string& path) const {
         const char* what = "[x, y, z] of finite numbers";
         if (!value.is_array() || value.size() != 3) return expected(path, what, &value);
-        glm::vec3 v;
+        glm::dvec3 v;  // double: observers may stand at geocentric coordinates
         for (int i = 0; i < 3; ++i) {
             auto number = readNumber(value[std::size_t(i)], jsonElement(path, std::size_t(i)), what);
             SYNVIS_TRY(number);
-            v[i] = float(*number);
+            v[i] = *number;
         }
         return v;
     }
 
-    Result<glm::mat4> readTransform(const json& spec, const std::string& path) const {
+    Result<glm::dmat4> readTransform(const json& spec, const std::string& path) const {
         return readTransformJson(spec, source(), path);  // the scene file's rules and messages
     }
 
@@ -101,15 +101,15 @@ private:
         for (const char* key : {"eye", "look_at", "up"}) {
             const json* point = find(spec, key);
             if (!point) continue;
-            auto v = readVec3(*point, jsonMember(path, key));
+            auto v = readPoint(*point, jsonMember(path, key));
             SYNVIS_TRY(v);
             (std::string(key) == "eye" ? o.eye : std::string(key) == "look_at" ? o.look_at : o.up) = *v;
         }
-        const glm::dvec3 view = glm::dvec3(o.look_at) - glm::dvec3(o.eye);
+        const glm::dvec3 view = o.look_at - o.eye;
         if (!(glm::length(view) > 1e-6 * std::max(1.0, double(glm::length(o.eye)))))
             return problem(jsonMember(path, "look_at"), "expected a point different from eye");
-        if (!(glm::length(glm::cross(glm::normalize(view), glm::dvec3(o.up))) > 1e-6 * glm::length(glm::dvec3(o.up))) ||
-            !(glm::length(glm::dvec3(o.up)) > 0.0))
+        if (!(glm::length(glm::cross(glm::normalize(view), o.up)) > 1e-6 * glm::length(o.up)) ||
+            !(glm::length(o.up) > 0.0))
             return problem(jsonMember(path, "up"), "expected a non-zero vector not parallel to the view direction");
         if (const json* fov = find(spec, "fov_y_deg")) {
             auto degrees = readNumber(*fov, jsonMember(path, "fov_y_deg"), "a number of degrees in (0, 180)");

@@ -23,7 +23,7 @@ namespace synvis::cli {
 
 struct EntityUpdate {
     std::string name;
-    std::optional<glm::mat4> model;
+    std::optional<glm::dmat4> model;
     std::optional<bool> visible, target;
 };
 

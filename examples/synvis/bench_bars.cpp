@@ -101,9 +101,11 @@ Result<Bar> queryAgainstBareRender(const BarsOptions& o, int side) {
     rhi::ScenePassDesc pass;
     pass.label = "bare render";
     pass.clear_color = glm::vec4(scene.background, 1.0f);
-    pass.eye = observer.eye;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-        pass.draws.push_back({int(i), kOtherId, modelViewProjection(observer, scene.objects[i].model)});
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        rhi::ObjectDraw& draw = pass.draws.emplace_back(
+            rhi::ObjectDraw{int(i), kOtherId, modelViewProjection(observer, scene.objects[i].model)});
+        draw.eye_model = glm::mat4(eyeRelativeModel(scene.objects[i].model, observer.eye));
+    }
 
     std::vector<double> query_ms, render_ms;
     for (int run = -o.warmup; run < o.runs; ++run) {

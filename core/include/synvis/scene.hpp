@@ -46,7 +46,9 @@ struct Object {
     int mesh = -1;      // index into Scene::meshes
     int material = -1;  // index into Scene::materials
     bool target = false;
-    glm::mat4 model{1.0f};  // translate * rotateX,Y,Z * scale
+    // translate * rotateX,Y,Z * scale, in double: world coordinates may be geocentric (millions of
+    // metres), and each draw takes it relative to the observer's eye before rounding to float.
+    glm::dmat4 model{1.0};
 };
 
 struct Light {

@@ -34,8 +34,8 @@ Result<Scene> parseSceneJson(const std::string& json_text, const std::string& ba
                              const std::string& source_name, const SceneLimits& limits = {});
 
 // The scene file's transform: translate * rotate * scale, the rotation applied about X first, then
-// Y, then Z (R = Rz * Ry * Rx). Computed in double and rounded once; multiples of 90 degrees use
+// Y, then Z (R = Rz * Ry * Rx). In double, as world coordinates stay (Object::model); multiples of 90 degrees use
 // exact sines and cosines, so axis-aligned planes stay exactly axis-aligned.
-glm::mat4 modelMatrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale);
+glm::dmat4 modelMatrix(const glm::dvec3& translate, const glm::dvec3& rotate_deg, const glm::dvec3& scale);
 
 }  // namespace synvis

@@ -30,7 +30,7 @@ struct Entity {
     std::string name;
     int mesh = -1;      // index into the world's Scene::meshes
     int material = -1;  // index into the world's Scene::materials
-    glm::mat4 model{1.0f};
+    glm::dmat4 model{1.0};  // world coordinates in double, as Object::model
     bool target = false;
     bool visible = true;  // false: not drawn, not counted, as if absent
 };
@@ -48,7 +48,7 @@ public:
 
     Result<EntityId> addEntity(const Entity& entity);
     Status removeEntity(EntityId id);
-    Status setTransform(EntityId id, const glm::mat4& model);
+    Status setTransform(EntityId id, const glm::dmat4& model);
     Status setVisible(EntityId id, bool visible);
     Status setTarget(EntityId id, bool target);
     std::optional<EntityId> findEntity(const std::string& name) const;
