@@ -8,9 +8,12 @@
 namespace synvis {
 
 DetectionResult assessDetection(const TargetResult& target, const Observer& observer, const DetectionModel& model,
-                                std::optional<double> time_seen_s) {
+                                std::optional<double> time_seen_s, int samples_per_pixel) {
     DetectionResult d;
-    d.presented_pixels = double(target.visible) + model.hazy_weight * double(target.hazy);
+    // Supersampled counts are in samples: the critical dimension is an angle from pixels (the
+    // observer's own milliradians per pixel), so N samples per pixel count as one pixel.
+    const double per_pixel = samples_per_pixel > 1 ? double(samples_per_pixel) : 1.0;
+    d.presented_pixels = (double(target.visible) + model.hazy_weight * double(target.hazy)) / per_pixel;
     d.critical_dimension_mrad = std::sqrt(d.presented_pixels) * milliradiansPerPixel(observer);
     d.draw = detectionDraw(model.seed, observer.name, target.name);
     d.time_seen_s = time_seen_s;
@@ -46,7 +49,8 @@ DetectionResult assessDetection(const TargetResult& target, const Observer& obse
 }
 
 void assessDetections(QueryResult& result, const Observer& observer, const DetectionModel& model) {
-    for (TargetResult& target : result.targets) target.detection = assessDetection(target, observer, model);
+    for (TargetResult& target : result.targets)
+        target.detection = assessDetection(target, observer, model, std::nullopt, result.samples_per_pixel);
 }
 
 }  // namespace synvis

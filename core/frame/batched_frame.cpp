@@ -7,6 +7,7 @@
 #include "core/frame/page_pixels.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/query/query_passes.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/util/clock.hpp"
 
 namespace synvis {
@@ -216,13 +217,18 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     frame.timing_ms.reduce = msSince(t_read);
 
     const auto t_compare = Clock::now();
+    // Supersampled (FrameOptions::samples; the observers come here drawn at their samples), the pages
+    // hold samples: the contrast ring is ring_px of the observer's pixels, as many samples across as
+    // a pixel is wide (the wider side of a 2x1 or 4x2 grid).
+    const auto grid = sampleGridFor(options.samples);
+    const int ring_samples = scene.detection.ring_px * (grid ? std::max(grid->columns, grid->rows) : 1);
     std::vector<ClassCounts> counts(layout.pairs.size());
     std::vector<ContrastMeasure> contrasts(layout.pairs.size());
     for (std::size_t p = 0; p < layout.pairs.size(); ++p) {
         const PairSlot& pair = layout.pairs[p];
         const ObserverSlot& o = layout.observers[std::size_t(pair.observer)];
         counts[p] = countPair(o, pair, scene_pixels[std::size_t(o.page)], atlas_pixels[std::size_t(pair.page)],
-                              algorithm, scene.detection.ring_px, contrasts[p]);
+                              algorithm, ring_samples, contrasts[p]);
     }
     frame.timing_ms.compare = msSince(t_compare);
 

@@ -106,6 +106,7 @@ nlohmann::ordered_json resultObject(const QueryResult& result) {
     j["count_encoding"] = result.count_encoding;
     j["width"] = result.width;
     j["height"] = result.height;
+    j["samples_per_pixel"] = result.samples_per_pixel;
     j["targets"] = nlohmann::ordered_json::array();
     for (const TargetResult& target : result.targets) j["targets"].push_back(targetObject(target));
     j["timing_ms"] = {{"render", result.timing_ms.render},

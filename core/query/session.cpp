@@ -10,6 +10,7 @@
 #include "core/frame/frame_layout.hpp"
 #include "core/lod/mesh_levels.hpp"
 #include "core/query/query_passes.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/util/clock.hpp"
 
 #include <cmath>
@@ -48,6 +49,7 @@ Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observe
     query.plan = options.plan;
     query.dump_images_dir = options.dump_images_dir;
     query.lod_error_px = options.lod_error_px;
+    query.samples = options.samples;
     for (const Observer& observer : observers) {
         auto result = session.evaluate(observer, algorithm, query);
         if (!result) {
@@ -63,6 +65,19 @@ Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observe
     }
     frame.timing_ms.total = msSince(t_start);
     return frame;
+}
+
+// A query's options in sample space: the level-of-detail bound is in pixels, and a pixel is `rows`
+// samples tall there (the levels chosen are those of one sample per pixel).
+double lodBoundInSamples(double lod_error_px, const SampleGrid& grid) { return lod_error_px * grid.rows; }
+
+// A result drawn in sample space, told in the observer's pixels, with its detection assessed again
+// there: detection converts counts to pixels (visible / samples_per_pixel) and reads the pixel
+// observer's angle per pixel, so a critical dimension does not grow with the samples.
+void backToPixels(QueryResult& result, const Observer& observer, const SampleGrid& grid, const Scene& scene) {
+    if (grid.samples() == 1) return;
+    toPixelSpace(result, observer, grid);
+    assessDetections(result, observer, scene.detection);
 }
 
 }  // namespace
@@ -217,17 +232,25 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluate");
     SYNVIS_TRY(s.context->makeCurrent());
     SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
+    // Supersampled: every pass runs on the observer drawn at its samples, so the planner, the
+    // reductions and their encodings see the real sample count.
+    auto grid = sampleGridFor(options.samples);
+    if (!grid) return grid.error();
+    SYNVIS_TRY(checkSampleSpace(observer, *grid, s.device->declaration()));
+    const Observer drawn = sampleSpaceObserver(observer, *grid);
     // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
     QueryOptions chosen = options;
+    chosen.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
     std::optional<ReductionChoice> choice;
     if (options.reduction.kind == Reduction::Kind::Auto) {
-        choice = s.chooseAuto(observer, algorithm);
+        choice = s.chooseAuto(drawn, algorithm);
         chosen.reduction = choice->reduction;
         s.say(LogLevel::Debug, "reduction auto: " + choice->reason);
     }
     // Auto chooses only what resolveReduction lets run on this device: nothing to retry.
-    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, observer, algorithm, chosen);
+    auto result = runVisibilityQuery(*s.device, *s.resources, *s.scene, drawn, algorithm, chosen);
     if (!result) return result.error();
+    backToPixels(*result, observer, *grid, *s.scene);
     if (choice && !s.calibration_warning.empty()) result->warnings.push_back(s.calibration_warning);
     result->context = s.context->provider();
     result->backend_reason = s.reason;
@@ -239,11 +262,15 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
 std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
     if (Status thread = state_->onOwnerThread("explain"); !thread) return thread.error().message;
     if (!state_->scene) return "no scene: call Session::setScene first";
-    const PassPlan plan = planPasses(*state_->scene, observer, algorithm,
-                                     planOptions(*state_->device, options.plan, options.lod_error_px));
-    std::string text = explainPlan(plan, *state_->scene, observer, algorithm);
+    const auto grid = sampleGridFor(options.samples);
+    if (!grid) return grid.error().message + "\n";
+    const Observer drawn = sampleSpaceObserver(observer, *grid);
+    const PassPlan plan = planPasses(*state_->scene, drawn, algorithm,
+                                     planOptions(*state_->device, options.plan, lodBoundInSamples(options.lod_error_px, *grid)));
+    std::string text = grid->samples() > 1 ? describeSampleGrid(observer, *grid) + "\n" : std::string();
+    text += explainPlan(plan, *state_->scene, drawn, algorithm);
     if (options.reduction.kind == Reduction::Kind::Auto) {
-        const ReductionChoice choice = state_->chooseAuto(observer, algorithm);
+        const ReductionChoice choice = state_->chooseAuto(drawn, algorithm);
         text += "reduction auto: " + choice.reduction.name() + " (" + choice.reason + ")\n";
     }
     return text;
@@ -257,8 +284,17 @@ Result<FrameResult> Session::evaluateFrame(const std::vector<Observer>& observer
     SYNVIS_TRY(s.context->makeCurrent());
     SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
     if (!options.batch || !options.dump_images_dir.empty()) return evaluateOneByOne(*this, observers, algorithm, options);
-    auto frame = runBatchedFrame(*s.device, *s.resources, *s.scene, observers, algorithm, options);
+    // Supersampled: the frame lays out and draws every observer at its samples (see evaluate).
+    auto grid = sampleGridFor(options.samples);
+    if (!grid) return grid.error();
+    for (const Observer& observer : observers) SYNVIS_TRY(checkSampleSpace(observer, *grid, s.device->declaration()));
+    const std::vector<Observer> drawn = sampleSpaceObservers(observers, *grid);
+    FrameOptions in_samples = options;
+    in_samples.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    auto frame = runBatchedFrame(*s.device, *s.resources, *s.scene, drawn, algorithm, in_samples);
     if (!frame) return frame.error();
+    for (std::size_t o = 0; o < frame->observers.size() && o < observers.size(); ++o)
+        backToPixels(frame->observers[o], observers[o], *grid, *s.scene);
     for (QueryResult& result : frame->observers) {
         result.context = s.context->provider();
         result.backend_reason = s.reason;
@@ -277,12 +313,22 @@ std::string Session::explainFrame(const std::vector<Observer>& observers, Algori
         QueryOptions query;
         query.reduction = options.reduction;
         query.plan = options.plan;
+        query.lod_error_px = options.lod_error_px;
+        query.samples = options.samples;
         for (const Observer& observer : observers) text += explain(observer, algorithm, query);
         return text;
     }
-    auto layout = batchedFrameLayout(*state_->device, *state_->scene, observers, algorithm, options);
+    const auto grid = sampleGridFor(options.samples);
+    if (!grid) return grid.error().message + "\n";
+    FrameOptions in_samples = options;
+    in_samples.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    auto layout = batchedFrameLayout(*state_->device, *state_->scene, sampleSpaceObservers(observers, *grid), algorithm,
+                                     in_samples);
     if (!layout) return "no batched frame: " + layout.error().message + "\n";
-    return explainLayout(*layout, *state_->scene, algorithm);
+    std::string text;
+    for (const Observer& observer : observers)
+        if (grid->samples() > 1) text += observer.name + ": " + describeSampleGrid(observer, *grid) + "\n";
+    return text + explainLayout(*layout, *state_->scene, algorithm);
 }
 
 std::string Session::backendName() const { return state_->device->name(); }

@@ -26,7 +26,8 @@ std::string depthRangeProblem(double near, double far) {
 glm::mat4 Observer::view() const { return glm::lookAt(eye, look_at, up); }
 
 glm::mat4 Observer::projection() const {
-    return glm::perspective(glm::radians(fov_y_deg), float(width) / float(height), near_plane, far_plane);
+    const float drawn_aspect = aspect > 0.0f ? aspect : float(width) / float(height);
+    return glm::perspective(glm::radians(fov_y_deg), drawn_aspect, near_plane, far_plane);
 }
 
 glm::mat4 modelViewProjection(const Observer& observer, const glm::mat4& model) {

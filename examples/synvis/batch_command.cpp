@@ -173,7 +173,7 @@ int batchCommand(const BatchOptions& options) {
             const Observer& observer = observers.at(result.observer);
             for (TargetResult& target : result.targets) {
                 const double t = seen.add(result.observer, target.name, target.visible + target.hazy > 0, dt);
-                target.detection = assessDetection(target, observer, model, t);
+                target.detection = assessDetection(target, observer, model, t, result.samples_per_pixel);
             }
             out << outputLine(step, time_s, result, !options.no_timing) << "\n";
         }

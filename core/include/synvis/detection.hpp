@@ -106,10 +106,13 @@ DetectionLevel drawLevel(double draw, double p_detect, double p_recognize, doubl
 
 // The target's detection from its counts and contrast (TargetResult::contrast, else the model's
 // assumed contrast) for this observer. `time_seen_s` given: p_detect_t too, and the level drawn with it.
+// `samples_per_pixel` (QueryResult::samples_per_pixel): the counts are in samples, and the model works
+// in the observer's pixels, so they are divided by it first.
 DetectionResult assessDetection(const TargetResult& target, const Observer& observer, const DetectionModel& model,
-                                std::optional<double> time_seen_s = std::nullopt);
+                                std::optional<double> time_seen_s = std::nullopt, int samples_per_pixel = 1);
 
-// assessDetection for every target of the result (the observer's own), in place.
+// assessDetection for every target of the result (the observer's own, in pixels), in place, with the
+// result's samples_per_pixel.
 void assessDetections(QueryResult& result, const Observer& observer, const DetectionModel& model);
 
 }  // namespace synvis

@@ -22,6 +22,8 @@ struct FrameOptions {
     // As QueryOptions::lod_error_px: 0 (the default) full detail; > 0 the coarsest level whose error
     // projects to at most this many pixels, per (observer, object).
     double lod_error_px = 0.0;
+    // As QueryOptions::samples: per-sample counts on a regular grid, batched or not alike.
+    int samples = 1;
 };
 
 struct FrameResult {

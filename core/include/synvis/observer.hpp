@@ -19,6 +19,9 @@ struct Observer {
     // Metres; a target whose bounding box lies wholly farther is "out_of_range" and costs nothing.
     // 0: no limit.
     float range = 0.0f;
+    // The projection's width / height; 0 (the default): width / height. A supersampled query draws
+    // the observer at sx x sy samples per pixel (a 2x1 grid among them) and keeps its pixels' aspect.
+    float aspect = 0.0f;
 
     // glm::lookAt(eye, look_at, up) and glm::perspective(radians(fov_y_deg), width/height, near, far).
     glm::mat4 view() const;

@@ -43,7 +43,10 @@ struct QueryResult {
     std::string observer, algorithm, backend, context, reduction;
     std::string backend_reason;  // why this back end: "asked for", or auto's one line
     std::string count_encoding;  // how the GPU held counts: "uint32", "float32", "rgba8-digits"; "cpu" when none
-    int width = 0, height = 0;
+    int width = 0, height = 0;  // the observer's pixels, whatever the samples
+    // Samples each pixel was counted at (QueryOptions::samples): total/visible/hazy/hidden are in
+    // samples, fractions are of samples; screen_rect stays in pixels.
+    int samples_per_pixel = 1;
     std::vector<TargetResult> targets;
     TimingMs timing_ms;
     std::vector<std::string> warnings;  // what the scene asked for that this query could not honour

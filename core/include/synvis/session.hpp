@@ -37,6 +37,12 @@ struct QueryOptions {
     // same level in the scene pass and alone. Counts then differ from full detail's near
     // silhouettes (bench accuracy measures by how much). 0, the default: full detail, exact.
     double lod_error_px = 0.0;
+    // Samples per pixel (`--samples N`): 1, 2, 4, 8 or 16 on a regular grid (1x1, 2x1, 2x2, 4x2,
+    // 4x4), drawn by supersampling: the observer at width*sx by height*sy with the same projection.
+    // Counts are then in samples and QueryResult::samples_per_pixel says N; any other N is BadInput,
+    // and a supersampled view larger than the context renders is BadInput too. Real multisampled
+    // attachments are not used (see core/query/sample_grid.hpp).
+    int samples = 1;
 };
 
 // A session belongs to the thread that created it (its GL context is current there): setScene,
