@@ -9,6 +9,7 @@
 #include <synvis/reduction.hpp>
 
 #include "core/query/pixel_compare.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/rhi/caps.hpp"
 #include "core/rhi/context.hpp"
@@ -173,6 +174,13 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->type_name("PX")
         ->check(lodErrorValidator())
         ->capture_default_str();
+    run.add_option("--samples", options.samples,
+                   "Count N samples per pixel on a regular grid (1, 2, 4, 8 or 16: 1x1, 2x1, 2x2, 4x2, 4x4), "
+                   "supersampled: each observer drawn at width*sx by height*sy with the same projection; counts "
+                   "are then in samples and the JSON says samples_per_pixel")
+        ->type_name("N")
+        ->check(samplesValidator())
+        ->capture_default_str();
     run.add_flag("-v,--verbose", options.verbose, "Say everything the library chose and why (by default one line says what it chose)");
 }
 
@@ -187,6 +195,16 @@ CLI::Validator lodErrorValidator() {
             return {};
         },
         "PX in [0, 1000]");
+}
+
+CLI::Validator samplesValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            int value = 0;
+            if (parseDimension(text, value) && sampleGridFor(value)) return {};
+            return "samples per pixel must be " + std::string(allowedSampleCounts()) + ", not '" + text + "'";
+        },
+        "N in {1, 2, 4, 8, 16}");
 }
 
 void addInfoOptions(CLI::App& info, InfoOptions& options) {

@@ -32,6 +32,7 @@ struct RunOptions {
     bool no_batch = false;  // each observer and target its own passes (the reference path), not one batched frame
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     double lod_error_px = 0.0;  // > 0: levels of detail within this many pixels of error (0: full detail)
+    int samples = 1;  // samples per pixel on a regular grid (supersampled): 1, 2, 4, 8 or 16
     std::string disable;
     std::vector<std::string> limits;  // --limit NAME=VALUE, SceneLimits fields
     bool verbose = false;
@@ -49,6 +50,8 @@ void addContextOption(CLI::App& command, std::string& context, const std::string
 void addInfoOptions(CLI::App& info, InfoOptions& options);
 // A level-of-detail bound in pixels: finite, 0 to 1000 (NaN passes CLI11's plain range check).
 CLI::Validator lodErrorValidator();
+// Samples per pixel: 1, 2, 4, 8 or 16 (the library's grids), anything else named as refused.
+CLI::Validator samplesValidator();
 
 // Parses "WxH" with both positive; an empty string on success, else what is wrong with it.
 std::string parseSize(const std::string& text, ImageSize& size);

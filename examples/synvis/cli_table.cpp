@@ -27,7 +27,9 @@ std::string padRight(const std::string& text, std::size_t width) {
 void printTable(std::ostream& out, const QueryResult& result) {
     out << "observer " << result.observer << " \u2014 " << result.algorithm << " on " << result.backend << "/"
         << result.context << ", " << result.width << "x" << result.height << ", reduction "
-        << result.reduction << "\n";
+        << result.reduction;
+    if (result.samples_per_pixel > 1) out << ", counts in samples (" << result.samples_per_pixel << " per pixel)";
+    out << "\n";
 
     const std::vector<std::string> headers = {
         "target", "total", "visible", "hazy", "hidden", "visible %", "status"};

@@ -185,6 +185,7 @@ FrameOptions frameOptionsFor(const RunOptions& options) {
     frame.plan = !options.no_plan;
     frame.dump_images_dir = options.dump_images_dir;
     frame.lod_error_px = options.lod_error_px;
+    frame.samples = options.samples;
     return frame;
 }
 
