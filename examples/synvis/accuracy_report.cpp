@@ -22,7 +22,7 @@ double AccuracyRow::fullDetailErrorPoints() const {
 
 namespace {
 
-using Key = std::tuple<std::string, std::string, std::string, std::string, int>;
+using Key = std::tuple<std::string, std::string, std::string, std::string, int, int>;
 
 std::string csvField(const std::string& text) {
     if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -45,7 +45,7 @@ std::vector<AccuracySummary> summarise(const std::vector<AccuracyRow>& rows) {
     std::map<Key, std::vector<const AccuracyRow*>> groups;
     std::vector<Key> order;
     for (const AccuracyRow& row : rows) {
-        const Key key{row.method, row.variant, row.backend, row.reduction, row.size};
+        const Key key{row.method, row.variant, row.backend, row.reduction, row.size, row.samples_per_pixel};
         if (groups.find(key) == groups.end()) order.push_back(key);
         groups[key].push_back(&row);
     }
@@ -53,7 +53,7 @@ std::vector<AccuracySummary> summarise(const std::vector<AccuracyRow>& rows) {
     for (const Key& key : order) {
         const auto& members = groups[key];
         AccuracySummary s;
-        std::tie(s.method, s.variant, s.backend, s.reduction, s.size) = key;
+        std::tie(s.method, s.variant, s.backend, s.reduction, s.size, s.samples_per_pixel) = key;
         std::map<std::string, double> scene_time;
         double sum = 0.0, sum_vs_full = 0.0;
         int with_full = 0;
@@ -85,12 +85,13 @@ std::vector<AccuracySummary> summarise(const std::vector<AccuracyRow>& rows) {
 }
 
 void printSummaryTable(std::ostream& out, const std::vector<AccuracySummary>& summaries) {
-    const char* headers[] = {"method", "variant", "backend", "reduction", "size", "targets", "mean err pp", "worst err pp",
+    const char* headers[] = {"method", "variant", "backend", "reduction", "size", "samples", "targets", "mean err pp", "worst err pp",
                              "vs full mean", "vs full worst", "ms", "pareto"};
     const auto orDash = [](double value) { return value < 0.0 ? std::string("-") : fixed(value, 2); };
     std::vector<std::vector<std::string>> cells;
     for (const AccuracySummary& s : summaries)
-        cells.push_back({s.method, s.variant, s.backend, s.reduction, sizeLabel(s), std::to_string(s.targets),
+        cells.push_back({s.method, s.variant, s.backend, s.reduction, sizeLabel(s), std::to_string(s.samples_per_pixel),
+                         std::to_string(s.targets),
                          fixed(s.mean_error, 2), fixed(s.worst_error, 2), orDash(s.mean_vs_full),
                          orDash(s.worst_vs_full), fixed(s.time_ms, 3), s.pareto ? "*" : ""});
     std::vector<std::size_t> widths;
@@ -112,13 +113,14 @@ Status writeRowsCsv(const std::string& path, const std::vector<AccuracyRow>& row
     std::ofstream out(path);
     if (!out) return badInput(path + ": cannot write");
     out << "scene,target,method,variant,backend,reduction,size,width,height,samples,measured_fraction,truth_fraction,"
-           "error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px\n";
+           "error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px,samples_per_pixel\n";
     for (const AccuracyRow& r : rows)
         out << csvField(r.scene) << ',' << csvField(r.target) << ',' << r.method << ',' << csvField(r.variant) << ','
             << r.backend << ',' << r.reduction << ',' << r.size << ',' << r.width << ',' << r.height << ',' << r.samples
             << ',' << fixed(r.measured, 6) << ',' << fixed(r.truth, 6) << ',' << fixed(r.errorPoints(), 4) << ','
             << fixed(r.time_ms, 4) << ',' << (r.full_detail < 0.0 ? "" : fixed(r.full_detail, 6)) << ','
-            << (r.full_detail < 0.0 ? "" : fixed(r.fullDetailErrorPoints(), 4)) << ',' << r.lod_error_px << '\n';
+            << (r.full_detail < 0.0 ? "" : fixed(r.fullDetailErrorPoints(), 4)) << ',' << r.lod_error_px << ','
+            << r.samples_per_pixel << '\n';
     return out ? Status{} : Status(badInput(path + ": write failed"));
 }
 
@@ -126,12 +128,13 @@ Status writeSummaryCsv(const std::string& path, const std::vector<AccuracySummar
     std::ofstream out(path);
     if (!out) return badInput(path + ": cannot write");
     out << "method,variant,backend,reduction,size,targets,mean_error_pp,worst_error_pp,time_ms,pareto,"
-           "mean_vs_full_detail_pp,worst_vs_full_detail_pp\n";
+           "mean_vs_full_detail_pp,worst_vs_full_detail_pp,samples_per_pixel\n";
     const auto orEmpty = [](double value) { return value < 0.0 ? std::string() : fixed(value, 4); };
     for (const AccuracySummary& s : summaries)
         out << s.method << ',' << csvField(s.variant) << ',' << s.backend << ',' << s.reduction << ',' << s.size << ','
             << s.targets << ',' << fixed(s.mean_error, 4) << ',' << fixed(s.worst_error, 4) << ',' << fixed(s.time_ms, 4)
-            << ',' << (s.pareto ? 1 : 0) << ',' << orEmpty(s.mean_vs_full) << ',' << orEmpty(s.worst_vs_full) << '\n';
+            << ',' << (s.pareto ? 1 : 0) << ',' << orEmpty(s.mean_vs_full) << ',' << orEmpty(s.worst_vs_full) << ','
+            << s.samples_per_pixel << '\n';
     return out ? Status{} : Status(badInput(path + ": write failed"));
 }
 

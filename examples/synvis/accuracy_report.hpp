@@ -23,6 +23,7 @@ struct AccuracyRow {
     double truth = 0.0;     // the truth it is compared with (see the command's help)
     double time_ms = 0.0;   // median time of the whole query on this scene (every target together)
     double lod_error_px = 0.0;  // the level-of-detail bound drawn with (0: full detail)
+    int samples_per_pixel = 1;  // synthetic vision's samples per pixel (--samples); 1 for the peers
     // With a bound: what the same configuration measured at full detail; -1 otherwise.
     double full_detail = -1.0;
 
@@ -33,6 +34,7 @@ struct AccuracyRow {
 struct AccuracySummary {
     std::string method, variant, backend, reduction;
     int size = 0;
+    int samples_per_pixel = 1;
     int targets = 0;
     double mean_error = 0.0, worst_error = 0.0;  // percentage points, over every target of the suite
     // With a level-of-detail bound: the error against full detail's own measurement; -1 without one.

@@ -22,6 +22,7 @@
 #include <synvis/session.hpp>
 
 #include "core/query/pixel_compare.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
 #include "examples/synvis/accuracy_report.hpp"
@@ -49,8 +50,9 @@ struct AccuracyOptions {
     int runs = 3;
     int truth_supersampling = 4;
     std::string lod_errors = "0,0.5,1,2";  // level-of-detail bounds in pixels; 0 is full detail
+    std::string samples = "1,4,16";        // samples per pixel (supersampled); 1 is always measured
     bool quick = false;
-    bool sizes_given = false, lod_errors_given = false;
+    bool sizes_given = false, lod_errors_given = false, samples_given = false;
     std::string data_dir, models_dir;
 };
 
@@ -65,7 +67,10 @@ constexpr const char* kHelpFooter = R"(The scenes (examples/synvis/accuracy_suit
   (--quick: the default scene only)
 What is measured:
   Truth, per target: Embree rays through a 4 x 4 grid of sample points in every pixel at the finest
-  size asked for (--truth-supersampling), through the observer's own camera. 'total' is the samples
+  size asked for (--truth-supersampling), through the observer's own camera. Where --samples asks
+  for more than one sample per pixel, the grid is raised to an even multiple of the densest
+  configuration's columns (8 x 8 for 16 samples' 4 x 4), so no truth ray sits on a sample point
+  that a configuration counts: otherwise its error would be near zero by construction. 'total' is the samples
   whose ray meets the target when it is alone; the fractions below are of that total.
     clear fraction:   the first surface of any kind along the ray is the target.
     reached fraction: the first opaque surface is the target (translucent surfaces are looked
@@ -276,11 +281,44 @@ std::string boundText(double bound) {
     return s.str();
 }
 
-// Every size x algorithm x reduction x level-of-detail bound of one back end on one scene (already
-// set on the session).
+// "1,4,16": samples per pixel, 1 first (the one-sample counts), each once; 1, 2, 4, 8 or 16.
+Result<std::vector<int>> parseSampleCounts(const std::string& text) {
+    std::vector<int> counts = {1};
+    for (const std::string& item : splitList(text)) {
+        const bool digits = !item.empty() && item.size() <= 2 &&
+                            std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits || !sampleGridFor(std::stoi(item)))
+            return badInput("--samples: '" + item + "' is not a number of samples per pixel; expected " +
+                            allowedSampleCounts() + " (e.g. --samples 1,4,16)");
+        if (std::find(counts.begin(), counts.end(), std::stoi(item)) == counts.end()) counts.push_back(std::stoi(item));
+    }
+    return counts;
+}
+
+// The truth's samples per pixel along each axis. A configuration with sx samples across a pixel at
+// width w puts them at odd multiples of 1/(2 w sx); the truth at the finest width F with S per axis
+// at odd multiples of 1/(2 F S). When F S / (w sx) is even, no odd multiple of the one is an odd
+// multiple of the other: no truth ray sits on a configuration's sample point, whatever the size, and
+// the truth is twice as dense as the densest configuration at least. So S is raised to a multiple of
+// twice the most columns (rows are never more than columns) that --samples asks for.
+int truthSupersampling(int asked, const std::vector<int>& sample_counts) {
+    int columns = 1;
+    for (int n : sample_counts)
+        if (auto grid = sampleGridFor(n)) columns = std::max(columns, grid->columns);
+    if (columns == 1) return asked;
+    const int step = 2 * columns;
+    return (asked + step - 1) / step * step;
+}
+
+std::string samplesText(int samples) { return samples > 1 ? " " + std::to_string(samples) + " samples" : std::string(); }
+
+// Every size x algorithm x reduction x level-of-detail bound x samples per pixel of one back end on
+// one scene (already set on the session). A bound and a sample count other than 1 change the
+// drawing only, so they are measured with the first reduction, each on its own (not crossed).
 Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, const std::vector<int>& sizes,
                               const std::vector<std::string>& algorithms, const std::vector<double>& lod_errors,
-                              const AccuracyOptions& options, std::vector<AccuracyRow>& rows, Progress& progress) {
+                              const std::vector<int>& sample_counts, const AccuracyOptions& options,
+                              std::vector<AccuracyRow>& rows, Progress& progress) {
     const Observer& base = scene.source->scene.observers.front();
     for (int size : sizes) {
         const Observer observer = resized(base, size);
@@ -295,13 +333,18 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
             const Algorithm algorithm = *parseAlgorithm(algorithm_name);
             const std::vector<std::string> reductions = reductionsFor(backend.name, options.quick);
             std::vector<double> full_detail;  // per target: the first reduction's measurement at full detail
+            for (int samples : sample_counts)
             for (double lod : lod_errors)
             for (const std::string& reduction_name : reductions) {
-                if (lod > 0.0 && reduction_name != reductions.front()) continue;  // the bound changes drawing only
+                if (samples > 1 && lod > 0.0) continue;
+                // The bound and the samples change drawing only.
+                if ((lod > 0.0 || samples > 1) && reduction_name != reductions.front()) continue;
                 QueryOptions query;
                 query.reduction = *parseReduction(reduction_name);
                 query.lod_error_px = lod;
-                const std::string variant = lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name;
+                query.samples = samples;
+                const std::string variant =
+                    (lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name) + samplesText(samples);
                 QueryResult last;
                 Error failure;
                 const double ms = timed(options.runs, [&] {
@@ -320,7 +363,8 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
                                  reduction_name + " at " + std::to_string(size) + ": " + failure.message + "; left out");
                     continue;
                 }
-                if (lod == 0.0 && reduction_name == reductions.front()) full_detail.assign(last.targets.size(), -1.0);
+                const bool reference = lod == 0.0 && samples == 1 && reduction_name == reductions.front();
+                if (reference) full_detail.assign(last.targets.size(), -1.0);
                 for (std::size_t k = 0; k < scene.truth.size() && k < last.targets.size(); ++k) {
                     if (scene.truth[k].total == 0) continue;
                     const TargetResult& t = last.targets[k];
@@ -330,7 +374,8 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
                                     reduction_name, size, observer.width, observer.height, (long long)t.total,
                                     measured, hazy ? scene.truth[k].reached : scene.truth[k].clear, ms};
                     row.lod_error_px = lod;
-                    if (lod == 0.0 && reduction_name == reductions.front()) full_detail[k] = measured;
+                    row.samples_per_pixel = last.samples_per_pixel;
+                    if (reference) full_detail[k] = measured;
                     if (lod > 0.0 && k < full_detail.size()) row.full_detail = full_detail[k];
                     rows.push_back(row);
                 }
@@ -467,6 +512,16 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
            "the first reduction of each back end, their error also against full detail's) [default: " +
                storage.lod_errors + "; 0 with --quick]")
         ->type_name("LIST");
+    app->add_option_function<std::string>(
+           "--samples",
+           [](const std::string& value) {
+               storage.samples = value;
+               storage.samples_given = true;
+           },
+           "Samples per pixel, comma-separated, each of 1, 2, 4, 8, 16 (supersampled; 1 always measured; the "
+           "others with the first reduction of each back end, at full detail) [default: " +
+               storage.samples + "; 1 with --quick]")
+        ->type_name("LIST");
     app->add_flag("--quick", storage.quick,
                   "A tiny run for tests: the default scene only, sizes 64,256, one run, one reduction per back end");
     return app;
@@ -482,6 +537,7 @@ int accuracyCommand(const AccuracyOptions& given) {
     if (options.quick) {
         if (!options.sizes_given) options.sizes = "64,256";
         if (!options.lod_errors_given) options.lod_errors = "0";
+        if (!options.samples_given) options.samples = "1";
         options.runs = 1;
     }
     Result<std::vector<int>> sizes = parseSizes(options.sizes);
@@ -513,10 +569,19 @@ int accuracyCommand(const AccuracyOptions& given) {
     const std::vector<AccuracyScene> suite = accuracySuite(suite_options, skipped);
     for (const std::string& line : skipped) printMessage("warning: scene left out: " + line);
 
+    Result<std::vector<int>> sample_counts = parseSampleCounts(options.samples);
+    if (!sample_counts) return reportError(sample_counts.error());
+    const int truth_supersampling = truthSupersampling(options.truth_supersampling, *sample_counts);
+    if (truth_supersampling != options.truth_supersampling)
+        printMessage("accuracy: truth at " + std::to_string(truth_supersampling) + " x " +
+                     std::to_string(truth_supersampling) + " rays per pixel (not " +
+                     std::to_string(options.truth_supersampling) +
+                     "), so that no truth ray sits on a sample point of the --samples configurations");
+
     // Truth and the ray-casting peer first: they need no GL.
     std::vector<PreparedScene> prepared;
     for (const AccuracyScene& scene : suite) {
-        Result<PreparedScene> p = prepareScene(scene, sizes->back(), options.truth_supersampling);
+        Result<PreparedScene> p = prepareScene(scene, sizes->back(), truth_supersampling);
         if (!p) return reportError(p.error());
         prepared.push_back(std::move(*p));
     }
@@ -525,7 +590,8 @@ int accuracyCommand(const AccuracyOptions& given) {
     int steps_per_scene = 3 + int(sizes->size());
     for (const std::string& b : *backend_names)
         steps_per_scene += int(sizes->size() * algorithms->size() *
-                               (reductionsFor(b, options.quick).size() + lod_errors->size() - 1));
+                               (reductionsFor(b, options.quick).size() + lod_errors->size() - 1 +
+                                sample_counts->size() - 1));
     const int steps = steps_per_scene * int(prepared.size());
     Progress progress(steps);
     std::vector<AccuracyRow> rows;
@@ -554,7 +620,8 @@ int accuracyCommand(const AccuracyOptions& given) {
             // Simplified once per scene, before anything is timed.
             if (lod_errors->size() > 1)
                 if (Status levels = run.session->prepareLevelsOfDetail(); !levels) return reportError(levels.error());
-            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, *lod_errors, options, rows, progress);
+            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, *lod_errors, *sample_counts, options,
+                                                      rows, progress);
                 !added)
                 return reportError(added.error());
         }
