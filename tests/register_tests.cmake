@@ -119,3 +119,9 @@ synvis_add_suite(batch-cli LABEL gl)
 # silhouette band the bound allows, bound 0 exact, batched equal to one at a time (gl).
 synvis_add_suite(lod LABEL unit)
 synvis_add_suite(lod-gl LABEL gl)
+
+# Supersampling (--samples N): the grids, sample rectangles in pixels, the CLI's refusal (unit); counts
+# in samples against grid points inside a projected box on every back end, one sample equal to the
+# default, batched equal to one at a time, the JSON key, the size limit (gl).
+synvis_add_suite(samples LABEL unit)
+synvis_add_suite(samples-gl LABEL gl)

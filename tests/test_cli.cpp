@@ -121,14 +121,17 @@ std::string validScene(const std::string& meshes_extra = "", const std::string& 
 void checkResultSchema(const nlohmann::json& result) {
     REQUIRE(result.is_object());
     const std::vector<std::string> keys = {"observer", "algorithm", "backend",  "context", "reduction",
-                                           "backend_reason", "count_encoding", "width", "height", "targets",
-                                           "timing_ms"};
+                                           "backend_reason", "count_encoding", "width", "height",
+                                           "samples_per_pixel", "targets", "timing_ms"};
     CHECK(result.size() == keys.size());
     for (const std::string& key : keys) REQUIRE_MESSAGE(result.contains(key), "missing key " << key);
     for (const char* key : {"observer", "algorithm", "backend", "context", "reduction", "backend_reason", "count_encoding"})
         CHECK_MESSAGE(result[key].is_string(), key);
     CHECK(result["width"].is_number_integer());
     CHECK(result["height"].is_number_integer());
+    // Always there, 1 unless --samples asked for more.
+    CHECK(result["samples_per_pixel"].is_number_integer());
+    CHECK(result["samples_per_pixel"].get<int>() >= 1);
     REQUIRE(result["targets"].is_array());
     for (const nlohmann::json& target : result["targets"]) {
         INFO("target: " << target.dump());
@@ -266,6 +269,7 @@ TEST_CASE("toJson writes DESIGN.md's schema") {
     CHECK(j["reduction"] == "pingpong:1");
     CHECK(j["width"] == 512);
     CHECK(j["height"] == 512);
+    CHECK(j["samples_per_pixel"] == 1);
     REQUIRE(j["targets"].size() == 2);
     const nlohmann::json& tank = j["targets"][0];
     CHECK(tank["name"] == "tank");

@@ -269,12 +269,14 @@ TEST_CASE("synvis bench accuracy --quick writes its CSV, and synthetic vision ag
     std::string header;
     std::getline(csv, header);
     CHECK(header == "scene,target,method,variant,backend,reduction,size,width,height,samples,measured_fraction,"
-                    "truth_fraction,error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px");
+                    "truth_fraction,error_pp,time_ms,full_detail_fraction,vs_full_detail_pp,lod_error_px,"
+                    "samples_per_pixel");
     std::map<std::string, double> measured;  // "method/variant/backend/size" on the default scene
     int synthetic_rows = 0, lod_rows = 0;
     for (std::string line; std::getline(csv, line);) {
         const std::vector<std::string> c = csvLine(line);
-        REQUIRE(c.size() == 17);
+        REQUIRE(c.size() == 18);
+        CHECK(c[17] == "1");  // --quick measures one sample per pixel only
         if (c[0] != "default") continue;
         if (c[3].find(" lod 1px") != std::string::npos) {
             // The default scene's meshes are boxes and quads, too small to simplify: a bound draws them
