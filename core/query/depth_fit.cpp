@@ -15,7 +15,7 @@ constexpr double kMargin = 1e-3;
 }  // namespace
 
 DepthRange fitDepthRange(const Scene& scene, const Observer& observer, const std::vector<int>& drawn) {
-    DepthRange own{observer.near_plane, observer.far_plane, false};
+    DepthRange own{observer.near_plane, observer.far_plane, false, DepthFormat::Fixed24};
     const glm::dmat4 view = observer.viewRotation();
     double nearest = std::numeric_limits<double>::max(), farthest = 0.0;
     for (int i : drawn) {
@@ -46,6 +46,28 @@ Observer withDepthRange(const Observer& observer, const DepthRange& range) {
         drawn.far_plane = range.far_plane;
     }
     return drawn;
+}
+
+}  // namespace synvis
+
+namespace synvis {
+
+double depthResolutionAt(const DepthRange& range, double depth) {
+    const double n = range.near_plane, f = range.far_plane;
+    if (!(depth > 0.0) || !(f > n) || !(n > 0.0)) return 0.0;
+    // |d window depth / d depth| = n f / ((f - n) depth^2) in either format; one step of the
+    // format's window depth there, divided by it, is the distance one step spans.
+    const double slope = n * f / ((f - n) * depth * depth);
+    double step = 0.0;
+    if (range.format == DepthFormat::Fixed24) {
+        step = 1.0 / 16777215.0;  // 2^24 - 1 levels over [0, 1]
+    } else {
+        // Reversed: window depth n (f - depth) / (depth (f - n)), a float whose spacing shrinks
+        // with it: about depth x 2^-23 at any distance when f >> n.
+        const float window = float(n * (f - std::min(depth, f)) / (depth * (f - n)));
+        step = double(std::nextafter(window, 2.0f)) - double(window);
+    }
+    return step / slope;
 }
 
 }  // namespace synvis

@@ -9,10 +9,22 @@
 
 namespace synvis {
 
+// How a device's scene passes hold depth.
+enum class DepthFormat {
+    Fixed24,          // 24-bit fixed point, window depth 0 at near and 1 at far (every back end)
+    ReversedFloat32,  // 32-bit float, reversed: 1 at near, 0 at far (Caps::reversed_float_depth)
+};
+
 struct DepthRange {
     float near_plane = 0.0f, far_plane = 0.0f;
     bool fitted = false;  // tighter than the observer's own
+    DepthFormat format = DepthFormat::Fixed24;
 };
+
+// The smallest distance along the view axis that separates two depths at view depth `depth` (metres
+// from the eye plane) with this range and format: surfaces nearer to each other than this may be
+// drawn in either order.
+double depthResolutionAt(const DepthRange& range, double depth);
 
 // Near out to just short of the nearest drawn bounding box, far in to just past the farthest, both
 // within the observer's [near, far]. The observer's own where nothing is drawn or a drawn box

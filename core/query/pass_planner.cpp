@@ -292,6 +292,7 @@ PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algo
     PassPlan plan = planWithoutLevels(scene, observer, algorithm, options);
     planLevels(plan, scene, observer, options);
     plan.depth = fitDepthRange(scene, observer, plan.scene_draws);
+    plan.depth.format = options.depth_format;
     return plan;
 }
 

@@ -63,6 +63,9 @@ struct PlanOptions {
     // projects to at most this many pixels.
     double lod_error_px = 0.0;
     const std::vector<MeshLevels>* levels = nullptr;
+    // How the device's scene passes hold depth (Caps::reversed_float_depth): what the plan's depth
+    // range and every target's depth resolution are reckoned in.
+    DepthFormat depth_format = DepthFormat::Fixed24;
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);

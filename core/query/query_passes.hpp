@@ -22,7 +22,8 @@ int levelOf(const PassPlan& plan, int object);
 
 // The plan's options for a query or frame: the device's levels of detail go with the bound.
 inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px) {
-    return {plan, lod_error_px, &device.meshLevels()};
+    return {plan, lod_error_px, &device.meshLevels(),
+            device.caps().reversed_float_depth ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24};
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is

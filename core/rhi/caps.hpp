@@ -25,6 +25,11 @@ struct Caps {
     bool glsl_330 = false;            // GLSL 3.30 (the fbo-mrt dialect)
     bool fixed_function = false;      // a compatibility context with the GL 1.x pipeline
     bool default_framebuffer = false; // the context has a drawable (pbuffer, OSMesa buffer, window)
+    bool clip_control = false;        // GL 4.5 / ARB_clip_control (glClipControl: [0, 1] clip depth)
+    bool depth_buffer_float = false;  // GL 3.0 / ARB_depth_buffer_float (GL_DEPTH_COMPONENT32F)
+    // The device draws scene passes with reversed Z into 32-bit float depth (near at 1, far at 0):
+    // set by a back end that does (fbo-mrt, where clip_control and depth_buffer_float are both here).
+    bool reversed_float_depth = false;
 
     int max_texture_size = 0;
     int max_renderbuffer_size = 0;
