@@ -136,12 +136,16 @@ void checkResultSchema(const nlohmann::json& result) {
     for (const nlohmann::json& target : result["targets"]) {
         INFO("target: " << target.dump());
         REQUIRE(target.is_object());
-        // DESIGN.md's nine keys, then only the detection keys synvis/detection.hpp adds.
-        std::size_t detection_keys = 0;
+        // DESIGN.md's nine keys and depth_resolution_m, then only the detection keys synvis/detection.hpp
+        // adds and depth_ambiguous_reason with that status.
+        REQUIRE(target.contains("depth_resolution_m"));
+        CHECK((target["depth_resolution_m"].is_null() || target["depth_resolution_m"].get<double>() > 0.0));
+        std::size_t optional_keys = 0;
         for (const char* key : {"apparent_contrast", "contrast_absent_reason", "p_detect", "p_recognize", "p_identify",
-                                "level", "detection_inputs"})
-            detection_keys += target.contains(key) ? 1 : 0;
-        CHECK(target.size() == 9 + detection_keys);
+                                "level", "detection_inputs", "depth_ambiguous_reason"})
+            optional_keys += target.contains(key) ? 1 : 0;
+        CHECK(target.contains("depth_ambiguous_reason") == (target["status"] == "depth_ambiguous"));
+        CHECK(target.size() == 10 + optional_keys);
         CHECK(target["name"].is_string());
         for (const char* key : {"total", "visible", "hazy", "hidden"})
             CHECK_MESSAGE(target[key].is_number_unsigned(), key);

@@ -252,9 +252,7 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
                 result.targets.push_back(skippedTarget(name, planned.skip));
                 continue;
             }
-            TargetResult& target = result.targets.emplace_back();
-            target.name = name;
-            target.screen_rect = planned.rect;
+            TargetResult& target = result.targets.emplace_back(plannedTarget(name, planned));
             target.contrast = contrasts[next_pair].contrast;
             target.contrast_absent_reason = contrasts[next_pair].absent_reason;
             applyCounts(target, counts[next_pair++]);

@@ -121,6 +121,7 @@ std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorit
     }
     out << "  " << ++step << ". read back what each page used, once (" << layout.scene_pages.size() << " scene, "
         << layout.atlas_pages.size() << " atlas pages), then compare and count every pair on the CPU\n";
+    for (const ObserverSlot& o : layout.observers) out << explainDepthTrust(o.plan, scene, o.observer.name);
     for (const ObserverSlot& o : layout.observers) {
         if (o.plan.lod_error_px <= 0.0 || o.page < 0) continue;
         out << "levels of detail for " << o.observer.name << " (error at most " << o.plan.lod_error_px << " px):\n";

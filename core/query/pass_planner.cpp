@@ -7,6 +7,7 @@
 #include <synvis/observer.hpp>
 
 #include "core/lod/level_choice.hpp"
+#include "core/query/depth_trust.hpp"
 #include "core/query/eye_box.hpp"
 #include "core/query/screen_rect.hpp"
 
@@ -293,6 +294,7 @@ PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algo
     planLevels(plan, scene, observer, options);
     plan.depth = fitDepthRange(scene, observer, plan.scene_draws);
     plan.depth.format = options.depth_format;
+    planDepthTrust(plan, scene, observer);
     return plan;
 }
 
@@ -355,6 +357,17 @@ std::string compareText(Algorithm algorithm) {
 
 }  // namespace
 
+std::string explainDepthTrust(const PassPlan& plan, const Scene& scene, const std::string& observer_name) {
+    std::ostringstream out;
+    for (const PlannedTarget& t : plan.targets) {
+        if (t.depth_resolution_m <= 0.0) continue;
+        out << "depth resolution at " << (observer_name.empty() ? "" : observer_name + " / ")
+            << scene.objects[std::size_t(t.object)].name << ": " << t.depth_resolution_m << " m"
+            << (t.depth_ambiguous.empty() ? "" : " -> depth_ambiguous: " + t.depth_ambiguous) << "\n";
+    }
+    return out.str();
+}
+
 std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer& observer, Algorithm algorithm) {
     std::ostringstream out;
     out << "plan for observer " << observer.name << " (" << observer.width << "x" << observer.height << "), "
@@ -380,6 +393,7 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
         out << "depth range: near " << plan.depth.near_plane << ", far " << plan.depth.far_plane
             << " (the observer's " << observer.near_plane << " and " << observer.far_plane
             << ", pulled in to what is drawn: finer depth, the same coverage)\n";
+    out << explainDepthTrust(plan, scene);
     if (plan.lod_error_px > 0.0) {
         out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
         for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";

@@ -23,6 +23,9 @@ struct PlannedTarget {
     int slot = 0;            // position among the scene's targets (its ID is targetId(slot))
     rhi::Rect rect;          // scissor for its passes; empty when skipped
     SkipReason skip = SkipReason::None;
+    // At its far side, in the plan's depth range and format (core/query/depth_trust.hpp); 0 when skipped.
+    double depth_resolution_m = 0.0;
+    std::string depth_ambiguous;  // why its count is not trusted to depth; "" when it is
 };
 
 struct PassPlan {
@@ -69,6 +72,10 @@ struct PlanOptions {
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);
+
+// "depth resolution at [observer / ]target: ... m", a line per counted target, with the reason where
+// its count is depth_ambiguous.
+std::string explainDepthTrust(const PassPlan& plan, const Scene& scene, const std::string& observer_name = {});
 
 // The plan as `--explain` prints it: passes and attachments, then every thing left out with its reason.
 std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer& observer, Algorithm algorithm);

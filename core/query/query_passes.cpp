@@ -169,11 +169,22 @@ TargetResult skippedTarget(const std::string& name, SkipReason skip) {
     return target;
 }
 
+TargetResult plannedTarget(const std::string& name, const PlannedTarget& planned) {
+    TargetResult target;
+    target.name = name;
+    target.screen_rect = planned.rect;
+    target.depth_resolution_m = planned.depth_resolution_m;
+    target.depth_ambiguous_reason = planned.depth_ambiguous;
+    return target;
+}
+
 void applyCounts(TargetResult& target, const ClassCounts& counts) {
     target.total = counts.covered;
     target.visible = counts.visible;
     target.hazy = counts.hazy;
     finaliseCounts(target);
+    if (target.status == TargetStatus::Ok && !target.depth_ambiguous_reason.empty())
+        target.status = TargetStatus::DepthAmbiguous;
     if (target.hazy > 0) target.mean_color_difference = double(counts.difference_sum) / 255.0 / double(target.hazy);
 }
 

@@ -80,8 +80,12 @@ Result<rhi::ScenePassDesc> targetAlonePass(rhi::Device& device, const Scene& sce
 // The result of a target the plan gives no passes: counts 0, status out_of_range or not_in_view.
 TargetResult skippedTarget(const std::string& name, SkipReason skip);
 
+// A counted target's result before its counts: its name, screen rectangle and depth trust.
+TargetResult plannedTarget(const std::string& name, const PlannedTarget& planned);
+
 // Fills the target's counts, hidden, fractions, status and mean colour difference from its classes:
-// the one place both paths turn class counts into a result.
+// the one place both paths turn class counts into a result. A count the plan could not trust to
+// depth (PlannedTarget::depth_ambiguous) gets status depth_ambiguous.
 void applyCounts(TargetResult& target, const ClassCounts& counts);
 
 // The name of what holds counts on the GPU for this reduction ("uint32", "samples-passed", "cpu").

@@ -91,6 +91,10 @@ nlohmann::ordered_json targetObject(const TargetResult& target) {
     j["hazy_fraction"] = target.hazy_fraction;
     j["mean_color_difference"] = target.mean_color_difference;
     j["status"] = to_string(target.status);
+    // After DESIGN.md's keys: how finely depth resolved the target, null where no pass ran.
+    j["depth_resolution_m"] =
+        target.depth_resolution_m > 0.0 ? nlohmann::ordered_json(target.depth_resolution_m) : nlohmann::ordered_json(nullptr);
+    if (target.status == TargetStatus::DepthAmbiguous) j["depth_ambiguous_reason"] = target.depth_ambiguous_reason;
     addDetectionKeys(j, target);
     return j;
 }

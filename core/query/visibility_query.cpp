@@ -81,9 +81,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
             result.targets.push_back(skippedTarget(object.name, planned.skip));
             continue;
         }
-        TargetResult& target = result.targets.emplace_back();
-        target.name = object.name;
-        target.screen_rect = planned.rect;
+        TargetResult& target = result.targets.emplace_back(plannedTarget(object.name, planned));
 
         // The target alone, limited to its screen rectangle.
         const auto t_target = Clock::now();

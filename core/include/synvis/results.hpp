@@ -27,6 +27,11 @@ struct TargetResult {
     TargetStatus status = TargetStatus::Ok;
     std::string not_in_view_reason;  // why no pass ran: "outside the view frustum", "behind the eye", ...
     PixelRect screen_rect;           // where its passes ran (empty when not in view)
+    // The distance along the view axis that depth tells apart at the target's far side, in the
+    // depth format and range its passes drew with (metres; 0 where no pass ran). Occluders nearer
+    // to it than this may be drawn in either order: status depth_ambiguous then says so, and why.
+    double depth_resolution_m = 0.0;
+    std::string depth_ambiguous_reason;
     // The visible surface against a ring around it in the scene pass (core/detection); none where
     // the scene's shaded colour was not read back, and then the reason.
     std::optional<ApparentContrast> contrast;
