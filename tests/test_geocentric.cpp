@@ -25,6 +25,7 @@ using namespace synvis;
 namespace {
 
 const glm::dvec3 kGeocentric(-2700000.0, -4300000.0, 3850000.0);
+const glm::dvec3 kUtmLike(500000.0, 0.0, 4000000.0);
 const glm::dvec3 kTenMegametres(1e7, -1e7, 1e7);
 
 // Positions on a 2^-10 m grid: exact in double at either offset (below 2^24 m a double resolves
@@ -153,7 +154,7 @@ std::string countsText(const std::vector<QueryResult>& results) {
 
 TEST_SUITE("library-gl") {
 
-TEST_CASE("scenes moved by a geocentric offset and by 1e7 m count bit for bit as at the origin, on every back end") {
+TEST_CASE("scenes moved by a geocentric, a UTM-like and a 1e7 m offset count bit for bit as at the origin, on every back end") {
     SKIP_WITHOUT_GL();
     const std::vector<NamedScene> scenes = scenesUnderTest();
     for (const std::string& backend : testing::backendsUnderTest()) {
@@ -164,7 +165,7 @@ TEST_CASE("scenes moved by a geocentric offset and by 1e7 m count bit for bit as
                 CAPTURE(named.name);
                 CAPTURE(algorithmName(algorithm));
                 const auto at_origin = countEach(*session, named.scene, algorithm);
-                for (const glm::dvec3& offset : {kGeocentric, kTenMegametres}) {
+                for (const glm::dvec3& offset : {kGeocentric, kUtmLike, kTenMegametres}) {
                     CAPTURE(offset.x);
                     const Scene far_away = moved(named.scene, offset);
                     const auto there = countEach(*session, far_away, algorithm);
