@@ -18,7 +18,7 @@ double pixelsPerMetreBound(const Observer& observer, double distance) {
     // A length at eye distance d at angle theta off the axis has depth d cos(theta) and, across the
     // ray, projects 1/cos(theta) larger again: 1/cos^2 at most, at the view's corner.
     const double tan_y = std::tan(glm::radians(double(observer.fov_y_deg)) / 2.0);
-    const double tan_x = tan_y * double(observer.width) / double(observer.height);
+    const double tan_x = tan_y * observer.aspectRatio();
     const double tan_corner2 = tan_x * tan_x + tan_y * tan_y;
     return pixelsPerMetre(observer, distance) * (1.0 + tan_corner2);
 }
@@ -49,7 +49,7 @@ double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const 
         depth = std::min(depth, -v.z);
     }
     const double tan_y = std::tan(glm::radians(double(observer.fov_y_deg)) / 2.0);
-    const double tan_x = tan_y * double(observer.width) / double(observer.height);
+    const double tan_x = tan_y * observer.aspectRatio();
     const double view_corner2 = tan_x * tan_x + tan_y * tan_y;
     const double nearest = nearestDistance(observer, mesh, model);
     if (!(nearest > 0.0)) return std::numeric_limits<double>::infinity();

@@ -35,7 +35,7 @@ Observer sampleSpaceObserver(const Observer& observer, const SampleGrid& grid) {
     drawn.height = observer.height * grid.rows;
     // The pixel view's aspect, computed as its projection computes it, so a square grid gives the very
     // same matrix and a 2x1 grid squeezes no angle.
-    drawn.aspect = observer.aspect > 0.0 ? observer.aspect : double(observer.width) / double(observer.height);
+    drawn.aspect = observer.aspectRatio();
     return drawn;
 }
 

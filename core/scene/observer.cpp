@@ -28,8 +28,7 @@ glm::dmat4 Observer::view() const { return glm::lookAt(eye, look_at, up); }
 glm::dmat4 Observer::viewRotation() const { return glm::lookAt(glm::dvec3(0.0), look_at - eye, up); }
 
 glm::dmat4 Observer::projection() const {
-    const double drawn_aspect = aspect > 0.0 ? aspect : double(width) / double(height);
-    return glm::perspective(glm::radians(double(fov_y_deg)), drawn_aspect, double(near_plane), double(far_plane));
+    return glm::perspective(glm::radians(double(fov_y_deg)), aspectRatio(), double(near_plane), double(far_plane));
 }
 
 glm::dmat4 eyeRelativeModel(const glm::dmat4& model, const glm::dvec3& eye) {

@@ -29,6 +29,8 @@ struct Observer {
     // in double.
     glm::dmat4 view() const;
     glm::dmat4 projection() const;
+    // The projection's width / height: `aspect` where set, else width / height.
+    double aspectRatio() const { return aspect > 0.0 ? aspect : double(width) / double(height); }
     // view() with the eye at the origin: the rotation alone, which eye-relative models go through.
     glm::dmat4 viewRotation() const;
 };
