@@ -88,6 +88,8 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     c.compute_shader = atLeast(4, 3) || has("GL_ARB_compute_shader");
     c.pixel_buffer_object = (atLeast(2, 1) || has("GL_ARB_pixel_buffer_object")) && gl.BindBuffer;
     c.vertex_array_object = (atLeast(3, 0) || has("GL_ARB_vertex_array_object")) && gl.GenVertexArrays;
+    c.clip_control = (atLeast(4, 5) || has("GL_ARB_clip_control")) && gl.ClipControl;
+    c.depth_buffer_float = atLeast(3, 0) || has("GL_ARB_depth_buffer_float");
 
     c.fixed_function = !c.core_profile && gl.MatrixMode && gl.VertexPointer && gl.Color4ub;
     c.default_framebuffer = context.hasDefaultFramebuffer();
@@ -102,7 +104,7 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
         c.max_color_attachments = getInt(gl, GL_MAX_COLOR_ATTACHMENTS);
     }
     c.max_draw_buffers = (atLeast(2, 0) || has("GL_ARB_draw_buffers")) ? getInt(gl, GL_MAX_DRAW_BUFFERS) : 1;
-    c.depth_bits = 24;  // what every back end asks for (GL_DEPTH_COMPONENT24)
+    c.depth_bits = 24;  // what every back end asks for (GL_DEPTH_COMPONENT24); fbo-mrt may raise it to 32
     gl::drainErrors(gl);  // queries a profile lacks may raise GL_INVALID_ENUM; they are answered above
 
     std::string env_mask;

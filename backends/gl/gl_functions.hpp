@@ -59,6 +59,9 @@ namespace synvis::gl {
     X(BufferSubData) X(GetBufferSubData) X(MapBufferRange) X(UnmapBuffer) X(BindBufferBase)         \
     X(GenerateMipmap) X(DispatchCompute) X(MemoryBarrier)
 
+// GL 4.5 / ARB_clip_control: [0, 1] clip depth for fbo-mrt's reversed float depth
+#define SYNVIS_GL_FUNCTIONS_4_5(X) X(ClipControl)
+
 // The entries that make or delete GL objects, each counted in the device's ledger (see Counted*
 // below): X(name, wrapper, counted field).
 #define SYNVIS_GL_COUNTED_FUNCTIONS(X)                                                              \
@@ -121,7 +124,7 @@ struct DeletedName {
 
 #define SYNVIS_GL_FUNCTIONS(X) \
     SYNVIS_GL_FUNCTIONS_1_1(X) SYNVIS_GL_FUNCTIONS_FIXED(X) SYNVIS_GL_FUNCTIONS_2_0(X) SYNVIS_GL_FUNCTIONS_3_3(X) \
-    SYNVIS_GL_FUNCTIONS_4_3(X)
+    SYNVIS_GL_FUNCTIONS_4_3(X) SYNVIS_GL_FUNCTIONS_4_5(X)
 
 struct Functions {
 #define SYNVIS_GL_DECLARE(name) decltype(&::gl##name) name = nullptr;
