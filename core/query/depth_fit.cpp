@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/query/screen_rect.hpp"
 
@@ -68,6 +69,61 @@ double depthResolutionAt(const DepthRange& range, double depth) {
         step = double(std::nextafter(window, 2.0f)) - double(window);
     }
     return step / slope;
+}
+
+}  // namespace synvis
+
+namespace synvis {
+
+glm::dmat4 projectionFor(const Observer& drawn, DepthFormat format) {
+    glm::dmat4 p = drawn.projection();
+    if (format != DepthFormat::ReversedFloat32) return p;
+    // Reversed Z into float depth. GL's row spends float's dense steps near 0 on the near plane,
+    // where 24 bits were already plenty, and leaves the far surfaces n/d steps that are coarse;
+    // mapping near to 1 and far to 0 puts float's exponent where the distance is, so one step spans
+    // about depth x 2^-23 at any distance (depthResolutionAt). The device draws with clip depth
+    // [0, 1] (glClipControl), so window depth = z_ndc = z_clip / w_clip with w_clip = d = -z_view:
+    //   z_ndc = A + B / d, 1 at d = n and 0 at d = f  =>  A = -n / (f - n), B = n f / (f - n),
+    //   z_clip = A d + B = (n / (f - n)) z_view + n f / (f - n).
+    // Only row 2 (glm: element [column][2]) changes; rows x, y and w stay GL's, bit for bit.
+    const double n = double(drawn.near_plane), f = double(drawn.far_plane);
+    p[0][2] = 0.0;
+    p[1][2] = 0.0;
+    p[2][2] = n / (f - n);
+    p[3][2] = n * f / (f - n);
+    return p;
+}
+
+glm::mat4 modelViewProjectionFor(const Observer& drawn, const glm::dmat4& model, DepthFormat format) {
+    if (format != DepthFormat::ReversedFloat32) return modelViewProjection(drawn, model);
+    return glm::mat4(projectionFor(drawn, format) * drawn.viewRotation() * eyeRelativeModel(model, drawn.eye));
+}
+
+// Float's exponent reaches 2^-126 (normal) and its window depth at distance d is about n / d, so
+// reversed float depth still parts surfaces at far / near = 1e30; 2^100 (about 1.3e30) keeps that
+// margin and every matrix entry (n / (f - n), n f / (f - n)) finite and normal in float.
+constexpr double kMaxFloatFarOverNear = 1.2676506002282294e30;  // 2^100
+
+std::string depthRangeProblemFor(double near, double far, DepthFormat format) {
+    if (format != DepthFormat::ReversedFloat32) return depthRangeProblem(near, far);
+    if (!(near > 0.0) || !std::isfinite(near) || !(far > near) || !std::isfinite(far))
+        return depthRangeProblem(near, far);  // the same words for a range that is no range
+    const double a = near / (far - near), b = near * far / (far - near);
+    const auto floatNormal = [](double v) {
+        return std::isfinite(v) && v >= double(std::numeric_limits<float>::min()) &&
+               v <= double(std::numeric_limits<float>::max());
+    };
+    if (far / near <= kMaxFloatFarOverNear && floatNormal(a) && floatNormal(b)) return {};
+    std::ostringstream what;
+    what << "far / near = " << far / near << " (near " << near << ", far " << far
+         << ") is past what reversed 32-bit float depth draws (far / near up to 2^100, with the projection's "
+            "depth row n / (f - n) = "
+         << a << " and n f / (f - n) = " << b << " finite floats): raise near or bring far in";
+    return what.str();
+}
+
+const char* depthFormatText(DepthFormat format) {
+    return format == DepthFormat::ReversedFloat32 ? "32-bit float, reversed" : "24-bit fixed";
 }
 
 }  // namespace synvis

@@ -2,6 +2,7 @@
 // scope's near of 1 cm costs no depth precision where nothing is that close (DESIGN.md: the planner
 // may draw with a tighter near/far, which changes no coverage, only depth precision).
 #pragma once
+#include <string>
 #include <vector>
 
 #include <synvis/observer.hpp>
@@ -34,5 +35,21 @@ DepthRange fitDepthRange(const Scene& scene, const Observer& observer, const std
 
 // The observer as the passes draw with it.
 Observer withDepthRange(const Observer& observer, const DepthRange& range);
+
+// The observer's projection with its depth row for the range's format: GL's own (window depth 0
+// at near, 1 at far, through clip depth [-1, 1]) for Fixed24; for ReversedFloat32 a [0, 1] clip
+// depth that is 1 at near and 0 at far. Rows x, y and w are the observer's in either.
+glm::dmat4 projectionFor(const Observer& drawn, DepthFormat format);
+
+// projectionFor * viewRotation * eyeRelativeModel in double, rounded once: modelViewProjection's
+// matrix bit for bit in rows x, y and w (so coverage), its depth row the format's.
+glm::mat4 modelViewProjectionFor(const Observer& drawn, const glm::dmat4& model, DepthFormat format);
+
+// Why the range cannot be drawn in its format, or empty: for Fixed24 depthRangeProblem (far / near
+// at most 2^24); for ReversedFloat32 only what float cannot hold (see depth_fit.cpp).
+std::string depthRangeProblemFor(double near_plane, double far_plane, DepthFormat format);
+
+// "24-bit fixed" or "32-bit float, reversed": for --explain and `synvis info`.
+const char* depthFormatText(DepthFormat format);
 
 }  // namespace synvis

@@ -380,6 +380,7 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
         out << "depth range: near " << plan.depth.near_plane << ", far " << plan.depth.far_plane
             << " (the observer's " << observer.near_plane << " and " << observer.far_plane
             << ", pulled in to what is drawn: finer depth, the same coverage)\n";
+    out << "depth: " << depthFormatText(plan.depth.format) << "\n";
     if (plan.lod_error_px > 0.0) {
         out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
         for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";

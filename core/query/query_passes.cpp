@@ -43,7 +43,8 @@ int levelOf(const PassPlan& plan, int object) {
 Status checkDepthRange(const Observer& o, const PassPlan& plan) {
     if (plan.scene_draws.empty()) return {};  // nothing drawn, nothing lost
     const Observer drawn = withDepthRange(o, plan.depth);
-    if (const std::string problem = depthRangeProblem(drawn.near_plane, drawn.far_plane); !problem.empty())
+    if (const std::string problem = depthRangeProblemFor(drawn.near_plane, drawn.far_plane, plan.depth.format);
+        !problem.empty())
         return badInput("observer '" + o.name + "': " + (plan.depth.fitted ? "fitted to what is drawn, " : "") +
                         problem);
     return {};
@@ -99,7 +100,7 @@ std::vector<ObjectMatrices> objectMatrices(const Scene& scene, const Observer& o
     std::vector<ObjectMatrices> matrices_of;
     matrices_of.reserve(scene.objects.size());
     for (const Object& object : scene.objects)
-        matrices_of.push_back({modelViewProjection(drawn, object.model),
+        matrices_of.push_back({modelViewProjectionFor(drawn, object.model, plan.depth.format),
                                glm::mat4(eyeRelativeModel(object.model, drawn.eye))});
     return matrices_of;
 }

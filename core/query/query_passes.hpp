@@ -27,7 +27,8 @@ inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is
-// drawn) is still past what 24-bit depth draws (depthRangeProblem).
+// drawn) is still past what the plan's depth format draws (depthRangeProblemFor: 24-bit far / near
+// at most 2^24; reversed float far / near at most 2^100).
 Status checkDepthRange(const Observer& observer, const PassPlan& plan);
 
 // Bad input naming the observer when its size is outside what the device renders.
@@ -50,7 +51,7 @@ ShadowProjection shadowProjectionFor(const PassPlan& plan, const Scene& scene, c
 // An object's matrices for one observer, all made from the eye-relative model in double and
 // rounded once: what its draws carry.
 struct ObjectMatrices {
-    glm::mat4 mvp{1.0f};        // modelViewProjection, with the plan's depth range
+    glm::mat4 mvp{1.0f};        // modelViewProjectionFor, with the plan's depth range and format
     glm::mat4 eye_model{1.0f};  // eyeRelativeModel, for lighting and fog
 };
 
