@@ -1,5 +1,6 @@
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 
+#include "backends/gl/gl_formats.hpp"
 #include "backends/gl/missing_list.hpp"
 
 namespace synvis {
@@ -37,15 +38,31 @@ std::string FboMrtDevice::missing(const Caps& c) {
     return "fbo-mrt needs " + lacks.text() + "; this context has " + c.versionLine();
 }
 
+bool FboMrtDevice::drawsReversedFloatDepth(const Caps& c) { return c.clip_control && c.depth_buffer_float; }
+
+namespace {
+
+// The context's caps with what this device does with them: reversed float depth where it can.
+Caps withSceneDepth(Caps caps) {
+    caps.reversed_float_depth = FboMrtDevice::drawsReversedFloatDepth(caps);
+    if (caps.reversed_float_depth) caps.depth_bits = 32;
+    return caps;
+}
+
+}  // namespace
+
 FboMrtDevice::FboMrtDevice(Context& context, const Caps& caps)
-    : DeviceBase("fbo-mrt", context, caps, fboMrtDeclaration(), gl::MeshStorage::VertexArrays) {}
+    : DeviceBase("fbo-mrt", context, withSceneDepth(caps), fboMrtDeclaration(), gl::MeshStorage::VertexArrays) {}
 
 Status FboMrtDevice::init() {
     SYNVIS_TRY(loadFunctions());
     SYNVIS_TRY(buildSceneProgram("scene", gl::GlslDialect::Glsl330, {{"vec4", "o_color"}, {"vec4", "o_id"}}));
     fullscreen_.create(gl_, true);
     gl_.GenFramebuffers(1, &read_framebuffer_);
-    choices_ = std::string("MRT: native (colour + ID + depth in one pass); shaders: GLSL 3.30") +
+    choices_ = std::string("MRT: native (colour + ID + depth in one pass); depth: ") +
+               (caps_.reversed_float_depth ? "32-bit float, reversed (glClipControl [0, 1], GREATER)"
+                                           : "24-bit fixed") +
+               "; shaders: GLSL 3.30" +
                (caps_.compute_shader ? ", compute in GLSL 4.30" : "") + "; read-back: glReadPixels from a read FBO" +
                (caps_.pixel_buffer_object ? " into pixel buffer objects (mapped when the counts are needed)"
                                           : " straight into memory (no pixel buffer objects)");
@@ -77,7 +94,8 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
     } else if (rt.depth) {
         gl_.GenRenderbuffers(1, &rt.depth_buffer);
         gl_.BindRenderbuffer(GL_RENDERBUFFER, rt.depth_buffer);
-        gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, desc.width, desc.height);
+        gl_.RenderbufferStorage(GL_RENDERBUFFER, gl::glFormatOf(rhi::sceneDepthFormat(caps_)).internal, desc.width,
+                                desc.height);
         gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rt.depth_buffer);
     }
     const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -91,7 +109,10 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
 }
 
 Result<rhi::ProgramId> FboMrtDevice::createProgram(const rhi::ProgramDesc& desc) {
-    return buildFullscreenProgram(desc, gl::GlslDialect::Glsl330, desc.name);
+    // Passes that read scene depth (the hazy compare) read it as this device draws it.
+    std::vector<std::string> defines;
+    if (caps_.reversed_float_depth) defines.push_back("SV_FLOAT_DEPTH 1");
+    return buildFullscreenProgram(desc, gl::GlslDialect::Glsl330, desc.name, defines);
 }
 
 Status FboMrtDevice::drawFullscreen(rhi::RenderTargetId id, const rhi::FullscreenPassDesc& pass) {

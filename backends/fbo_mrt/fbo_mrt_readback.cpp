@@ -56,7 +56,7 @@ Result<rhi::Rect> FboMrtDevice::bindForReading(rhi::TextureId id, int level, con
         return internalError(std::string("fbo-mrt: ") + what + " of mip level " + std::to_string(level) +
                              ", which a " + std::to_string(t->width) + "x" + std::to_string(t->height) +
                              " texture does not have");
-    const bool depth = t->format == rhi::TextureFormat::Depth24;
+    const bool depth = rhi::isDepthFormat(t->format);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_framebuffer_);
     gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth ? 0 : t->name, level);
     gl_.FramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth ? t->name : 0, level);

@@ -7,6 +7,29 @@
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 
 namespace synvis {
+namespace {
+
+// Reversed Z for one scene pass: clip depth [0, 1] (glClipControl), so the projection's reversed
+// depth row (near 1, far 0) reaches the float depth buffer without the [-1, 1] -> [0, 1] remap that
+// would round away float's fine steps near 0, where the far surfaces are. Put back to GL's default
+// on every way out, so shadow maps (24-bit, standard) and everything else draw as before.
+class ReversedClipDepth {
+public:
+    ReversedClipDepth(const gl::Functions& gl, bool on) : gl_(gl), on_(on) {
+        if (on_) gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    }
+    ~ReversedClipDepth() {
+        if (on_) gl_.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    }
+    ReversedClipDepth(const ReversedClipDepth&) = delete;
+    ReversedClipDepth& operator=(const ReversedClipDepth&) = delete;
+
+private:
+    const gl::Functions& gl_;
+    const bool on_;
+};
+
+}  // namespace
 
 Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc& pass) {
     auto target = scenePassTarget(id, pass);
@@ -26,13 +49,17 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     gl_.Disable(GL_BLEND);  // an averaged ID is a wrong ID
     gl_.DepthMask(GL_TRUE);
     const GLfloat zero[4] = {0, 0, 0, 0};
-    const GLfloat one = 1.0f;
+    // Cleared to the far plane's depth: 1, or 0 reversed. A fragment passes where it is strictly
+    // nearer (LESS, or GREATER reversed), so of two at the same depth the first drawn wins, alike.
+    const bool reversed = caps_.reversed_float_depth;
+    const GLfloat far_depth = reversed ? 0.0f : 1.0f;
     if (buffers[0] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 0, glm::value_ptr(pass.clear_color));
     if (buffers[1] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 1, zero);
+    const ReversedClipDepth clip_depth(gl_, reversed && rt.depth);
     if (rt.depth) {
-        gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+        gl_.ClearBufferfv(GL_DEPTH, 0, &far_depth);
         gl_.Enable(GL_DEPTH_TEST);
-        gl_.DepthFunc(GL_LESS);
+        gl_.DepthFunc(reversed ? GL_GREATER : GL_LESS);
     } else {
         gl_.Disable(GL_DEPTH_TEST);
     }

@@ -86,7 +86,7 @@ protected:
     // ---- render targets
     using MakeAttachment = std::function<Result<rhi::TextureId>(int width, int height, rhi::TextureFormat format)>;
     // A render target within the declared size whose attachments `make` creates (the depth texture
-    // as Depth24); what was made before a failure is released again.
+    // in rhi::sceneDepthFormat(caps_)); what was made before a failure is released again.
     Result<rhi::RenderTargetId> keepRenderTarget(const rhi::RenderTargetDesc& desc, const MakeAttachment& make);
     const TargetRecord* target(rhi::RenderTargetId id) const;  // null for none, unknown or destroyed
     TargetRecord* target(rhi::RenderTargetId id);
@@ -95,9 +95,11 @@ protected:
     // The scene program (shaders/scene_*.glsl) in `dialect`, writing `outputs`.
     Status buildSceneProgram(const std::string& label, GlslDialect dialect, const std::vector<rhi::ShaderOutput>& outputs,
                              const std::vector<std::string>& defines = {});
-    // A full-screen program (shaders/fullscreen_vertex.glsl and the desc's fragment) in `dialect`.
+    // A full-screen program (shaders/fullscreen_vertex.glsl and the desc's fragment) in `dialect`,
+    // `defines` ahead of the fragment source.
     Result<rhi::ProgramId> buildFullscreenProgram(const rhi::ProgramDesc& desc, GlslDialect dialect,
-                                                  const std::string& label);
+                                                  const std::string& label,
+                                                  const std::vector<std::string>& defines = {});
     Result<rhi::ProgramId> keepProgram(Result<GLuint> program);
     GLuint programName(rhi::ProgramId id) const;  // 0 for none or unknown
     // Binds each texture to its unit and sampler; an internal error names a dead one.

@@ -24,11 +24,12 @@ Status DeviceBase::buildSceneProgram(const std::string& label, GlslDialect diale
 }
 
 Result<rhi::ProgramId> DeviceBase::buildFullscreenProgram(const rhi::ProgramDesc& desc, GlslDialect dialect,
-                                                          const std::string& label) {
+                                                          const std::string& label,
+                                                          const std::vector<std::string>& defines) {
     SYNVIS_TRY(context_.makeCurrent());
     const ProgramSources sources{label,
                                  glslPreamble(dialect, ShaderStage::Vertex, {}),
-                                 glslPreamble(dialect, ShaderStage::Fragment, desc.outputs),
+                                 glslPreamble(dialect, ShaderStage::Fragment, desc.outputs, defines),
                                  shaderSource("fullscreen_vertex"),
                                  desc.fragment_source,
                                  {{"a_corner", 0}},

@@ -8,6 +8,7 @@ GlFormat glFormatOf(rhi::TextureFormat f) {
         case rhi::TextureFormat::RGBA32UI: return {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT};
         case rhi::TextureFormat::RGBA32F: return {GL_RGBA32F, GL_RGBA, GL_FLOAT};  // = GL_RGBA32F_ARB
         case rhi::TextureFormat::Depth24: return {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT};
+        case rhi::TextureFormat::DepthFloat32: return {GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT};
     }
     return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE};
 }

@@ -10,6 +10,7 @@ std::size_t bytesPerPixel(TextureFormat format) {
         case TextureFormat::RGBA32UI: return 16;
         case TextureFormat::RGBA32F: return 16;
         case TextureFormat::Depth24: return 4;
+        case TextureFormat::DepthFloat32: return 4;
     }
     return 0;
 }

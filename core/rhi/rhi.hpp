@@ -39,10 +39,19 @@ enum class TextureFormat {
     RGBA8,     // unsigned normalised, 4 bytes per pixel
     RGBA32UI,  // unsigned integer, 16 bytes per pixel: exact counts up to 2^32 - 1
     RGBA32F,   // float, 16 bytes per pixel: integers exact up to 2^24
-    Depth24    // a render target's depth: read back as one uint32 per pixel, the 24-bit value in
+    Depth24,   // a render target's depth: read back as one uint32 per pixel, the 24-bit value in
                // the high bits (GL_UNSIGNED_INT), sampled as a float in [0, 1]
+    DepthFloat32  // a render target's depth as 32-bit float (Caps::reversed_float_depth): read back
+                  // as one float per pixel (GL_FLOAT), sampled as that float
 };
 std::size_t bytesPerPixel(TextureFormat format);
+inline bool isDepthFormat(TextureFormat format) {
+    return format == TextureFormat::Depth24 || format == TextureFormat::DepthFloat32;
+}
+// The format of the depth attachments a device's scene passes draw into (and read back).
+inline TextureFormat sceneDepthFormat(const Caps& caps) {
+    return caps.reversed_float_depth ? TextureFormat::DepthFloat32 : TextureFormat::Depth24;
+}
 
 // What a scene draw writes into a colour attachment.
 enum class AttachmentRole {
@@ -60,7 +69,7 @@ struct RenderTargetDesc {
     std::string label;
     int width = 0, height = 0;
     std::vector<AttachmentDesc> colors;
-    bool depth = false;          // a depth buffer for scene passes (depth test LESS)
+    bool depth = false;          // a depth buffer for scene passes (LESS; GREATER with reversed float depth)
     bool depth_texture = false;  // ... that passes can also sample and read back (depthAttachment)
 };
 
