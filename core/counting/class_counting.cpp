@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/counting/count_encoding.hpp"
+#include "core/query/depth_key.hpp"
 #include "core/rhi/device_declaration.hpp"
 #include "core/util/clock.hpp"
 
@@ -204,12 +205,10 @@ Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, Cou
     SYNVIS_TRY(read(in.target_depth, target_depth));
     if (classes) classes->resize(n);
     static const std::uint8_t kNone[4] = {0, 0, 0, 0};
-    // Depths read back as GL_UNSIGNED_INT carry the 24-bit value in the high bits.
+    // Depths as ordered integers in the format the device draws them (24-bit or float bits).
+    const rhi::TextureFormat depth_format = rhi::sceneDepthFormat(device.caps());
     const auto depthAt = [&](const std::vector<std::uint8_t>& d, std::size_t i) -> std::uint32_t {
-        if (d.empty()) return 0;
-        std::uint32_t v;
-        std::memcpy(&v, &d[i * 4], 4);
-        return v >> 8;
+        return d.empty() ? 0 : depthKey(depth_format, &d[i * 4]);
     };
     ClassCounts counts;
     for (std::size_t i = 0; i < n; ++i) {

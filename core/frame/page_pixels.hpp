@@ -1,16 +1,17 @@
 // A page's attachments read back once, and the pixel lookups the CPU compare needs.
 #pragma once
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
+#include "core/query/depth_key.hpp"
 #include "core/rhi/rhi.hpp"
 
 namespace synvis {
 
 struct PagePixels {
     rhi::Rect area;  // what was read; lookups take page (view) coordinates inside it
-    std::vector<std::uint8_t> color, id, depth;  // RGBA8, RGBA8-packed ID, uint32 depth (24 bits high)
+    std::vector<std::uint8_t> color, id, depth;  // RGBA8, RGBA8-packed ID, 4-byte depth texels
+    rhi::TextureFormat depth_format = rhi::TextureFormat::Depth24;  // of `depth`: the device's scene depth
 
     std::size_t offset(int x, int y) const {
         return (std::size_t(y - area.y) * std::size_t(area.width) + std::size_t(x - area.x)) * 4;
@@ -21,12 +22,8 @@ struct PagePixels {
         const std::uint8_t* p = &id[offset(x, y)];
         return std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16);
     }
-    std::uint32_t depthAt(int x, int y) const {
-        if (depth.empty()) return 0;
-        std::uint32_t v;
-        std::memcpy(&v, &depth[offset(x, y)], 4);
-        return v >> 8;
-    }
+    // The depth as an ordered integer (depthKey): 24-bit window depth, or the float's bits.
+    std::uint32_t depthAt(int x, int y) const { return depth.empty() ? 0 : depthKey(depth_format, &depth[offset(x, y)]); }
 };
 
 // Reads `area` of the attachments asked for (colour, id, depth) from the target.

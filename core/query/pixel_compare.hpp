@@ -41,7 +41,8 @@ struct PixelClass {
 // same depth". Both passes run the same vertex code with the same matrix (invariant gl_Position),
 // so a target's depths agree bit for bit on one driver; 2 units absorbs a driver that rounds the
 // two passes' interpolation differently, and is far below any real gap between two surfaces
-// (one unit is 1/16777215 of the near-far range in window depth).
+// (one unit is 1/16777215 of the near-far range in window depth). With 32-bit float depth
+// (reversed Z) the unit is one ULP of the float (depthKey), finer still: about depth x 2^-23.
 constexpr std::uint32_t kDepthToleranceUnits = 2;
 
 // The CPU reference of each compare shader (used where a device has no shaders).
@@ -49,7 +50,7 @@ constexpr std::uint32_t kDepthToleranceUnits = 2;
 struct PixelInputs {
     const std::uint8_t* scene_rgba = nullptr;   // RGBA8
     std::uint32_t scene_id = 0;
-    std::uint32_t scene_depth = 0;              // 24-bit window depth
+    std::uint32_t scene_depth = 0;              // depthKey: 24-bit window depth, or float depth's bits
     const std::uint8_t* target_rgba = nullptr;
     std::uint32_t target_only_id = 0;
     std::uint32_t target_depth = 0;
