@@ -4,6 +4,7 @@
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
+#include "core/query/depth_fit.hpp"
 #include "core/rhi/backend.hpp"
 
 namespace synvis {
@@ -49,6 +50,11 @@ const std::vector<BackendInfo>& backends() {
         return v;
     }();
     return infos;
+}
+
+std::string sceneDepthText(const std::string& backend, const Caps& caps) {
+    const bool reversed = backend == "fbo-mrt" && FboMrtDevice::drawsReversedFloatDepth(caps);
+    return depthFormatText(reversed ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24);
 }
 
 std::string whyBackendCannotRun(const std::string& backend, const Caps& caps) {

@@ -24,6 +24,7 @@ namespace {
 struct BackendVerdict {
     std::string name;
     std::string why_not;  // empty: can run
+    std::string depth;    // how its scene passes hold depth here (sceneDepthText)
 };
 
 // What one provider gave: a context and its caps, or what it said.
@@ -48,6 +49,8 @@ std::vector<std::pair<const char*, bool>> capabilityFlags(const Caps& caps) {
             {"compute_shader", caps.compute_shader},
             {"pixel_buffer_object", caps.pixel_buffer_object},
             {"vertex_array_object", caps.vertex_array_object},
+            {"clip_control", caps.clip_control},
+            {"depth_buffer_float", caps.depth_buffer_float},
             {"fixed_function", caps.fixed_function},
             {"default_framebuffer", caps.default_framebuffer}};
 }
@@ -71,7 +74,8 @@ ProviderReport probeProvider(const ContextProviderInfo& provider, const InfoOpti
     }
     report.works = true;
     for (const BackendInfo& backend : backends())
-        report.backends.push_back({backend.name, whyBackendCannotRun(backend.name, *caps)});
+        report.backends.push_back(
+            {backend.name, whyBackendCannotRun(backend.name, *caps), sceneDepthText(backend.name, *caps)});
     report.caps = std::move(*caps);
     return report;
 }
@@ -130,7 +134,8 @@ void printReports(std::ostream& out, const std::vector<ProviderReport>& reports)
         printCaps(out, *report.caps);
         for (const BackendVerdict& backend : report.backends)
             out << "  back end " << backend.name << ": "
-                << (backend.why_not.empty() ? std::string("can run") : "cannot run: " + backend.why_not)
+                << (backend.why_not.empty() ? "can run (depth: " + backend.depth + ")"
+                                            : "cannot run: " + backend.why_not)
                 << "\n";
     }
     out << "\nback ends:\n";
@@ -179,7 +184,8 @@ nlohmann::ordered_json reportsObject(const std::vector<ProviderReport>& reports)
             for (const BackendVerdict& backend : report.backends)
                 c["backends"].push_back({{"name", backend.name},
                                          {"can_run", backend.why_not.empty()},
-                                         {"why_not", backend.why_not}});
+                                         {"why_not", backend.why_not},
+                                         {"depth", backend.depth}});
         }
         j["contexts"].push_back(c);
     }
