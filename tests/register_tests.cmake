@@ -46,6 +46,8 @@ synvis_add_suite(contexts-gl LABEL gl)
 # Every back end, context and reduction against the truths.
 synvis_add_suite(backends LABEL gl)
 synvis_add_suite(library-gl LABEL gl)
+# Reversed Z with 32-bit float depth on fbo-mrt against its 24-bit path.
+synvis_add_suite(depth-gl LABEL gl)
 
 # The command line: its renderings and bad input; its runs.
 synvis_add_suite(cli LABEL unit)

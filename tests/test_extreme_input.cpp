@@ -10,6 +10,7 @@
 #include <synvis/scene_file.hpp>
 #include <synvis/session.hpp>
 
+#include "core/query/session_access.hpp"
 #include "core/scene/obj_loader.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
@@ -119,7 +120,9 @@ TEST_CASE("near 1e-30: fitted to what is drawn it counts as near 0.1 does; where
     CHECK(says(refused.error(), "raise near"));
     const auto refused_frame = session->evaluateFrame({scope}, Algorithm::FalseColor);
     REQUIRE_FALSE(refused_frame.ok());
-    CHECK(says(refused_frame.error(), "2^24"));
+    // Past 2^24 for 24-bit depth; past 2^100 for reversed float depth (fbo-mrt where it has it).
+    const bool reversed = SessionAccess::device(*session).caps().reversed_float_depth;
+    CHECK_MESSAGE(says(refused_frame.error(), reversed ? "2^100" : "2^24"), refused_frame.error().message);
 }
 
 }  // TEST_SUITE

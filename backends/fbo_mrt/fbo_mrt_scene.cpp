@@ -55,7 +55,9 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     const GLfloat far_depth = reversed ? 0.0f : 1.0f;
     if (buffers[0] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 0, glm::value_ptr(pass.clear_color));
     if (buffers[1] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 1, zero);
-    const ReversedClipDepth clip_depth(gl_, reversed && rt.depth);
+    // With or without a depth buffer: the clip volume's depth must match the matrices' depth row,
+    // or what straddles near or far would be clipped otherwise than in the 24-bit path.
+    const ReversedClipDepth clip_depth(gl_, reversed);
     if (rt.depth) {
         gl_.ClearBufferfv(GL_DEPTH, 0, &far_depth);
         gl_.Enable(GL_DEPTH_TEST);

@@ -88,6 +88,8 @@ std::string explainLayout(const FrameLayout& layout, const Scene& scene, Algorit
     const std::size_t n = layout.observers.size();
     out << "batched frame: " << n << (n == 1 ? " observer, " : " observers, ") << algorithmName(algorithm) << ", "
         << layout.pairs.size() << " (observer, target) pairs drawn, every pass at its own pixels\n";
+    if (!layout.observers.empty())  // one device, one format for every observer
+        out << "depth: " << depthFormatText(layout.observers.front().plan.depth.format) << "\n";
     int step = 0;
     for (std::size_t p = 0; p < layout.scene_pages.size(); ++p) {
         std::vector<const ObserverSlot*> on_page;

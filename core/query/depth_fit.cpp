@@ -118,7 +118,8 @@ std::string depthRangeProblemFor(double near, double far, DepthFormat format) {
     what << "far / near = " << far / near << " (near " << near << ", far " << far
          << ") is past what reversed 32-bit float depth draws (far / near up to 2^100, with the projection's "
             "depth row n / (f - n) = "
-         << a << " and n f / (f - n) = " << b << " finite floats): raise near or bring far in";
+         << a << " and n f / (f - n) = " << b << " normal floats): raise near to at least far / 2^100 = "
+         << far / kMaxFloatFarOverNear << " m (or bring far in)";
     return what.str();
 }
 
