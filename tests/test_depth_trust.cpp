@@ -74,34 +74,45 @@ Both figureIn(Session& session, const Scene& scene, Algorithm algorithm) {
 
 TEST_SUITE("library-gl") {
 
-TEST_CASE("24-bit depth: a figure behind a wall at 10 km that depth cannot part from it is depth_ambiguous, naming the wall") {
+TEST_CASE("a figure behind a wall at 10 km that 24-bit depth cannot part from it is depth_ambiguous, naming the wall; reversed float depth hides it") {
     SKIP_WITHOUT_GL();
     // The muzzle's box starts 0.5 m out; the figure's far side is 10,000.9 m out.
     const double near_at_least = 0.5 * (1.0 - 1e-3), far_at_most = 10000.9 * (1.0 + 1e-3);
     const double expected = fixed24Resolution(near_at_least, far_at_most, 10000.9);
-    for (const char* backend : {"fbo-mrt", "rtt-copy", "cpu-readback"}) {
-        std::unique_ptr<Session> session = testing::requireSession("osmesa", backend, 256, 256);
-        if (SessionAccess::caps(*session).reversed_float_depth) {
-            MESSAGE(std::string(backend) << " draws reversed float depth here: its own test covers it");
-            continue;
-        }
+    struct Config {
+        const char* backend;
+        const char* disable;
+    };
+    for (const Config config : {Config{"fbo-mrt", ""}, Config{"fbo-mrt", "clip_control"}, Config{"rtt-copy", ""},
+                                Config{"cpu-readback", ""}}) {
+        std::unique_ptr<Session> session = testing::requireSession("osmesa", config.backend, 256, 256, config.disable);
+        const std::string backend = std::string(config.backend) + (*config.disable ? " without clip_control" : "");
+        const bool reversed = SessionAccess::device(*session).caps().reversed_float_depth;
         for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color, Algorithm::Hazy}) {
             const Both behind = figureIn(*session, scopeWithMuzzle(true, false), algorithm);
             for (const TargetResult* t : {&behind.one_at_a_time, &behind.batched}) {
                 INFO(backend, " / ", algorithmName(algorithm), ": ", t->visible, " of ", t->total, " visible, resolution ",
-                     t->depth_resolution_m, " m (expected about ", expected, " m)");
+                     t->depth_resolution_m, " m (24-bit: about ", expected, " m)");
                 CHECK(t->total > 500);
+                if (reversed) {
+                    // Reversed float depth parts them: hidden, and trusted.
+                    CHECK(t->status == TargetStatus::Ok);
+                    CHECK(t->visible == 0);
+                    // About depth x 2^-23: 1.2 mm at 10 km.
+                    CHECK(t->depth_resolution_m == doctest::Approx(10000.9 / 8388608.0).epsilon(0.01));
+                    continue;
+                }
                 CHECK(t->status == TargetStatus::DepthAmbiguous);
                 CHECK(t->depth_ambiguous_reason.find("'wall'") != std::string::npos);
                 CHECK(t->depth_resolution_m == doctest::Approx(expected).epsilon(0.01));
                 CHECK(t->depth_resolution_m > 10.0);  // the "6 m at 1 km" in kind: far coarser than the gap
+                // The wrong count it guards against: through 12 m of depth the 0.5 m gap does not show.
+                CHECK(t->visible > 0);
             }
             if (algorithm == Algorithm::FalseColor)
-                MESSAGE(std::string(backend) << ": behind the wall " << behind.one_at_a_time.visible << " of "
-                                << behind.one_at_a_time.total << " visible, depth_ambiguous at "
-                                << behind.one_at_a_time.depth_resolution_m << " m resolution");
-            // The wrong count it guards against: through 12 m of depth the 0.5 m gap does not show.
-            CHECK(behind.one_at_a_time.visible > 0);
+                MESSAGE(backend << ": behind the wall " << behind.one_at_a_time.visible << " of "
+                                << behind.one_at_a_time.total << " visible, " << std::string(to_string(behind.one_at_a_time.status))
+                                << ", depth resolution " << behind.one_at_a_time.depth_resolution_m << " m");
             CHECK(behind.batched.visible == behind.one_at_a_time.visible);
 
             const Both fitted = figureIn(*session, scopeWithMuzzle(false, false), algorithm);
