@@ -415,7 +415,9 @@ TEST_SUITE("samples-gl") {
             options.samples = 4;
             Result<QueryResult> one = session->evaluate(wide, Algorithm::FalseColor, options);
             REQUIRE_FALSE(one.ok());
-            INFO(context, "/", backend, ": ", one.error().message);
+            // Copies: INFO's lambda cannot capture structured bindings before C++20 (clang refuses).
+            const std::string where = context + "/" + backend;
+            INFO(where, ": ", one.error().message);
             CHECK(one.error().kind == ErrorKind::BadInput);
             CHECK(one.error().message.find("4 samples per pixel (2x2 grid)") != std::string::npos);
             CHECK(one.error().message.find("larger than this context renders") != std::string::npos);
