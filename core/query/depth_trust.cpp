@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "core/query/eye_box.hpp"
 #include "core/query/screen_rect.hpp"
@@ -17,9 +18,9 @@ struct DepthSpan {
     bool empty = true;
 };
 
-DepthSpan depthSpan(const Scene& scene, const Observer& observer, int object) {
+DepthSpan depthSpan(const Scene& scene, const std::vector<Bounds>& mesh_bounds, const Observer& observer, int object) {
     const Object& o = scene.objects[std::size_t(object)];
-    const Bounds b = meshBounds(scene.meshes[std::size_t(o.mesh)]);
+    const Bounds& b = mesh_bounds[std::size_t(o.mesh)];
     DepthSpan span;
     if (b.empty) return span;
     const glm::dmat4 to_view = observer.viewRotation() * eyeRelativeModel(o.model, observer.eye);
@@ -58,10 +59,14 @@ void planDepthTrust(PassPlan& plan, const Scene& scene, const Observer& observer
     const double near = plan.depth.fitted ? plan.depth.near_plane : observer.near_plane;
     const double far = plan.depth.fitted ? plan.depth.far_plane : observer.far_plane;
     // One pixel's footprint across the view at depth d.
+    // Each mesh's box once: a mesh's bounds are a pass over its vertices, and many targets share one.
+    std::vector<Bounds> mesh_bounds;
+    mesh_bounds.reserve(scene.meshes.size());
+    for (const MeshData& mesh : scene.meshes) mesh_bounds.push_back(meshBounds(mesh));
     const double pixel_per_depth = 2.0 * std::tan(glm::radians(double(observer.fov_y_deg)) / 2.0) / double(observer.height);
     for (PlannedTarget& target : plan.targets) {
         if (target.skip != SkipReason::None || target.rect.empty()) continue;
-        const DepthSpan own = depthSpan(scene, observer, target.object);
+        const DepthSpan own = depthSpan(scene, mesh_bounds, observer, target.object);
         if (own.empty) continue;
         // Resolution coarsens with depth in both formats: the worst is at the target's far side.
         const double deepest = std::clamp(own.farthest, near, far);
@@ -72,10 +77,13 @@ void planDepthTrust(PassPlan& plan, const Scene& scene, const Observer& observer
         for (int other : plan.scene_draws) {
             if (other == target.object || !opaque(scene, other)) continue;
             const Object& o = scene.objects[std::size_t(other)];
-            const rhi::Rect rect = screenRect(scene.meshes[std::size_t(o.mesh)], modelViewProjection(observer, o.model),
-                                              observer.width, observer.height);
+            const Bounds& bounds = mesh_bounds[std::size_t(o.mesh)];
+            if (bounds.empty) continue;
+            const rhi::Rect rect = conservativeRect(
+                screenExtent(bounds, modelViewProjection(observer, o.model), observer.width, observer.height),
+                observer.width, observer.height);
             if (rect.empty() || !overlaps(rect, target.rect)) continue;
-            const DepthSpan span = depthSpan(scene, observer, other);
+            const DepthSpan span = depthSpan(scene, mesh_bounds, observer, other);
             if (span.empty || span.nearest > own.farthest + resolution || span.farthest < own.nearest - resolution)
                 continue;
             target.depth_ambiguous = "'" + o.name + "' lies within the depth resolution (" + metres(resolution) +
