@@ -122,7 +122,7 @@ void checkResultSchema(const nlohmann::json& result) {
     REQUIRE(result.is_object());
     const std::vector<std::string> keys = {"observer", "algorithm", "backend",  "context", "reduction",
                                            "backend_reason", "count_encoding", "width", "height",
-                                           "samples_per_pixel", "targets", "timing_ms"};
+                                           "samples_per_pixel", "sample_pattern", "targets", "timing_ms"};
     CHECK(result.size() == keys.size());
     for (const std::string& key : keys) REQUIRE_MESSAGE(result.contains(key), "missing key " << key);
     for (const char* key : {"observer", "algorithm", "backend", "context", "reduction", "backend_reason", "count_encoding"})

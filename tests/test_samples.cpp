@@ -18,161 +18,13 @@
 #include <synvis/session.hpp>
 
 #include "core/query/sample_grid.hpp"
-#include "examples/synvis/scale_scene.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
 #include "tests/support/gl_test_fixtures.hpp"
-#include "tests/truth/analytic_truth.hpp"
+#include "tests/support/sample_scenes.hpp"
 
 using namespace synvis;
-
-namespace {
-
-constexpr int kSampleCounts[] = {1, 2, 4, 8, 16};
-
-// ---- the truth: grid points inside window-space intervals ----------------------------------------
-
-// Sample centres along one axis lie at (k + 0.5) / per_pixel window pixels, k = 0, 1, ...: how many
-// of them fall strictly between lo and hi (which the test keeps well away from every centre).
-std::uint64_t centresBetween(double lo, double hi, int per_pixel) {
-    const double first = std::ceil(lo * per_pixel - 0.5), last = std::floor(hi * per_pixel - 0.5);
-    return last < first ? 0 : std::uint64_t(last - first + 1.0);
-}
-
-// The grid of N samples per pixel, as issue 11 names them (not read from the library).
-struct Grid {
-    int columns, rows;
-};
-Grid gridOf(int samples) {
-    switch (samples) {
-        case 2: return {2, 1};
-        case 4: return {2, 2};
-        case 8: return {4, 2};
-        case 16: return {4, 4};
-        default: return {1, 1};
-    }
-}
-
-// A box straddling the view axis (so its front face is its silhouette) whose front face projects to
-// window x in (22.3, 57.85), y in (12.6, 41.1) of an 80 x 60 view; an opaque wall nearer the eye
-// hides everything left of window x = 31.7. Every edge lies at least 0.025 px from a sample centre of
-// every grid (fractions .125 .25 .375 .5 .625 .75 .875), far beyond float rounding.
-struct BoxView {
-    static constexpr int kWidth = 80, kHeight = 60;
-    static constexpr double kFovDeg = 50.0, kFront = 10.0, kWallDepth = 5.0;
-    static constexpr double kX0 = 22.3, kX1 = 57.85, kY0 = 12.6, kY1 = 41.1, kWallEdge = 31.7;
-
-    // Window pixel to eye space at depth d, by DESIGN.md's projection written out:
-    // x_window = W/2 (1 + x / (d aspect tan(fov/2))), y likewise with H and without the aspect.
-    static double eyeX(double window_x, double depth) {
-        const double aspect = double(kWidth) / double(kHeight);
-        return (2.0 * window_x / kWidth - 1.0) * depth * aspect * std::tan(kFovDeg * M_PI / 360.0);
-    }
-    static double eyeY(double window_y, double depth) {
-        return (2.0 * window_y / kHeight - 1.0) * depth * std::tan(kFovDeg * M_PI / 360.0);
-    }
-
-    static Scene scene() {
-        truth::PlanarScene planar;
-        const double x0 = eyeX(kX0, kFront), x1 = eyeX(kX1, kFront), y0 = eyeY(kY0, kFront), y1 = eyeY(kY1, kFront);
-        const double half_depth = 1.0;
-        planar.shapes.push_back(truth::box("box", {0.5 * (x0 + x1), 0.5 * (y0 + y1), -kFront - half_depth},
-                                           {0.5 * (x1 - x0), 0.5 * (y1 - y0), half_depth}, true));
-        // The wall: from far left of the view to its edge, taller than the view at its depth.
-        const double edge = eyeX(kWallEdge, kWallDepth), left = edge - 20.0;
-        planar.shapes.push_back(truth::rectangle("wall", {0.5 * (left + edge), 0.0, -kWallDepth},
-                                                 {0.5 * (edge - left), 20.0}, false));
-        Observer& o = planar.observer;
-        o.name = "eye";
-        o.eye = {0.0f, 0.0f, 0.0f};
-        o.look_at = {0.0f, 0.0f, -1.0f};
-        o.up = {0.0f, 1.0f, 0.0f};
-        o.fov_y_deg = float(kFovDeg);
-        o.width = kWidth;
-        o.height = kHeight;
-        o.near_plane = 0.5f;
-        o.far_plane = 100.0f;
-        return truth::toSynvisScene(planar);
-    }
-
-    static std::uint64_t total(int samples) {
-        const Grid g = gridOf(samples);
-        return centresBetween(kX0, kX1, g.columns) * centresBetween(kY0, kY1, g.rows);
-    }
-    static std::uint64_t visible(int samples) {
-        const Grid g = gridOf(samples);
-        return centresBetween(kWallEdge, kX1, g.columns) * centresBetween(kY0, kY1, g.rows);
-    }
-};
-
-// The first context each back end runs on here (rtt-copy needs a drawable: osmesa or glfw).
-std::vector<std::pair<std::string, std::string>> backendsHere() {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const std::string& backend : testing::backendsUnderTest())
-        for (const std::string& context : testing::contextsUnderTest())
-            if (testing::runsOn(backend, context)) {
-                out.emplace_back(context, backend);
-                break;
-            }
-    return out;
-}
-
-QueryResult requireEvaluate(Session& session, const Observer& observer, Algorithm algorithm, const QueryOptions& options,
-                            const std::string& what) {
-    Result<QueryResult> result = session.evaluate(observer, algorithm, options);
-    REQUIRE_MESSAGE(result.ok(), what, ": ", result.error().message);
-    return *result;
-}
-
-// Observers of several sizes (one not square) among walls, boxes as targets, translucent walls and
-// shadows for hazy: the batched frame's tiles and atlas at 4 samples per pixel.
-Scene framedScene() {
-    cli::ScaleSceneOptions options;
-    options.observers = 3;
-    options.targets = 8;
-    options.walls = 10;
-    options.arena_radius = 12.0f;
-    options.seed = 11;
-    Result<Scene> made = cli::makeScaleScene(options);
-    REQUIRE(made.ok());
-    Scene scene = std::move(*made);
-    const int sizes[][2] = {{96, 72}, {64, 96}, {80, 80}};
-    for (std::size_t i = 0; i < scene.observers.size(); ++i) {
-        scene.observers[i].width = sizes[i % 3][0];
-        scene.observers[i].height = sizes[i % 3][1];
-    }
-    Material glass;
-    glass.name = "glass";
-    glass.color = {0.7f, 0.85f, 1.0f};
-    glass.alpha = 0.4f;
-    scene.materials.push_back(glass);
-    for (Object& o : scene.objects)
-        if (o.name == "wall 0" || o.name == "wall 3") o.material = int(scene.materials.size()) - 1;
-    scene.lights[1].shadows = true;
-    return scene;
-}
-
-void checkSameTargets(const QueryResult& a, const QueryResult& b, const std::string& what) {
-    CHECK(a.samples_per_pixel == b.samples_per_pixel);
-    CHECK(a.width == b.width);
-    CHECK(a.height == b.height);
-    REQUIRE(a.targets.size() == b.targets.size());
-    for (std::size_t t = 0; t < a.targets.size(); ++t) {
-        const TargetResult& x = a.targets[t];
-        const TargetResult& y = b.targets[t];
-        INFO(what, ": ", a.observer, " / ", x.name, ": ", x.total, "/", x.visible, "/", x.hazy, " vs ", y.total, "/",
-             y.visible, "/", y.hazy);
-        CHECK(x.total == y.total);
-        CHECK(x.visible == y.visible);
-        CHECK(x.hazy == y.hazy);
-        CHECK(x.hidden == y.hidden);
-        CHECK(x.status == y.status);
-        CHECK(x.screen_rect == y.screen_rect);
-        CHECK(x.visible_fraction == y.visible_fraction);
-    }
-}
-
-}  // namespace
+using namespace synvis::testing;
 
 TEST_SUITE("samples") {
     TEST_CASE("the sample grids: 1x1, 2x1, 2x2, 4x2, 4x4, and every other N is bad input naming those") {
@@ -236,11 +88,13 @@ TEST_SUITE("samples-gl") {
                                              std::to_string(n) + " samples";
                     QueryOptions options;
                     options.samples = n;
+                    options.sample_pattern = SamplePattern::Grid;
                     const QueryResult result = requireEvaluate(*session, observer, algorithm, options, what);
                     REQUIRE(result.targets.size() == 1);
                     const TargetResult& box = result.targets.front();
                     INFO(what, ": total ", box.total, ", visible ", box.visible, ", hazy ", box.hazy);
                     CHECK(result.samples_per_pixel == n);
+                    CHECK(result.sample_pattern == "grid");
                     CHECK(result.width == BoxView::kWidth);
                     CHECK(result.height == BoxView::kHeight);
                     CHECK(box.status == TargetStatus::Ok);
@@ -289,16 +143,19 @@ TEST_SUITE("samples-gl") {
         }
     }
 
-    TEST_CASE("with 4 samples the batched frame counts what one query at a time counts, every algorithm") {
+    TEST_CASE("with 4 samples the batched frame counts what one query at a time counts, every algorithm, grid and auto") {
         SKIP_WITHOUT_GL();
         const Scene scene = framedScene();
         for (const auto& [context, backend] : backendsHere()) {
             auto session = testing::requireSession(context, backend, 128, 128);
             REQUIRE(session->setScene(scene).ok());
-            for (Algorithm algorithm : allAlgorithms()) {
-                const std::string what = context + "/" + backend + "/" + algorithmName(algorithm);
+            for (Algorithm algorithm : allAlgorithms())
+              for (SamplePattern pattern : {SamplePattern::Grid, SamplePattern::Auto}) {
+                const std::string what = context + "/" + backend + "/" + algorithmName(algorithm) + "/" +
+                                         samplePatternName(pattern);
                 FrameOptions batched;
                 batched.samples = 4;
+                batched.sample_pattern = pattern;
                 FrameOptions one_by_one = batched;
                 one_by_one.batch = false;
                 Result<FrameResult> a = session->evaluateFrame(scene.observers, algorithm, batched);
@@ -334,6 +191,7 @@ TEST_SUITE("samples-gl") {
         for (int n : kSampleCounts) {
             QueryOptions options;
             options.samples = n;
+            options.sample_pattern = SamplePattern::Grid;
             const QueryResult result =
                 requireEvaluate(*session, scene.observers.front(), Algorithm::FalseColor, options, "fbo-mrt");
             const TargetResult& box = result.targets.front();
@@ -369,7 +227,8 @@ TEST_SUITE("samples-gl") {
 
     TEST_CASE("--explain says the grid and the size drawn") {
         SKIP_WITHOUT_GL();
-        const testing::CliRun run = testing::runCli("run --algorithm color --explain --samples 4 --size 256x128");
+        const testing::CliRun run =
+            testing::runCli("run --algorithm color --explain --samples 4 --sampling grid --size 256x128");
         INFO("stderr: ", run.err);
         REQUIRE(run.exit_code == 0);
         CHECK(run.err.find("samples: 4 per pixel (2x2 grid), drawn at 512x256") != std::string::npos);

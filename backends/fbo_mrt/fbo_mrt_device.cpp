@@ -59,9 +59,16 @@ Status FboMrtDevice::init() {
     SYNVIS_TRY(buildSceneProgram("scene", gl::GlslDialect::Glsl330, {{"vec4", "o_color"}, {"vec4", "o_id"}}));
     fullscreen_.create(gl_, true);
     gl_.GenFramebuffers(1, &read_framebuffer_);
+    declaration_.multisample = probeMultisamplePatterns();
+    std::string multisampled;
+    for (const rhi::MultisamplePattern& p : declaration_.multisample)
+        multisampled += (multisampled.empty() ? "" : ", ") + std::to_string(p.samples);
     choices_ = std::string("MRT: native (colour + ID + depth in one pass); depth: ") +
                (caps_.reversed_float_depth ? "32-bit float, reversed (glClipControl [0, 1], GREATER)"
                                            : "24-bit fixed") +
+               "; samples: " +
+               (multisampled.empty() ? std::string("supersampled (no multisampled textures here)")
+                                     : "multisampled at " + multisampled + " per pixel, supersampled otherwise") +
                "; shaders: GLSL 3.30" +
                (caps_.compute_shader ? ", compute in GLSL 4.30" : "") + "; read-back: glReadPixels from a read FBO" +
                (caps_.pixel_buffer_object ? " into pixel buffer objects (mapped when the counts are needed)"
@@ -103,6 +110,12 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         destroyRenderTarget(*id);
         return glFailure("fbo-mrt: framebuffer '" + desc.label + "' is " + framebufferStatusName(status));
+    }
+    if (desc.multisample.samples() > 1) {
+        if (Status twin = createMultisampledTwin(rt, desc); !twin) {
+            destroyRenderTarget(*id);
+            return twin.error();
+        }
     }
     SYNVIS_TRY(checkErrors("fbo-mrt: creating a render target"));
     return *id;

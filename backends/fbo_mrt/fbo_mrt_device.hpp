@@ -49,6 +49,17 @@ public:
     static bool drawsReversedFloatDepth(const Caps& caps);
 
 private:
+    // fbo_mrt_multisample.cpp: the counts this context draws multisampled, with their positions
+    // (for the declaration); a target's multisampled twin; a scene pass's rectangles in the twin's
+    // pixels; and the pass that writes each sample of the twin into its texel of the target.
+    std::vector<rhi::MultisamplePattern> probeMultisamplePatterns();
+    Status createMultisampledTwin(gl::TargetRecord& rt, const rhi::RenderTargetDesc& desc);
+    Result<rhi::ScenePassDesc> inTwinPixels(const rhi::ScenePassDesc& pass, const gl::TargetRecord& rt) const;
+    Result<GLuint> unpackProgram(bool color, bool id, bool depth);
+    Status unpackSamples(const gl::TargetRecord& rt, const rhi::ScenePassDesc& pass);
+    // The scene pass itself, into whichever framebuffer `framebuffer` is (the target's or its twin's).
+    Status drawScenePass(const gl::TargetRecord& rt, GLuint framebuffer, const rhi::ScenePassDesc& pass);
+
     struct StorageRecord {
         GLuint name = 0;
         std::size_t bytes = 0;
@@ -63,6 +74,7 @@ private:
     GLuint read_framebuffer_ = 0;
     gl::SampleQueryPool sample_queries_;
     std::vector<StorageRecord> storage_buffers_{1};
+    rhi::ProgramId unpack_programs_[8] = {};  // by which of colour (1), ID (2), depth (4) it writes
 };
 
 }  // namespace synvis

@@ -35,7 +35,16 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
     auto target = scenePassTarget(id, pass);
     if (!target) return target.error();
     const gl::TargetRecord& rt = **target;
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, rt.framebuffer);
+    if (!rt.multisampled.live()) return drawScenePass(rt, rt.framebuffer, pass);
+    // Multisampled: drawn at the twin's pixels, then every sample into its texel of the target.
+    auto in_pixels = inTwinPixels(pass, rt);
+    if (!in_pixels) return in_pixels.error();
+    SYNVIS_TRY(drawScenePass(rt, rt.multisampled.framebuffer, *in_pixels));
+    return unpackSamples(rt, pass);
+}
+
+Status FboMrtDevice::drawScenePass(const gl::TargetRecord& rt, GLuint framebuffer, const rhi::ScenePassDesc& pass) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     // Output 0 (colour) and output 1 (ID) go wherever this target keeps those roles.
     GLenum buffers[2] = {GL_NONE, GL_NONE};
     for (std::size_t i = 0; i < rt.colors.size(); ++i) {
@@ -43,7 +52,7 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
         if (rt.colors[i].role == rhi::AttachmentRole::ObjectId) buffers[1] = GLenum(GL_COLOR_ATTACHMENT0 + i);
     }
     gl_.DrawBuffers(2, buffers);
-    const rhi::Rect view = pass.viewport.value_or(rhi::Rect{0, 0, rt.width, rt.height});
+    const rhi::Rect view = pass.viewport.value_or(rhi::Rect{0, 0, rt.width, rt.height});  // set for a twin
     gl_.Viewport(view.x, view.y, view.width, view.height);
     gl::scissorTo(gl_, pass.scissor);
     gl_.Disable(GL_BLEND);  // an averaged ID is a wrong ID

@@ -19,6 +19,18 @@ struct TextureRecord {
     bool live() const { return name != 0 || !bytes.empty(); }
 };
 
+// fbo-mrt's multisampled twin of a render target (rhi::RenderTargetDesc::multisample): where its
+// scene passes draw, a pixel per block of the target's texels, before each sample is written into
+// its texel of the target.
+struct MultisampledTwin {
+    rhi::MultisampleGrid grid;
+    int width = 0, height = 0;  // in pixels: the target's size over the grid, rounded up
+    GLuint framebuffer = 0;
+    std::vector<GLuint> colors;  // multisampled textures, one per scene-written colour attachment (0 for others)
+    GLuint depth = 0;            // multisampled depth texture, in the scene depth format
+    bool live() const { return framebuffer != 0; }
+};
+
 struct TargetRecord {
     int width = 0, height = 0;
     std::vector<rhi::AttachmentDesc> colors;
@@ -28,6 +40,7 @@ struct TargetRecord {
     bool live = false;
     GLuint framebuffer = 0;   // where the device draws through a framebuffer object (fbo-mrt)
     GLuint depth_buffer = 0;  // ... its depth renderbuffer, where the depth is no texture
+    MultisampledTwin multisampled;
 };
 
 struct ShadowSlot {

@@ -90,6 +90,8 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     c.vertex_array_object = (atLeast(3, 0) || has("GL_ARB_vertex_array_object")) && gl.GenVertexArrays;
     c.clip_control = (atLeast(4, 5) || has("GL_ARB_clip_control")) && gl.ClipControl;
     c.depth_buffer_float = atLeast(3, 0) || has("GL_ARB_depth_buffer_float");
+    c.texture_multisample = (atLeast(3, 2) || has("GL_ARB_texture_multisample")) && gl.TexImage2DMultisample &&
+                            gl.GetMultisamplefv;
 
     c.fixed_function = !c.core_profile && gl.MatrixMode && gl.VertexPointer && gl.Color4ub;
     c.default_framebuffer = context.hasDefaultFramebuffer();
@@ -104,6 +106,11 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
         c.max_color_attachments = getInt(gl, GL_MAX_COLOR_ATTACHMENTS);
     }
     c.max_draw_buffers = (atLeast(2, 0) || has("GL_ARB_draw_buffers")) ? getInt(gl, GL_MAX_DRAW_BUFFERS) : 1;
+    if (c.texture_multisample) {
+        const int max_samples = getInt(gl, GL_MAX_SAMPLES);
+        c.max_color_texture_samples = std::min(max_samples, getInt(gl, GL_MAX_COLOR_TEXTURE_SAMPLES));
+        c.max_depth_texture_samples = std::min(max_samples, getInt(gl, GL_MAX_DEPTH_TEXTURE_SAMPLES));
+    }
     c.depth_bits = 24;  // what every back end asks for (GL_DEPTH_COMPONENT24); fbo-mrt may raise it to 32
     gl::drainErrors(gl);  // queries a profile lacks may raise GL_INVALID_ENUM; they are answered above
 

@@ -95,6 +95,10 @@ Result<const TextureRecord*> DeviceBase::textureToRead(rhi::TextureId id, rhi::R
 
 Result<rhi::RenderTargetId> DeviceBase::keepRenderTarget(const rhi::RenderTargetDesc& desc, const MakeAttachment& make) {
     SYNVIS_TRY(rhi::checkRenderTargetSize(name_, desc, declaration_));
+    if (desc.multisample.samples() > 1 && !declaration_.multisamplePattern(desc.multisample.samples()))
+        return internalError(where("render target '" + desc.label + "' asks for " +
+                                   std::to_string(desc.multisample.samples()) +
+                                   " samples multisampled, which this device does not declare"));
     TargetRecord rt;
     rt.width = desc.width;
     rt.height = desc.height;
@@ -136,6 +140,11 @@ void DeviceBase::releaseTarget(rhi::RenderTargetId id) {
     releaseTexture(rt->depth_texture);
     if (rt->depth_buffer) gl_.DeleteRenderbuffers(1, &rt->depth_buffer);
     if (rt->framebuffer) gl_.DeleteFramebuffers(1, &rt->framebuffer);
+    MultisampledTwin& twin = rt->multisampled;
+    for (GLuint color : twin.colors)
+        if (color) gl_.DeleteTextures(1, &color);
+    if (twin.depth) gl_.DeleteTextures(1, &twin.depth);
+    if (twin.framebuffer) gl_.DeleteFramebuffers(1, &twin.framebuffer);
     *rt = {};
 }
 

@@ -137,7 +137,8 @@ protected:
     Context& context_;
     const Caps caps_;
     std::string choices_;
-    const rhi::DeviceDeclaration declaration_;
+    // What init() learns of the context may be added (fbo-mrt: its multisample counts and positions).
+    rhi::DeviceDeclaration declaration_;
     GlObjectLedger ledger_;  // what gl_ made minus what it deleted; before gl_, which points at it
     Functions gl_;
     std::vector<TextureRecord> textures_{1};

@@ -27,7 +27,7 @@ namespace synvis::gl {
     X(ClearColor) X(ClearDepth) X(Clear) X(ReadPixels) X(PixelStorei) X(Finish) X(Flush)          \
     X(BindTexture) X(TexImage2D) X(TexSubImage2D) X(TexParameteri)  \
     X(DepthFunc) X(DepthMask) X(ColorMask) X(BlendFunc) X(DrawElements) X(DrawArrays) X(ReadBuffer)  \
-    X(DrawBuffer) X(CopyTexSubImage2D) X(GetTexImage) X(PolygonOffset) X(TexParameterfv)
+    X(DrawBuffer) X(CopyTexSubImage2D) X(GetTexImage) X(PolygonOffset) X(TexParameterfv) X(GetTexLevelParameteriv)
 
 // Fixed function (compatibility contexts only)
 #define SYNVIS_GL_FUNCTIONS_FIXED(X)                                                                \
@@ -59,8 +59,9 @@ namespace synvis::gl {
     X(BufferSubData) X(GetBufferSubData) X(MapBufferRange) X(UnmapBuffer) X(BindBufferBase)         \
     X(GenerateMipmap) X(DispatchCompute) X(MemoryBarrier)
 
-// GL 4.5 / ARB_clip_control: [0, 1] clip depth for fbo-mrt's reversed float depth
-#define SYNVIS_GL_FUNCTIONS_4_5(X) X(ClipControl)
+// GL 4.5 / ARB_clip_control: [0, 1] clip depth for fbo-mrt's reversed float depth. GL 3.2 /
+// ARB_texture_multisample: fbo-mrt's multisampled attachments and where their samples lie.
+#define SYNVIS_GL_FUNCTIONS_4_5(X) X(ClipControl) X(TexImage2DMultisample) X(GetMultisamplefv)
 
 // The entries that make or delete GL objects, each counted in the device's ledger (see Counted*
 // below): X(name, wrapper, counted field).

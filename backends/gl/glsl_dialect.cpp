@@ -26,12 +26,15 @@ std::string glslPreamble(GlslDialect dialect, ShaderStage stage, const std::vect
     for (const std::string& d : defines) p += "#define " + d + "\n";
     p += "#define SV_ROUND(x) floor((x) + 0.5)\n";
     if (vertex) {
-        p += modern ? "#define SV_ATTRIBUTE in\n#define SV_VARYING out\n#define SV_INVARIANT_POSITION invariant gl_Position;\n"
+        // Centroid: a multisampled pixel that a triangle covers only in part is shaded at a sample
+        // the triangle covers, never extrapolated past its edge (where a shadow-map lookup could
+        // leave the region that was drawn). Without multisampling the centroid is the pixel centre.
+        p += modern ? "#define SV_ATTRIBUTE in\n#define SV_VARYING centroid out\n#define SV_INVARIANT_POSITION invariant gl_Position;\n"
                     : "#define SV_ATTRIBUTE attribute\n#define SV_VARYING varying\n#define SV_INVARIANT_POSITION\n";
         return p;
     }
     if (modern) {
-        p += "#define SV_VARYING in\n#define SV_TEXTURE(s, uv) texture(s, uv)\n"
+        p += "#define SV_VARYING centroid in\n#define SV_TEXTURE(s, uv) texture(s, uv)\n"
              "#define SV_FETCH(s, p) texelFetch(s, p, 0)\n"
              "#define SV_SHADOW_PROJ(s, c) textureProj(s, c)\n";
         for (std::size_t i = 0; i < outputs.size(); ++i)

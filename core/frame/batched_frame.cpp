@@ -105,7 +105,8 @@ Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& s
                                        const std::vector<Observer>& observers, Algorithm algorithm,
                                        const FrameOptions& options) {
     for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
-    FrameLayout layout = layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px));
+    FrameLayout layout = layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px,
+                                                                               multisampleGridOf(options.samples, options.sample_pattern)));
     for (const ObserverSlot& o : layout.observers) SYNVIS_TRY(checkDepthRange(o.observer, o.plan));
     return layout;
 }

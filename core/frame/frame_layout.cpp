@@ -14,6 +14,7 @@ namespace {
 void addAttachments(rhi::RenderTargetDesc& into, const rhi::RenderTargetDesc& more) {
     into.depth = into.depth || more.depth;
     into.depth_texture = into.depth_texture || more.depth_texture;
+    into.multisample = more.multisample;  // one grid for every observer of a frame
     for (const rhi::AttachmentDesc& a : more.colors) {
         const bool has = std::any_of(into.colors.begin(), into.colors.end(),
                                      [&](const rhi::AttachmentDesc& b) { return b.role == a.role; });

@@ -14,7 +14,8 @@ FrameResources::~FrameResources() {
 
 Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& desc) {
     std::string key = desc.label + "/" + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                      (desc.depth ? "/d" : "") + (desc.depth_texture ? "t" : "");
+                      (desc.depth ? "/d" : "") + (desc.depth_texture ? "t" : "") + "/ms" +
+                      std::to_string(desc.multisample.columns) + "x" + std::to_string(desc.multisample.rows);
     for (const rhi::AttachmentDesc& a : desc.colors) key += "/" + std::to_string(int(a.format)) + std::to_string(int(a.role));
     if (auto it = targets_.find(key); it != targets_.end()) return it->second;
     auto id = device_.createRenderTarget(desc);
@@ -26,7 +27,9 @@ Result<rhi::RenderTargetId> FrameResources::target(const rhi::RenderTargetDesc& 
 namespace {
 
 bool sameAttachments(const rhi::RenderTargetDesc& a, const rhi::RenderTargetDesc& b) {
-    if (a.depth != b.depth || a.depth_texture != b.depth_texture || a.colors.size() != b.colors.size()) return false;
+    if (a.depth != b.depth || a.depth_texture != b.depth_texture || a.colors.size() != b.colors.size() ||
+        a.multisample != b.multisample)
+        return false;
     for (std::size_t i = 0; i < a.colors.size(); ++i)
         if (a.colors[i].format != b.colors[i].format || a.colors[i].role != b.colors[i].role) return false;
     return true;

@@ -289,8 +289,24 @@ PassPlan planWithoutLevels(const Scene& scene, const Observer& observer, Algorit
 
 }  // namespace
 
+namespace {
+
+// Grown outward to whole blocks of the grid; the view is whole blocks, so it stays inside.
+rhi::Rect toWholeBlocks(const rhi::Rect& r, const rhi::MultisampleGrid& grid, int width, int height) {
+    if (r.empty() || grid.samples() == 1) return r;
+    const auto down = [](int v, int step) { return v >= 0 ? v / step * step : -((-v + step - 1) / step * step); };
+    const int x0 = std::max(0, down(r.x, grid.columns)), y0 = std::max(0, down(r.y, grid.rows));
+    const int x1 = std::min(width, -down(-(r.x + r.width), grid.columns));
+    const int y1 = std::min(height, -down(-(r.y + r.height), grid.rows));
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+}  // namespace
+
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
     PassPlan plan = planWithoutLevels(scene, observer, algorithm, options);
+    plan.multisample = options.multisample;
+    for (PlannedTarget& t : plan.targets) t.rect = toWholeBlocks(t.rect, options.multisample, observer.width, observer.height);
     planLevels(plan, scene, observer, options);
     plan.depth = fitDepthRange(scene, observer, plan.scene_draws);
     plan.depth.format = options.depth_format;

@@ -58,6 +58,9 @@ struct PassPlan {
     // The near and far the passes draw with: the observer's, pulled in to the drawn objects
     // (core/query/depth_fit.hpp). Coverage is the observer's own either way.
     DepthRange depth;
+    // Multisampled render targets (PlanOptions::multisample): every target's rectangle is then whole
+    // blocks of this grid, so that no two rectangles share a pixel's samples.
+    rhi::MultisampleGrid multisample;
 };
 
 struct PlanOptions {
@@ -69,6 +72,9 @@ struct PlanOptions {
     // How the device's scene passes hold depth (Caps::reversed_float_depth): what the plan's depth
     // range and every target's depth resolution are reckoned in.
     DepthFormat depth_format = DepthFormat::Fixed24;
+    // > 1x1: the observer is held at its samples and drawn multisampled (core/query/sample_grid.hpp);
+    // rectangles are grown to whole blocks of the grid and the render targets ask for it.
+    rhi::MultisampleGrid multisample;
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);

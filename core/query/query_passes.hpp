@@ -21,9 +21,10 @@ namespace synvis {
 int levelOf(const PassPlan& plan, int object);
 
 // The plan's options for a query or frame: the device's levels of detail go with the bound.
-inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px) {
+inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px,
+                               rhi::MultisampleGrid multisample = {}) {
     return {plan, lod_error_px, &device.meshLevels(),
-            device.caps().reversed_float_depth ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24};
+            device.caps().reversed_float_depth ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24, multisample};
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is

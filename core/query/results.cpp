@@ -111,6 +111,7 @@ nlohmann::ordered_json resultObject(const QueryResult& result) {
     j["width"] = result.width;
     j["height"] = result.height;
     j["samples_per_pixel"] = result.samples_per_pixel;
+    j["sample_pattern"] = result.sample_pattern;
     j["targets"] = nlohmann::ordered_json::array();
     for (const TargetResult& target : result.targets) j["targets"].push_back(targetObject(target));
     j["timing_ms"] = {{"render", result.timing_ms.render},

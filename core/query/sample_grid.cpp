@@ -1,6 +1,7 @@
 #include "core/query/sample_grid.hpp"
 
 #include <cstdint>
+#include <cstdio>
 
 namespace synvis {
 namespace {
@@ -26,6 +27,45 @@ Result<SampleGrid> sampleGridFor(int samples) {
             return badInput("samples per pixel must be " + std::string(allowedSampleCounts()) +
                             " (a regular grid of 1x1, 2x1, 2x2, 4x2 or 4x4); got " + std::to_string(samples));
     }
+}
+
+Result<SampleGrid> sampleGridFor(int samples, SamplePattern pattern, const rhi::DeviceDeclaration& device,
+                                 const std::string& device_name, const Caps& caps) {
+    auto grid = sampleGridFor(samples);
+    if (!grid || grid->samples() == 1 || pattern == SamplePattern::Grid) return grid;
+    if (device.multisamplePattern(samples)) {
+        grid->multisample = true;
+        return grid;
+    }
+    if (pattern == SamplePattern::Auto) return grid;
+    std::string has;
+    for (const rhi::MultisamplePattern& p : device.multisample)
+        has += (has.empty() ? "" : ", ") + std::to_string(p.samples);
+    std::string why;
+    if (!has.empty())
+        why = "it draws " + has + " samples multisampled here";
+    else if (!caps.texture_multisample)
+        why = "it has no multisampled attachments with this context (multisampled textures need GL 3.2 or "
+              "ARB_texture_multisample, and fbo-mrt; this context has " + caps.versionLine() + ")";
+    else
+        why = "it has no multisampled attachments (only fbo-mrt draws them)";
+    return unavailable("--sampling multisample with " + std::to_string(samples) + " samples: " + device_name +
+                       " cannot, " + why + "; --sampling grid supersamples on every back end");
+}
+
+rhi::MultisampleGrid multisampleGridOf(const SampleGrid& grid) {
+    if (!grid.multisample) return {};
+    return {grid.columns, grid.rows};
+}
+
+rhi::MultisampleGrid multisampleGridOf(int samples, SamplePattern resolved) {
+    auto grid = sampleGridFor(samples);
+    if (!grid || resolved != SamplePattern::Multisample) return {};
+    return {grid->columns, grid->rows};
+}
+
+SamplePattern samplePatternOf(const SampleGrid& grid) {
+    return grid.multisample ? SamplePattern::Multisample : SamplePattern::Grid;
 }
 
 Observer sampleSpaceObserver(const Observer& observer, const SampleGrid& grid) {
@@ -72,14 +112,26 @@ PixelRect pixelRectOfSamples(const PixelRect& samples, const SampleGrid& grid) {
 
 void toPixelSpace(QueryResult& result, const Observer& observer, const SampleGrid& grid) {
     result.samples_per_pixel = grid.samples();
+    result.sample_pattern = samplePatternName(samplePatternOf(grid));
     result.width = observer.width;
     result.height = observer.height;
     for (TargetResult& target : result.targets) target.screen_rect = pixelRectOfSamples(target.screen_rect, grid);
 }
 
-std::string describeSampleGrid(const Observer& observer, const SampleGrid& grid) {
-    return "samples: " + std::to_string(grid.samples()) + " per pixel (" + sizeText(grid.columns, grid.rows) +
-           " grid), drawn at " + sizeText((long long)observer.width * grid.columns, (long long)observer.height * grid.rows);
+std::string describeSampleGrid(const Observer& observer, const SampleGrid& grid, const rhi::DeviceDeclaration& device) {
+    const std::string held = sizeText((long long)observer.width * grid.columns, (long long)observer.height * grid.rows);
+    const std::string count = "samples: " + std::to_string(grid.samples()) + " per pixel";
+    const rhi::MultisamplePattern* pattern = grid.multisample ? device.multisamplePattern(grid.samples()) : nullptr;
+    if (!pattern) return count + " (" + sizeText(grid.columns, grid.rows) + " grid), drawn at " + held;
+    std::string at;
+    for (const auto& p : pattern->positions) {
+        char text[48];
+        std::snprintf(text, sizeof text, "(%.4g, %.4g)", double(p[0]), double(p[1]));
+        at += (at.empty() ? "" : " ") + std::string(text);
+    }
+    return count + ", multisampled at the context's positions " + at + ", drawn at " +
+           sizeText(observer.width, observer.height) + " and held as " + sizeText(grid.columns, grid.rows) +
+           " blocks at " + held;
 }
 
 }  // namespace synvis

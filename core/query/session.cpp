@@ -50,6 +50,7 @@ Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observe
     query.dump_images_dir = options.dump_images_dir;
     query.lod_error_px = options.lod_error_px;
     query.samples = options.samples;
+    query.sample_pattern = options.sample_pattern;
     for (const Observer& observer : observers) {
         auto result = session.evaluate(observer, algorithm, query);
         if (!result) {
@@ -105,6 +106,11 @@ struct Session::State {
         return badInput(std::string("Session::") + call +
                         ": called from a thread other than the one that created the session; its GL context "
                         "belongs to that thread: call it from there, or create a session on each thread");
+    }
+
+    // N samples as `pattern` asks, on this device (core/query/sample_grid.hpp).
+    Result<SampleGrid> sampleGrid(int samples, SamplePattern pattern) const {
+        return sampleGridFor(samples, pattern, device->declaration(), device->name(), device->caps());
     }
 
     void say(LogLevel level, const std::string& message) {
@@ -234,13 +240,14 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
     SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
     // Supersampled: every pass runs on the observer drawn at its samples, so the planner, the
     // reductions and their encodings see the real sample count.
-    auto grid = sampleGridFor(options.samples);
+    auto grid = s.sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error();
     SYNVIS_TRY(checkSampleSpace(observer, *grid, s.device->declaration()));
     const Observer drawn = sampleSpaceObserver(observer, *grid);
     // Auto is resolved here, from the calibration or the default table (core/reduction_choice.hpp).
     QueryOptions chosen = options;
     chosen.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    chosen.sample_pattern = samplePatternOf(*grid);
     std::optional<ReductionChoice> choice;
     if (options.reduction.kind == Reduction::Kind::Auto) {
         choice = s.chooseAuto(drawn, algorithm);
@@ -262,12 +269,15 @@ Result<QueryResult> Session::evaluate(const Observer& observer, Algorithm algori
 std::string Session::explain(const Observer& observer, Algorithm algorithm, const QueryOptions& options) const {
     if (Status thread = state_->onOwnerThread("explain"); !thread) return thread.error().message;
     if (!state_->scene) return "no scene: call Session::setScene first";
-    const auto grid = sampleGridFor(options.samples);
+    const auto grid = state_->sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error().message + "\n";
     const Observer drawn = sampleSpaceObserver(observer, *grid);
     const PassPlan plan = planPasses(*state_->scene, drawn, algorithm,
-                                     planOptions(*state_->device, options.plan, lodBoundInSamples(options.lod_error_px, *grid)));
-    std::string text = grid->samples() > 1 ? describeSampleGrid(observer, *grid) + "\n" : std::string();
+                                     planOptions(*state_->device, options.plan, lodBoundInSamples(options.lod_error_px, *grid),
+                                                 multisampleGridOf(*grid)));
+    std::string text = grid->samples() > 1
+                           ? describeSampleGrid(observer, *grid, state_->device->declaration()) + "\n"
+                           : std::string();
     text += explainPlan(plan, *state_->scene, drawn, algorithm);
     if (options.reduction.kind == Reduction::Kind::Auto) {
         const ReductionChoice choice = state_->chooseAuto(drawn, algorithm);
@@ -285,12 +295,13 @@ Result<FrameResult> Session::evaluateFrame(const std::vector<Observer>& observer
     SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
     if (!options.batch || !options.dump_images_dir.empty()) return evaluateOneByOne(*this, observers, algorithm, options);
     // Supersampled: the frame lays out and draws every observer at its samples (see evaluate).
-    auto grid = sampleGridFor(options.samples);
+    auto grid = s.sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error();
     for (const Observer& observer : observers) SYNVIS_TRY(checkSampleSpace(observer, *grid, s.device->declaration()));
     const std::vector<Observer> drawn = sampleSpaceObservers(observers, *grid);
     FrameOptions in_samples = options;
     in_samples.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    in_samples.sample_pattern = samplePatternOf(*grid);
     auto frame = runBatchedFrame(*s.device, *s.resources, *s.scene, drawn, algorithm, in_samples);
     if (!frame) return frame.error();
     for (std::size_t o = 0; o < frame->observers.size() && o < observers.size(); ++o)
@@ -315,19 +326,22 @@ std::string Session::explainFrame(const std::vector<Observer>& observers, Algori
         query.plan = options.plan;
         query.lod_error_px = options.lod_error_px;
         query.samples = options.samples;
+        query.sample_pattern = options.sample_pattern;
         for (const Observer& observer : observers) text += explain(observer, algorithm, query);
         return text;
     }
-    const auto grid = sampleGridFor(options.samples);
+    const auto grid = state_->sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error().message + "\n";
     FrameOptions in_samples = options;
     in_samples.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    in_samples.sample_pattern = samplePatternOf(*grid);
     auto layout = batchedFrameLayout(*state_->device, *state_->scene, sampleSpaceObservers(observers, *grid), algorithm,
                                      in_samples);
     if (!layout) return "no batched frame: " + layout.error().message + "\n";
     std::string text;
     for (const Observer& observer : observers)
-        if (grid->samples() > 1) text += observer.name + ": " + describeSampleGrid(observer, *grid) + "\n";
+        if (grid->samples() > 1)
+            text += observer.name + ": " + describeSampleGrid(observer, *grid, state_->device->declaration()) + "\n";
     return text + explainLayout(*layout, *state_->scene, algorithm);
 }
 

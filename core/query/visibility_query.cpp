@@ -12,6 +12,7 @@
 #include "core/query/pass_images.hpp"
 #include "core/query/pass_planner.hpp"
 #include "core/query/query_passes.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/util/clock.hpp"
 
 namespace synvis {
@@ -23,7 +24,8 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(checkObserverSize(observer, declared));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
-    const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px));
+    const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px,
+                                                                              multisampleGridOf(options.samples, options.sample_pattern)));
     SYNVIS_TRY(checkDepthRange(observer, plan));
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;

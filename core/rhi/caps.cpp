@@ -59,6 +59,11 @@ const MaskEntry kMaskEntries[] = {
     // Either one gone takes reversed float depth with it: the device falls back to 24-bit.
     {"clip_control", [](Caps& c) { c.clip_control = false; c.reversed_float_depth = false; }},
     {"depth_buffer_float", [](Caps& c) { c.depth_buffer_float = false; c.reversed_float_depth = false; }},
+    // Gone: fbo-mrt supersamples every --samples count on a regular grid instead.
+    {"texture_multisample", [](Caps& c) {
+         c.texture_multisample = false;
+         c.max_color_texture_samples = c.max_depth_texture_samples = 0;
+     }},
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 // the caps stay the context's, after the capability mask.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include <synvis/reduction.hpp>
@@ -22,6 +23,14 @@ enum class TargetStorage {
 // Whether one scene pass writes every colour attachment (MRT) or one pass per attachment does.
 enum class MrtSupport { Native, Emulated };
 
+// A sample count a device's render targets draw multisampled at, and where the context puts those
+// samples in a pixel (glGetMultisamplefv): by sample index, each in [0, 1) x [0, 1) from the pixel's
+// lower left corner.
+struct MultisamplePattern {
+    int samples = 0;
+    std::vector<std::array<float, 2>> positions;
+};
+
 struct DeviceDeclaration {
     TargetStorage targets = TargetStorage::FramebufferObjects;
     // No shader passes at all: the renders are read back, compared and counted on the CPU.
@@ -38,7 +47,15 @@ struct DeviceDeclaration {
     // The largest render target it makes: the context's limits that apply to how it renders
     // (renderbuffers count only where it draws into them; the GL back ends' base fills this in).
     int max_target_width = 0, max_target_height = 0;
+    // The sample counts it draws multisampled (RenderTargetDesc::multisample), each with its
+    // positions; empty where it has no multisampled attachments (the regular grid serves).
+    std::vector<MultisamplePattern> multisample;
 
+    const MultisamplePattern* multisamplePattern(int samples) const {
+        for (const MultisamplePattern& p : multisample)
+            if (p.samples == samples) return &p;
+        return nullptr;
+    }
     bool runs(Reduction::Kind kind) const {
         return std::find(reductions.begin(), reductions.end(), kind) != reductions.end();
     }

@@ -65,12 +65,27 @@ struct AttachmentDesc {
     AttachmentRole role = AttachmentRole::ShadedColor;
 };
 
+// How a multisampled render target holds its samples: a columns x rows block of texels per pixel.
+struct MultisampleGrid {
+    int columns = 1, rows = 1;
+    int samples() const { return columns * rows; }
+    bool operator==(const MultisampleGrid& o) const { return columns == o.columns && rows == o.rows; }
+    bool operator!=(const MultisampleGrid& o) const { return !(*this == o); }
+};
+
 struct RenderTargetDesc {
     std::string label;
     int width = 0, height = 0;
     std::vector<AttachmentDesc> colors;
     bool depth = false;          // a depth buffer for scene passes (LESS; GREATER with reversed float depth)
     bool depth_texture = false;  // ... that passes can also sample and read back (depthAttachment)
+    // More than 1x1 (only at a count the device declares, DeviceDeclaration::multisample): scene
+    // passes draw multisampled at ceil(width / columns) x ceil(height / rows) pixels of columns*rows
+    // samples, and the attachments hold every sample on its own: texel (x, y) is sample
+    // (y % rows) * columns + x % columns of pixel (x / columns, y / rows). So whatever reads the
+    // attachments (compares, reductions, read-backs) reads samples as it reads pixels. A scene
+    // pass's viewports and scissors must then be whole blocks (multiples of the grid).
+    MultisampleGrid multisample;
 };
 
 // One object of the uploaded scene, drawn with the given matrix and ID.

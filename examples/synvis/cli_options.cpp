@@ -175,11 +175,17 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->check(lodErrorValidator())
         ->capture_default_str();
     run.add_option("--samples", options.samples,
-                   "Count N samples per pixel on a regular grid (1, 2, 4, 8 or 16: 1x1, 2x1, 2x2, 4x2, 4x4), "
-                   "supersampled: each observer drawn at width*sx by height*sy with the same projection; counts "
-                   "are then in samples and the JSON says samples_per_pixel")
+                   "Count N samples per pixel (1, 2, 4, 8 or 16); counts are then in samples and the JSON says "
+                   "samples_per_pixel and sample_pattern")
         ->type_name("N")
         ->check(samplesValidator())
+        ->capture_default_str();
+    run.add_option("--sampling", options.sampling,
+                   "Where the samples lie: 'multisample' (multisampled attachments at the context's sample "
+                   "positions: fbo-mrt where the context has N), 'grid' (supersampled on a regular 1x1, 2x1, "
+                   "2x2, 4x2 or 4x4 grid, every back end), or 'auto': multisample where it can, else grid")
+        ->type_name("PATTERN")
+        ->check(CLI::IsMember({"auto", "multisample", "grid"}))
         ->capture_default_str();
     run.add_flag("-v,--verbose", options.verbose, "Say everything the library chose and why (by default one line says what it chose)");
 }

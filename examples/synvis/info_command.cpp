@@ -51,6 +51,7 @@ std::vector<std::pair<const char*, bool>> capabilityFlags(const Caps& caps) {
             {"vertex_array_object", caps.vertex_array_object},
             {"clip_control", caps.clip_control},
             {"depth_buffer_float", caps.depth_buffer_float},
+            {"texture_multisample", caps.texture_multisample},
             {"fixed_function", caps.fixed_function},
             {"default_framebuffer", caps.default_framebuffer}};
 }
@@ -113,7 +114,9 @@ void printCaps(std::ostream& out, const Caps& caps) {
         << caps.max_renderbuffer_size << ", max viewport " << caps.max_viewport_width << "x"
         << caps.max_viewport_height << ",\n"
         << "                max colour attachments " << caps.max_color_attachments << ", max draw buffers "
-        << caps.max_draw_buffers << ", depth bits " << caps.depth_bits << "\n";
+        << caps.max_draw_buffers << ", depth bits " << caps.depth_bits << ",\n"
+        << "                max texture samples " << caps.max_color_texture_samples << " colour, "
+        << caps.max_depth_texture_samples << " depth\n";
     std::vector<std::string> present, missing;
     for (const auto& [name, has] : capabilityFlags(caps)) (has ? present : missing).push_back(name);
     out << "  has:          " << wrappedList(present) << "\n";
@@ -158,6 +161,7 @@ nlohmann::ordered_json capsObject(const Caps& caps) {
                    {"max_color_attachments", caps.max_color_attachments},
                    {"max_draw_buffers", caps.max_draw_buffers},
                    {"depth_bits", caps.depth_bits},
+                   {"max_texture_samples", {caps.max_color_texture_samples, caps.max_depth_texture_samples}},
                    {"max_target_size", {caps.maxTargetWidth(), caps.maxTargetHeight()}}};
     nlohmann::ordered_json flags = nlohmann::ordered_json::object();
     for (const auto& [name, has] : capabilityFlags(caps)) flags[name] = has;

@@ -186,6 +186,7 @@ FrameOptions frameOptionsFor(const RunOptions& options) {
     frame.dump_images_dir = options.dump_images_dir;
     frame.lod_error_px = options.lod_error_px;
     frame.samples = options.samples;
+    frame.sample_pattern = *parseSamplePattern(options.sampling);  // validated by the option
     return frame;
 }
 

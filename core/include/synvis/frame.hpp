@@ -5,6 +5,7 @@
 
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
+#include <synvis/sampling.hpp>
 
 namespace synvis {
 
@@ -22,8 +23,9 @@ struct FrameOptions {
     // As QueryOptions::lod_error_px: 0 (the default) full detail; > 0 the coarsest level whose error
     // projects to at most this many pixels, per (observer, object).
     double lod_error_px = 0.0;
-    // As QueryOptions::samples: per-sample counts on a regular grid, batched or not alike.
+    // As QueryOptions::samples and sample_pattern: per-sample counts, batched or not alike.
     int samples = 1;
+    SamplePattern sample_pattern = SamplePattern::Auto;
 };
 
 struct FrameResult {

@@ -52,6 +52,9 @@ struct QueryResult {
     // Samples each pixel was counted at (QueryOptions::samples): total/visible/hazy/hidden are in
     // samples, fractions are of samples; screen_rect stays in pixels.
     int samples_per_pixel = 1;
+    // How they were drawn: "grid" (supersampled on a regular grid; one sample, the pixel centre, is
+    // a 1x1 grid) or "multisample" (multisampled attachments, the context's sample positions).
+    std::string sample_pattern = "grid";
     std::vector<TargetResult> targets;
     TimingMs timing_ms;
     std::vector<std::string> warnings;  // what the scene asked for that this query could not honour

@@ -12,6 +12,7 @@
 #include <synvis/pass_image.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
+#include <synvis/sampling.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/status.hpp>
 
@@ -37,12 +38,15 @@ struct QueryOptions {
     // same level in the scene pass and alone. Counts then differ from full detail's near
     // silhouettes (bench accuracy measures by how much). 0, the default: full detail, exact.
     double lod_error_px = 0.0;
-    // Samples per pixel (`--samples N`): 1, 2, 4, 8 or 16 on a regular grid (1x1, 2x1, 2x2, 4x2,
-    // 4x4), drawn by supersampling: the observer at width*sx by height*sy with the same projection.
-    // Counts are then in samples and QueryResult::samples_per_pixel says N; any other N is BadInput,
-    // and a supersampled view larger than the context renders is BadInput too. Real multisampled
-    // attachments are not used (see core/query/sample_grid.hpp).
+    // Samples per pixel (`--samples N`): 1, 2, 4, 8 or 16. Counts are then in samples and
+    // QueryResult::samples_per_pixel says N; any other N is BadInput, and so is a view whose samples
+    // are more than the context renders (they are held width*sx by height*sy, a 2x1, 2x2, 4x2 or 4x4
+    // block per pixel, however they were drawn).
     int samples = 1;
+    // Where they lie (`--sampling`): multisampled attachments where the back end has them for N,
+    // else a supersampled regular grid (Auto); or one of the two, asked for (see <synvis/sampling.hpp>).
+    // QueryResult::sample_pattern says which ran.
+    SamplePattern sample_pattern = SamplePattern::Auto;
 };
 
 // A session belongs to the thread that created it (its GL context is current there): setScene,

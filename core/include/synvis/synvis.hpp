@@ -11,6 +11,7 @@
 #include <synvis/pixel_rect.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
+#include <synvis/sampling.hpp>
 #include <synvis/scene.hpp>
 #include <synvis/scene_file.hpp>
 #include <synvis/session.hpp>
