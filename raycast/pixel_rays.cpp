@@ -40,11 +40,18 @@ Result<PixelRayResult> castPixelRays(const EmbreeScene& scene, const Observer& o
         return badInput("raycast: packet size " + std::to_string(options.packet) + " is not 1, 4, 8 or 16");
     if (observer.width <= 0 || observer.height <= 0)
         return badInput("raycast: observer " + observer.name + " has no pixels");
+    for (const auto& at : options.positions)
+        if (!(at[0] >= 0.0 && at[0] < 1.0 && at[1] >= 0.0 && at[1] < 1.0))
+            return badInput("raycast: a sample position lies outside [0, 1) x [0, 1) of its pixel");
 
     const auto started = std::chrono::steady_clock::now();
     const ViewRays view(observer);
     const int s = options.supersampling;
-    const int samples_x = observer.width * s, samples_y = observer.height * s;
+    // Rows of samples: s per pixel row on the regular grid, s samples each per pixel; with listed
+    // positions one row per position, one sample each per pixel.
+    const auto& listed = options.positions;
+    const int across = listed.empty() ? s : 1, rows_per_pixel = listed.empty() ? s : int(listed.size());
+    const int samples_x = observer.width * across, samples_y = observer.height * rows_per_pixel;
     const int packet = scene.packetsSupported(options.packet) ? options.packet : 1;
     const std::vector<int>& targets = scene.targets();
 
@@ -52,7 +59,7 @@ Result<PixelRayResult> castPixelRays(const EmbreeScene& scene, const Observer& o
     std::vector<PixelRect> rects;
     for (int object : targets) {
         PixelRect r = view.screenRect(scene.bounds(object));
-        rects.push_back({r.x0 * s, r.y0 * s, r.x1 * s, r.y1 * s});
+        rects.push_back({r.x0 * across, r.y0 * rows_per_pixel, r.x1 * across, r.y1 * rows_per_pixel});
     }
 
     std::atomic<int> next_row{0};
@@ -67,9 +74,14 @@ Result<PixelRayResult> castPixelRays(const EmbreeScene& scene, const Observer& o
             for (const PixelRect& r : rects)
                 if (!r.empty() && y >= r.y0 && y < r.y1) x0 = std::min(x0, r.x0), x1 = std::max(x1, r.x1);
             if (x0 >= x1) continue;
-            const double py = (y + 0.5) / s;
+            double py = (y + 0.5) / s, dx = 0.5;
+            if (!listed.empty()) {
+                const auto& at = listed[std::size_t(y % rows_per_pixel)];
+                py = y / rows_per_pixel + at[1];
+                dx = at[0];
+            }
             rays.clear();
-            for (int x = x0; x < x1; ++x) rays.push_back(view.through((x + 0.5) / s, py));
+            for (int x = x0; x < x1; ++x) rays.push_back(view.through((x + dx) / across, py));
             castInPackets(rays, hits, packet, [&](const RaySpec* r, RayHit* h, int n, int w) { scene.intersect(r, h, n, w); });
             out.rays += rays.size();
 

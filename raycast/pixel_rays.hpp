@@ -1,6 +1,7 @@
 // One ray per pixel centre (or s x s per pixel) through the observer's camera: the per-pixel peer of
 // synthetic vision, and the supersampled ground truth of `synvis bench accuracy`.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ namespace synvis::raycast {
 struct PixelRayOptions {
     // s: each pixel is sampled at ((i + 0.5) / s, (j + 0.5) / s), i, j in [0, s); 1 is the pixel centre.
     int supersampling = 1;
+    // Given: each pixel is sampled at these offsets from its lower left corner instead (each in
+    // [0, 1)), as a multisampled context puts its samples (rhi::MultisamplePattern); supersampling
+    // is then ignored, and counts are in these samples.
+    std::vector<std::array<double, 2>> positions;
     int threads = 2;
     int packet = 16;  // rays per Embree packet: 1, 4, 8 or 16 (1 where the device has no native packets)
     // true: every pixel of the view gets a ray, as rendering the view by ray casting does. false: only

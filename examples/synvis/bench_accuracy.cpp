@@ -50,7 +50,8 @@ struct AccuracyOptions {
     int runs = 3;
     int truth_supersampling = 4;
     std::string lod_errors = "0,0.5,1,2";  // level-of-detail bounds in pixels; 0 is full detail
-    std::string samples = "1,4,16";        // samples per pixel (supersampled); 1 is always measured
+    std::string samples = "1,4,16";        // samples per pixel; 1 is always measured
+    std::string sampling = "auto";         // where they lie, each a configuration: auto, multisample, grid
     bool quick = false;
     bool sizes_given = false, lod_errors_given = false, samples_given = false;
     std::string data_dir, models_dir;
@@ -301,24 +302,65 @@ Result<std::vector<int>> parseSampleCounts(const std::string& text) {
 // multiple of the other: no truth ray sits on a configuration's sample point, whatever the size, and
 // the truth is twice as dense as the densest configuration at least. So S is raised to a multiple of
 // twice the most columns (rows are never more than columns) that --samples asks for.
+// Multisampled counts sit where the context puts them: the standard 2 and 4 sample patterns on the
+// 1/8 pixel grid, 8 and 16 on the 1/16 grid (D3D's, which Mesa and most hardware use). A truth with
+// S a multiple of that denominator D has its rays at odd multiples of 1/(2S), never at m/D. So S is
+// also raised to a multiple of D; bench accuracy checks the declared positions against it.
+int multisampleDenominator(const std::vector<int>& sample_counts) {
+    int most = 1;
+    for (int n : sample_counts) most = std::max(most, n);
+    return most == 1 ? 1 : most <= 4 ? 8 : 16;
+}
+
 int truthSupersampling(int asked, const std::vector<int>& sample_counts) {
     int columns = 1;
     for (int n : sample_counts)
         if (auto grid = sampleGridFor(n)) columns = std::max(columns, grid->columns);
     if (columns == 1) return asked;
-    const int step = 2 * columns;
+    int step = 2 * columns;
+    for (const int d = multisampleDenominator(sample_counts); step % d != 0;) step += 2 * columns;
     return (asked + step - 1) / step * step;
 }
 
-std::string samplesText(int samples) { return samples > 1 ? " " + std::to_string(samples) + " samples" : std::string(); }
+// Whether every declared position of these counts is a multiple of 1 / denominator (see above).
+bool positionsOnGrid(const rhi::DeviceDeclaration& device, const std::vector<int>& sample_counts, int denominator) {
+    for (int n : sample_counts)
+        if (const rhi::MultisamplePattern* p = device.multisamplePattern(n))
+            for (const auto& at : p->positions)
+                for (float v : at)
+                    if (std::fabs(v * float(denominator) - std::round(v * float(denominator))) > 1e-6f) return false;
+    return true;
+}
+
+// " 4 samples grid", " 4 samples multisample": a configuration's samples and where they lie.
+std::string samplesText(int samples, SamplePattern pattern, const rhi::DeviceDeclaration& device) {
+    if (samples == 1) return {};
+    const bool multisampled = pattern != SamplePattern::Grid && device.multisamplePattern(samples);
+    return " " + std::to_string(samples) + " samples " + (multisampled ? "multisample" : "grid");
+}
+
+// "auto,grid": each pattern once, every one of auto, multisample, grid.
+Result<std::vector<SamplePattern>> parseSamplePatterns(const std::string& text) {
+    std::vector<SamplePattern> patterns;
+    for (const std::string& item : splitList(text)) {
+        const auto pattern = parseSamplePattern(item);
+        if (!pattern)
+            return badInput("--sampling: '" + item + "' is not a sample pattern; expected auto, multisample or grid "
+                            "(e.g. --sampling auto,grid)");
+        if (std::find(patterns.begin(), patterns.end(), *pattern) == patterns.end()) patterns.push_back(*pattern);
+    }
+    if (patterns.empty()) return badInput("--sampling: no pattern given (auto, multisample or grid)");
+    return patterns;
+}
 
 // Every size x algorithm x reduction x level-of-detail bound x samples per pixel of one back end on
 // one scene (already set on the session). A bound and a sample count other than 1 change the
 // drawing only, so they are measured with the first reduction, each on its own (not crossed).
 Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, const std::vector<int>& sizes,
                               const std::vector<std::string>& algorithms, const std::vector<double>& lod_errors,
-                              const std::vector<int>& sample_counts, const AccuracyOptions& options,
-                              std::vector<AccuracyRow>& rows, Progress& progress) {
+                              const std::vector<int>& sample_counts, const std::vector<SamplePattern>& patterns,
+                              const AccuracyOptions& options, std::vector<AccuracyRow>& rows, Progress& progress) {
+    const rhi::DeviceDeclaration& device = synvis::SessionAccess::device(*backend.session).declaration();
     const Observer& base = scene.source->scene.observers.front();
     for (int size : sizes) {
         const Observer observer = resized(base, size);
@@ -334,8 +376,18 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
             const std::vector<std::string> reductions = reductionsFor(backend.name, options.quick);
             std::vector<double> full_detail;  // per target: the first reduction's measurement at full detail
             for (int samples : sample_counts)
+            for (std::size_t pattern_index = 0; pattern_index < patterns.size(); ++pattern_index)
             for (double lod : lod_errors)
             for (const std::string& reduction_name : reductions) {
+                const SamplePattern pattern = patterns[pattern_index];
+                if (samples == 1 && pattern_index > 0) continue;  // one sample is the pixel centre, any pattern
+                // A pattern that runs as another already measured (auto where there is no multisampling).
+                if (samples > 1 && pattern_index > 0) {
+                    bool same = false;
+                    for (std::size_t q = 0; q < pattern_index; ++q)
+                        same = same || samplesText(samples, patterns[q], device) == samplesText(samples, pattern, device);
+                    if (same) continue;
+                }
                 if (samples > 1 && lod > 0.0) continue;
                 // The bound and the samples change drawing only.
                 if ((lod > 0.0 || samples > 1) && reduction_name != reductions.front()) continue;
@@ -343,8 +395,9 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
                 query.reduction = *parseReduction(reduction_name);
                 query.lod_error_px = lod;
                 query.samples = samples;
-                const std::string variant =
-                    (lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name) + samplesText(samples);
+                query.sample_pattern = pattern;
+                const std::string variant = (lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name) +
+                                            samplesText(samples, pattern, device);
                 QueryResult last;
                 Error failure;
                 const double ms = timed(options.runs, [&] {
@@ -518,10 +571,15 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
                storage.samples = value;
                storage.samples_given = true;
            },
-           "Samples per pixel, comma-separated, each of 1, 2, 4, 8, 16 (supersampled; 1 always measured; the "
+           "Samples per pixel, comma-separated, each of 1, 2, 4, 8, 16 (1 always measured; the "
            "others with the first reduction of each back end, at full detail) [default: " +
                storage.samples + "; 1 with --quick]")
         ->type_name("LIST");
+    app->add_option("--sampling", storage.sampling,
+                    "Where those samples lie, comma-separated, each pattern a configuration: auto (multisampled "
+                    "where the back end has the count, else the grid), multisample, grid (supersampled)")
+        ->type_name("LIST")
+        ->capture_default_str();
     app->add_flag("--quick", storage.quick,
                   "A tiny run for tests: the default scene only, sizes 64,256, one run, one reduction per back end");
     return app;
@@ -571,6 +629,8 @@ int accuracyCommand(const AccuracyOptions& given) {
 
     Result<std::vector<int>> sample_counts = parseSampleCounts(options.samples);
     if (!sample_counts) return reportError(sample_counts.error());
+    Result<std::vector<SamplePattern>> patterns = parseSamplePatterns(options.sampling);
+    if (!patterns) return reportError(patterns.error());
     const int truth_supersampling = truthSupersampling(options.truth_supersampling, *sample_counts);
     if (truth_supersampling != options.truth_supersampling)
         printMessage("accuracy: truth at " + std::to_string(truth_supersampling) + " x " +
@@ -591,7 +651,7 @@ int accuracyCommand(const AccuracyOptions& given) {
     for (const std::string& b : *backend_names)
         steps_per_scene += int(sizes->size() * algorithms->size() *
                                (reductionsFor(b, options.quick).size() + lod_errors->size() - 1 +
-                                sample_counts->size() - 1));
+                                (sample_counts->size() - 1) * patterns->size()));
     const int steps = steps_per_scene * int(prepared.size());
     Progress progress(steps);
     std::vector<AccuracyRow> rows;
@@ -611,6 +671,11 @@ int accuracyCommand(const AccuracyOptions& given) {
             continue;
         }
         printMessage("accuracy: " + name + " on " + (*session)->contextDescription());
+        const int denominator = multisampleDenominator(*sample_counts);
+        if (!positionsOnGrid(synvis::SessionAccess::device(**session).declaration(), *sample_counts, denominator))
+            printMessage("warning: " + name + ": this context's multisample positions are not on the 1/" +
+                         std::to_string(denominator) + " pixel grid, so a truth ray may sit on a sample point "
+                         "and flatter those configurations");
         BackendRun run{name, std::move(*session)};
         for (const PreparedScene& p : prepared) {
             if (Status set = run.session->setScene(p.source->scene); !set) {
@@ -620,7 +685,7 @@ int accuracyCommand(const AccuracyOptions& given) {
             // Simplified once per scene, before anything is timed.
             if (lod_errors->size() > 1)
                 if (Status levels = run.session->prepareLevelsOfDetail(); !levels) return reportError(levels.error());
-            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, *lod_errors, *sample_counts, options,
+            if (Status added = addSyntheticVisionRows(run, p, *sizes, *algorithms, *lod_errors, *sample_counts, *patterns, options,
                                                       rows, progress);
                 !added)
                 return reportError(added.error());
