@@ -20,6 +20,7 @@
 #include "examples/synvis/scale_scene.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
+#include "tests/support/mixed_scale_scene.hpp"
 #if SYNVIS_WITH_EMBREE
 #include "tests/truth/embree_truth.hpp"
 #endif
@@ -35,31 +36,13 @@ namespace {
 // Observers of different sizes (tiles of several sizes on a page), boxes among walls, and the
 // effects that make colour and hazy differ from false-colour: translucent walls and shadows.
 Scene mixedScene(int observers, int targets, bool effects, bool shadows = true) {
-    cli::ScaleSceneOptions options;
+    testing::MixedSceneOptions options;
     options.observers = observers;
     options.targets = targets;
-    options.walls = 12;
-    options.arena_radius = 12.0f;
-    options.seed = 7;
-    Result<Scene> made = cli::makeScaleScene(options);
-    REQUIRE(made.ok());
-    Scene scene = std::move(*made);
-    const int sizes[][2] = {{128, 96}, {96, 128}, {112, 112}, {80, 64}, {128, 128}, {64, 80}};
-    for (std::size_t i = 0; i < scene.observers.size(); ++i) {
-        scene.observers[i].width = sizes[i % 6][0];
-        scene.observers[i].height = sizes[i % 6][1];
-    }
-    if (effects) {
-        Material glass;
-        glass.name = "glass";
-        glass.color = {0.7f, 0.85f, 1.0f};
-        glass.alpha = 0.4f;
-        scene.materials.push_back(glass);
-        for (Object& o : scene.objects)
-            if (o.name == "wall 0" || o.name == "wall 3") o.material = int(scene.materials.size()) - 1;
-        scene.lights[1].shadows = shadows;
-    }
-    return scene;
+    options.sizes = {{128, 96}, {96, 128}, {112, 112}, {80, 64}, {128, 128}, {64, 80}};
+    options.glass = effects;
+    options.shadows = shadows;
+    return testing::mixedScaleScene(options);
 }
 
 void checkSameCounts(const FrameResult& got, const FrameResult& reference, const std::string& what) {

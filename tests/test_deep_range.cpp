@@ -14,40 +14,12 @@
 #include "core/scene/mesh_primitives.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
+#include "tests/support/scope_scene.hpp"
 
 using namespace synvis;
+using testing::scopeScene;
 
 namespace {
-
-// A wall (D / 250 wide and tall, 20 cm thick) at distance D and a figure `gap` metres behind it,
-// smaller than the wall (hidden) or beside it (in the open).
-Scene scopeScene(double distance, double gap, bool beside, float near, float far) {
-    const float size = float(distance / 250.0);
-    Scene scene;
-    scene.source = "<scope scene>";
-    scene.meshes = {makeBox({size, size, 0.2f}), makeBox({0.4f * size, 0.6f * size, 0.3f})};
-    scene.materials = {{"wall", {0.5f, 0.5f, 0.5f}}, {"figure", {0.4f, 0.5f, 0.2f}}};
-    // Lit, so colour tells the wall's face from the figure's (unlit, both would be black).
-    scene.lights = {{Light::Type::Ambient, glm::vec3(0.4f)},
-                    {Light::Type::Directional, glm::vec3(0.6f), glm::normalize(glm::vec3(0.3f, -1.0f, 0.5f))}};
-    const float wall_z = float(distance);
-    const float figure_z = float(distance + 0.1 + gap + 0.15);  // back face of the wall + gap + half its depth
-    // The figure first: drawn before the wall, it keeps any pixel where their depths tie (LESS), so
-    // a depth buffer too coarse to part them shows it through the wall.
-    scene.objects.push_back({"figure", 1, 1, true,
-                             modelMatrix({beside ? 0.8f * size : 0.0f, 0, figure_z}, {0, 0, 0}, glm::vec3(1.0f))});
-    scene.objects.push_back({"wall", 0, 0, false, modelMatrix({0, 0, wall_z}, {0, 0, 0}, glm::vec3(1.0f))});
-    Observer scope;
-    scope.name = "scope";
-    scope.eye = {0, 0, 0};
-    scope.look_at = {0, 0, 1};
-    scope.fov_y_deg = 1.0f;
-    scope.width = scope.height = 256;
-    scope.near_plane = near;
-    scope.far_plane = far;
-    scene.observers = {scope};
-    return scene;
-}
 
 }  // namespace
 

@@ -21,6 +21,7 @@
 #include "core/scene/mesh_primitives.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
+#include "tests/support/scope_scene.hpp"
 
 using namespace synvis;
 
@@ -29,28 +30,12 @@ namespace {
 constexpr double kWallDistance = 10000.0, kGap = 0.5;
 
 Scene scopeWithMuzzle(bool muzzle, bool beside) {
-    const float size = float(kWallDistance / 250.0);
-    Scene scene;
+    Scene scene = testing::scopeScene(kWallDistance, kGap, beside, 0.01f, 100000.0f);
     scene.source = "<scope with muzzle>";
-    scene.meshes = {makeBox({size, size, 0.2f}), makeBox({0.4f * size, 0.6f * size, 0.3f}), makeBox({0.001f, 0.001f, 0.05f})};
-    scene.materials = {{"wall", {0.5f, 0.5f, 0.5f}}, {"figure", {0.4f, 0.5f, 0.2f}}, {"steel", {0.2f, 0.2f, 0.2f}}};
-    scene.lights = {{Light::Type::Ambient, glm::vec3(0.4f)},
-                    {Light::Type::Directional, glm::vec3(0.6f), glm::normalize(glm::vec3(0.3f, -1.0f, 0.5f))}};
-    const double figure_z = kWallDistance + 0.1 + kGap + 0.15;  // the wall's back face + the gap + half the figure
-    // The figure first: where depths tie, the first drawn keeps the pixel, so a coarse depth shows it.
-    scene.objects.push_back({"figure", 1, 1, true, modelMatrix({beside ? 0.8 * size : 0.0, 0.0, figure_z}, {0, 0, 0}, {1, 1, 1})});
-    scene.objects.push_back({"wall", 0, 0, false, modelMatrix({0, 0, kWallDistance}, {0, 0, 0}, {1, 1, 1})});
+    scene.meshes.push_back(makeBox({0.001f, 0.001f, 0.05f}));
+    scene.materials.push_back({"steel", {0.2f, 0.2f, 0.2f}});
     // In the view's corner (the view is 8.7 mm across at 0.5 m), away from the figure.
     if (muzzle) scene.objects.push_back({"muzzle", 2, 2, false, modelMatrix({0.0035, -0.0035, 0.525}, {0, 0, 0}, {1, 1, 1})});
-    Observer scope;
-    scope.name = "scope";
-    scope.eye = {0, 0, 0};
-    scope.look_at = {0, 0, 1};
-    scope.fov_y_deg = 1.0f;
-    scope.width = scope.height = 256;
-    scope.near_plane = 0.01f;
-    scope.far_plane = 100000.0f;
-    scene.observers = {scope};
     return scene;
 }
 

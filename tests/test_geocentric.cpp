@@ -19,8 +19,11 @@
 #include "examples/synvis/scale_scene.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
+#include "tests/support/scope_scene.hpp"
 
 using namespace synvis;
+using testing::countEach;
+using testing::countFrame;
 
 namespace {
 
@@ -104,25 +107,6 @@ std::vector<NamedScene> scenesUnderTest() {
     scenes.push_back({"patrol.json", snapped(sceneFile("patrol.json"))});
     scenes.push_back({"figures", snapped(figuresScene())});
     return scenes;
-}
-
-// Every observer's counts, one query at a time.
-std::vector<QueryResult> countEach(Session& session, const Scene& scene, Algorithm algorithm) {
-    REQUIRE(session.setScene(scene).ok());
-    std::vector<QueryResult> results;
-    for (const Observer& observer : scene.observers) {
-        auto r = session.evaluate(observer, algorithm);
-        REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
-        results.push_back(*r);
-    }
-    return results;
-}
-
-std::vector<QueryResult> countFrame(Session& session, const Scene& scene, Algorithm algorithm) {
-    REQUIRE(session.setScene(scene).ok());
-    auto frame = session.evaluateFrame(scene.observers, algorithm);
-    REQUIRE_MESSAGE(frame.ok(), (frame.ok() ? "" : frame.error().message));
-    return frame->observers;
 }
 
 bool sameCounts(const std::vector<QueryResult>& a, const std::vector<QueryResult>& b) {

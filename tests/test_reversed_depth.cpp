@@ -24,9 +24,12 @@
 #include "core/scene/mesh_primitives.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"
+#include "tests/support/scope_scene.hpp"
 #include "tests/support/gl_test_fixtures.hpp"
 
 using namespace synvis;
+using testing::countEach;
+using testing::countFrame;
 
 namespace {
 
@@ -49,29 +52,9 @@ Observer frontObserver(float near, float far) {
 // figure 0.5 m behind it (or beside it), and a thin post from the eye to 0.6 m out in the view's
 // corner: it reaches the near plane, so the planner keeps the observer's own near and far.
 Scene scopeScene(bool beside) {
-    const double distance = 10000.0, gap = 0.5;
-    const float size = float(distance / 250.0);
-    Scene scene;
-    scene.source = "<scope scene>";
-    scene.meshes = {makeBox({size, size, 0.2f}), makeBox({0.4f * size, 0.6f * size, 0.3f}),
-                    makeBox({0.002f, 0.002f, 0.6f})};
-    scene.materials = {{"wall", {0.5f, 0.5f, 0.5f}}, {"figure", {0.4f, 0.5f, 0.2f}}};
-    scene.lights = {{Light::Type::Ambient, glm::vec3(0.4f)},
-                    {Light::Type::Directional, glm::vec3(0.6f), glm::normalize(glm::vec3(0.3f, -1.0f, 0.5f))}};
-    const double figure_z = distance + 0.1 + gap + 0.15;
-    // The figure first: where depths tie it keeps the pixel, so too coarse a depth shows it.
-    scene.objects.push_back({"figure", 1, 1, true, modelMatrix({beside ? 0.8 * size : 0.0, 0, figure_z}, {0, 0, 0}, glm::dvec3(1.0))});
-    scene.objects.push_back({"wall", 0, 0, false, modelMatrix({0, 0, distance}, {0, 0, 0}, glm::dvec3(1.0))});
+    Scene scene = testing::scopeScene(10000.0, 0.5, beside, 0.01f, 100000.0f);
+    scene.meshes.push_back(makeBox({0.002f, 0.002f, 0.6f}));
     scene.objects.push_back({"post", 2, 0, false, modelMatrix({0.005, 0.005, 0.3}, {0, 0, 0}, glm::dvec3(1.0))});
-    Observer scope;
-    scope.name = "scope";
-    scope.eye = {0, 0, 0};
-    scope.look_at = {0, 0, 1};
-    scope.fov_y_deg = 1.0f;
-    scope.width = scope.height = 256;
-    scope.near_plane = 0.01f;
-    scope.far_plane = 100000.0f;
-    scene.observers = {scope};
     return scene;
 }
 
@@ -89,24 +72,6 @@ std::unique_ptr<Session> fboMrtSession(const std::string& disable, int width = 2
 }
 
 bool drawsReversed(Session& session) { return SessionAccess::device(session).caps().reversed_float_depth; }
-
-std::vector<QueryResult> countEach(Session& session, const Scene& scene, Algorithm algorithm) {
-    REQUIRE(session.setScene(scene).ok());
-    std::vector<QueryResult> results;
-    for (const Observer& observer : scene.observers) {
-        auto r = session.evaluate(observer, algorithm);
-        REQUIRE_MESSAGE(r.ok(), (r.ok() ? "" : r.error().message));
-        results.push_back(*r);
-    }
-    return results;
-}
-
-std::vector<QueryResult> countFrame(Session& session, const Scene& scene, Algorithm algorithm) {
-    REQUIRE(session.setScene(scene).ok());
-    auto frame = session.evaluateFrame(scene.observers, algorithm);
-    REQUIRE_MESSAGE(frame.ok(), (frame.ok() ? "" : frame.error().message));
-    return frame->observers;
-}
 
 // Every target's counts, rectangle and colour difference, or the first that differs.
 std::string firstDifference(const std::vector<QueryResult>& a, const std::vector<QueryResult>& b) {

@@ -16,8 +16,8 @@
 #include <synvis/results.hpp>
 #include <synvis/session.hpp>
 
-#include "examples/synvis/scale_scene.hpp"
 #include "tests/support/every_combination.hpp"
+#include "tests/support/mixed_scale_scene.hpp"
 #include "tests/truth/analytic_truth.hpp"
 
 namespace synvis::testing {
@@ -142,29 +142,11 @@ inline QueryResult requireEvaluate(Session& session, const Observer& observer, A
 // Observers of several sizes (one not square) among walls, boxes as targets, translucent walls and
 // shadows for hazy: the batched frame's tiles and atlas at 4 samples per pixel.
 inline Scene framedScene() {
-    cli::ScaleSceneOptions options;
-    options.observers = 3;
-    options.targets = 8;
+    MixedSceneOptions options;
     options.walls = 10;
-    options.arena_radius = 12.0f;
     options.seed = 11;
-    Result<Scene> made = cli::makeScaleScene(options);
-    REQUIRE(made.ok());
-    Scene scene = std::move(*made);
-    const int sizes[][2] = {{96, 72}, {64, 96}, {80, 80}};
-    for (std::size_t i = 0; i < scene.observers.size(); ++i) {
-        scene.observers[i].width = sizes[i % 3][0];
-        scene.observers[i].height = sizes[i % 3][1];
-    }
-    Material glass;
-    glass.name = "glass";
-    glass.color = {0.7f, 0.85f, 1.0f};
-    glass.alpha = 0.4f;
-    scene.materials.push_back(glass);
-    for (Object& o : scene.objects)
-        if (o.name == "wall 0" || o.name == "wall 3") o.material = int(scene.materials.size()) - 1;
-    scene.lights[1].shadows = true;
-    return scene;
+    options.sizes = {{96, 72}, {64, 96}, {80, 80}};
+    return mixedScaleScene(options);
 }
 
 inline void checkSameTargets(const QueryResult& a, const QueryResult& b, const std::string& what) {
