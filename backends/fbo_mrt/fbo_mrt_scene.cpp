@@ -44,6 +44,7 @@ Status FboMrtDevice::drawScene(rhi::RenderTargetId id, const rhi::ScenePassDesc&
 }
 
 Status FboMrtDevice::drawScenePass(const gl::TargetRecord& rt, GLuint framebuffer, const rhi::ScenePassDesc& pass) {
+    const bool multisampled = framebuffer == rt.multisampled.framebuffer && rt.multisampled.live();
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     // Output 0 (colour) and output 1 (ID) go wherever this target keeps those roles.
     GLenum buffers[2] = {GL_NONE, GL_NONE};
@@ -92,7 +93,16 @@ Status FboMrtDevice::drawScenePass(const gl::TargetRecord& rt, GLuint framebuffe
         }
         gl_.DepthMask(translucent ? GL_FALSE : GL_TRUE);
         gl::applyDrawOverrides(gl_, draw);
+        // Multisampled, a cut-out surface is shaded per sample, so each sample keeps or cuts its own
+        // texel as a ray through it would; every other surface is shaded once per pixel, alike in
+        // the scene pass and alone, and keeps coverage, depth and ID per sample all the same.
+        const bool per_sample = multisampled && caps_.sample_shading && materialOf(draw).alpha_cutoff > 0.0f;
+        if (per_sample) {
+            gl_.Enable(GL_SAMPLE_SHADING);
+            gl_.MinSampleShading(1.0f);
+        }
         drawObjectMesh(draw, shadow_texture != 0);
+        if (per_sample) gl_.Disable(GL_SAMPLE_SHADING);
     }
     gl_.BindVertexArray(0);
     gl_.Disable(GL_SCISSOR_TEST);

@@ -92,6 +92,7 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
     c.depth_buffer_float = atLeast(3, 0) || has("GL_ARB_depth_buffer_float");
     c.texture_multisample = (atLeast(3, 2) || has("GL_ARB_texture_multisample")) && gl.TexImage2DMultisample &&
                             gl.GetMultisamplefv;
+    c.sample_shading = (atLeast(4, 0) || has("GL_ARB_sample_shading")) && gl.MinSampleShading;
 
     c.fixed_function = !c.core_profile && gl.MatrixMode && gl.VertexPointer && gl.Color4ub;
     c.default_framebuffer = context.hasDefaultFramebuffer();

@@ -60,8 +60,10 @@ namespace synvis::gl {
     X(GenerateMipmap) X(DispatchCompute) X(MemoryBarrier)
 
 // GL 4.5 / ARB_clip_control: [0, 1] clip depth for fbo-mrt's reversed float depth. GL 3.2 /
-// ARB_texture_multisample: fbo-mrt's multisampled attachments and where their samples lie.
-#define SYNVIS_GL_FUNCTIONS_4_5(X) X(ClipControl) X(TexImage2DMultisample) X(GetMultisamplefv)
+// ARB_texture_multisample: fbo-mrt's multisampled attachments and where their samples lie; GL 4.0 /
+// ARB_sample_shading: cut-out surfaces shaded per sample there.
+#define SYNVIS_GL_FUNCTIONS_4_5(X) X(ClipControl) X(TexImage2DMultisample) X(GetMultisamplefv) \
+    X(MinSampleShading)
 
 // The entries that make or delete GL objects, each counted in the device's ledger (see Counted*
 // below): X(name, wrapper, counted field).

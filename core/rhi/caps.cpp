@@ -59,6 +59,8 @@ const MaskEntry kMaskEntries[] = {
     // Either one gone takes reversed float depth with it: the device falls back to 24-bit.
     {"clip_control", [](Caps& c) { c.clip_control = false; c.reversed_float_depth = false; }},
     {"depth_buffer_float", [](Caps& c) { c.depth_buffer_float = false; c.reversed_float_depth = false; }},
+    // Gone: multisampled cut-out surfaces (alpha_cutoff) are cut per pixel, not per sample.
+    {"sample_shading", [](Caps& c) { c.sample_shading = false; }},
     // Gone: fbo-mrt supersamples every --samples count on a regular grid instead.
     {"texture_multisample", [](Caps& c) {
          c.texture_multisample = false;

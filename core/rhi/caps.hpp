@@ -28,6 +28,7 @@ struct Caps {
     bool clip_control = false;        // GL 4.5 / ARB_clip_control (glClipControl: [0, 1] clip depth)
     bool depth_buffer_float = false;  // GL 3.0 / ARB_depth_buffer_float (GL_DEPTH_COMPONENT32F)
     bool texture_multisample = false; // GL 3.2 / ARB_texture_multisample (sampler2DMS, texelFetch per sample)
+    bool sample_shading = false;      // GL 4.0 / ARB_sample_shading (a fragment per sample, glMinSampleShading)
     // The device draws scene passes with reversed Z into 32-bit float depth (near at 1, far at 0):
     // set by a back end that does (fbo-mrt, where clip_control and depth_buffer_float are both here).
     bool reversed_float_depth = false;

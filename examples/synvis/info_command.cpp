@@ -52,6 +52,7 @@ std::vector<std::pair<const char*, bool>> capabilityFlags(const Caps& caps) {
             {"clip_control", caps.clip_control},
             {"depth_buffer_float", caps.depth_buffer_float},
             {"texture_multisample", caps.texture_multisample},
+            {"sample_shading", caps.sample_shading},
             {"fixed_function", caps.fixed_function},
             {"default_framebuffer", caps.default_framebuffer}};
 }
