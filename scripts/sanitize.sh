@@ -58,12 +58,13 @@ ctest_run -j"$jobs" -L unit -E '^cli$'
 # context against the truth, the library's contract and misuse, hazy and shadows, the GL 2.1 and
 # 1.5 paths, the capability mask; batched frames through the `synvis run` children of legacy-gl21
 # and capability-mask, which batch by default; levels of detail and apparent contrast, lod-gl and
-# detection-gl; reversed float depth and its read-backs, depth-gl); the rest (frame-gl, reductions-gl,
+# detection-gl; reversed float depth and its read-backs, depth-gl; multisampled textures and the
+# pass that unpacks their samples, samples-gl); the rest (frame-gl, reductions-gl,
 # legacy-gl21-large, bench-gl, cli-gl, raycast-gl, demo) run the same code again with other sizes
 # and front ends, and would more than double the step's time (frame-gl alone: 50 s here, 290 s
 # under ASan).
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest_run -j"$jobs" \
-  -R '^(backends|library-gl|contexts-gl|hazy-gl|legacy-gl21|legacy-gl15|capability-mask|lod-gl|detection-gl|depth-gl)$'
+  -R '^(backends|library-gl|contexts-gl|hazy-gl|legacy-gl21|legacy-gl15|capability-mask|lod-gl|detection-gl|depth-gl|samples-gl)$'
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest_run -R '^cli$'
 tested=$(date +%s)
 

@@ -54,8 +54,8 @@ bool drawn(const PlannedTarget& t) { return t.skip == SkipReason::None && !t.rec
 FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observers, Algorithm algorithm,
                         const PlanOptions& plan) {
     FrameLayout layout;
-    layout.scene_desc = {"scene page", 0, 0, {}, true, false};
-    layout.atlas_desc = {"atlas page", 0, 0, {}, false, false};
+    layout.scene_desc = {"scene page", 0, 0, {}, true, false, {}};
+    layout.atlas_desc = {"atlas page", 0, 0, {}, false, false, {}};
     std::vector<rhi::Rect> regions, rects;
     for (const Observer& observer : observers) {
         ObserverSlot& o = layout.observers.emplace_back();
