@@ -222,6 +222,7 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
     for (std::size_t k = 0; k < self->targets_.size(); ++k)
         self->target_slot_of_object_[std::size_t(self->targets_[k])] = int(k);
     self->bounds_.assign(scene.objects.size(), Bounds{});
+    self->origin_ = options.origin.value_or(scene.observers.empty() ? glm::dvec3(0.0) : scene.observers.front().eye);
     impl.surfaces.assign(scene.objects.size(), SurfaceData{});
 
     const auto newScene = [&] {
@@ -269,15 +270,17 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
             rtcReleaseGeometry(geometry);
             return internalError("embree: allocating the buffers of " + object.name + " failed: " + impl.lastError());
         }
-        // World space, transformed in double and stored in float, as GL receives the vertices.
+        // World space, transformed in double, taken relative to the origin in double, and only then
+        // stored in float, as GL receives its eye-relative matrices.
         const glm::dmat4 model(object.model);
         Bounds& box = self->bounds_[std::size_t(i)];
         for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
             const glm::dvec4 world = model * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
             const glm::dvec3 p = glm::dvec3(world) / world.w;
-            vertices[3 * v + 0] = float(p.x);
-            vertices[3 * v + 1] = float(p.y);
-            vertices[3 * v + 2] = float(p.z);
+            const glm::dvec3 stored = p - self->origin_;
+            vertices[3 * v + 0] = float(stored.x);
+            vertices[3 * v + 1] = float(stored.y);
+            vertices[3 * v + 2] = float(stored.z);
             box.low = box.empty ? p : glm::min(box.low, p);
             box.high = box.empty ? p : glm::max(box.high, p);
             box.empty = false;

@@ -13,6 +13,7 @@
 //   looked for, not something looked through).
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct EmbreeSceneOptions {
     // false: plain geometry, every surface opaque and whole (no cut-outs, no translucency), for
     // truths that are about geometry alone.
     bool honour_materials = true;
+    // Where the float geometry's zero lies in the world: every vertex is stored as (world - origin),
+    // formed in double, so a scene moved by a geocentric offset keeps float's precision where it
+    // matters. Unset: the first observer's eye (the world's zero for a scene without observers).
+    std::optional<glm::dvec3> origin;
 };
 
 class EmbreeScene {
@@ -63,7 +68,10 @@ public:
     const Scene& scene() const { return scene_; }
     const std::vector<int>& targets() const { return targets_; }  // Scene::targetIndices()
     int targetSlot(int object_index) const;                       // index into targets(), -1 if none
-    const Bounds& bounds(int object_index) const { return bounds_[std::size_t(object_index)]; }
+    const Bounds& bounds(int object_index) const { return bounds_[std::size_t(object_index)]; }  // world, double
+    // The world point the geometry is stored relative to (EmbreeSceneOptions::origin): a ray from a
+    // world point p starts at float(p - origin()).
+    const glm::dvec3& origin() const { return origin_; }
     bool hasTranslucency() const { return has_translucency_; }
     bool packetsSupported(int width) const;  // Embree's native 4-/8-/16-wide packets
 
@@ -82,6 +90,7 @@ private:
     std::vector<int> targets_;
     std::vector<int> target_slot_of_object_;
     std::vector<Bounds> bounds_;
+    glm::dvec3 origin_{0.0};
     bool has_translucency_ = false;
     std::unique_ptr<Impl> impl_;
 };

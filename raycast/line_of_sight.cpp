@@ -66,7 +66,7 @@ std::vector<LineOfSightTarget> lineOfSight(const EmbreeScene& scene, const Obser
         for (int i = 0; i < 8 && !box.empty; ++i) far_depth = std::max(far_depth, view.depthOf(corner(box, i)));
         for (const glm::dvec3& direction : lineOfSightDirections(box, observer, test.rays)) {
             RaySpec ray;
-            ray.origin = glm::vec3(view.eye());
+            ray.origin = glm::vec3(view.eye() - scene.origin());
             ray.direction = glm::vec3(direction);  // view-axis component 1: t is depth
             ray.t_near = 0.0f;
             ray.t_far = float(far_depth * (1.0 + 1e-6));

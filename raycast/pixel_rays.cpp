@@ -45,7 +45,7 @@ Result<PixelRayResult> castPixelRays(const EmbreeScene& scene, const Observer& o
             return badInput("raycast: a sample position lies outside [0, 1) x [0, 1) of its pixel");
 
     const auto started = std::chrono::steady_clock::now();
-    const ViewRays view(observer);
+    const ViewRays view(observer, scene.origin());
     const int s = options.supersampling;
     // Rows of samples: s per pixel row on the regular grid, s samples each per pixel; with listed
     // positions one row per position, one sample each per pixel.

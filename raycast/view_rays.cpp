@@ -7,9 +7,10 @@
 
 namespace synvis::raycast {
 
-ViewRays::ViewRays(const Observer& observer)
+ViewRays::ViewRays(const Observer& observer, const glm::dvec3& origin)
     : eye_(observer.eye), width_(observer.width), height_(observer.height), near_(observer.near_plane),
       far_(observer.far_plane) {
+    origin_ = origin;
     const glm::dmat4 view = glm::lookAt(glm::dvec3(observer.eye), glm::dvec3(observer.look_at), glm::dvec3(observer.up));
     const glm::dmat4 projection = glm::perspective(glm::radians(double(observer.fov_y_deg)),
                                                    double(width_) / double(height_), near_, far_);
@@ -28,7 +29,7 @@ glm::dvec3 ViewRays::direction(double px, double py) const {
 
 RaySpec ViewRays::through(double px, double py) const {
     RaySpec ray;
-    ray.origin = glm::vec3(eye_);
+    ray.origin = glm::vec3(eye_ - origin_);
     ray.direction = glm::vec3(direction(px, py));
     ray.t_near = float(near_);
     ray.t_far = float(far_);

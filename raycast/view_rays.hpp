@@ -19,7 +19,9 @@ struct PixelRect {
 
 class ViewRays {
 public:
-    explicit ViewRays(const Observer& observer);
+    // `origin`: the world point the rays' scene is stored relative to (EmbreeScene::origin()); the
+    // rays start at float(eye - origin), their directions are the world's.
+    explicit ViewRays(const Observer& observer, const glm::dvec3& origin = glm::dvec3(0.0));
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -41,6 +43,7 @@ public:
 
 private:
     glm::dvec3 eye_, forward_, right_, up_;
+    glm::dvec3 origin_{0.0};
     double x_scale_ = 1.0, y_scale_ = 1.0;  // projection[0][0] and [1][1]
     int width_ = 1, height_ = 1;
     double near_ = 0.1, far_ = 1.0;

@@ -104,7 +104,7 @@ TEST_SUITE("samples-gl") {
                         options.sample_pattern = SamplePattern::Multisample;
                         options.reduction = *parseReduction(reduction);
                         Result<QueryResult> result = session->evaluate(observer, algorithm, options);
-                        REQUIRE_MESSAGE(result.ok(), what, ": ", result.error().message);
+                        REQUIRE_MESSAGE(result.ok(), what, ": ", (result.ok() ? "" : result.error().message));
                         REQUIRE(result->targets.size() == 1);
                         const TargetResult& box = result->targets.front();
                         INFO(what, ": total ", box.total, " (truth ", total, "), visible ", box.visible, " (truth ",
@@ -127,7 +127,7 @@ TEST_SUITE("samples-gl") {
                     frame.samples = pattern.samples;
                     frame.sample_pattern = SamplePattern::Multisample;
                     Result<FrameResult> batched = session->evaluateFrame(scene.observers, algorithm, frame);
-                    REQUIRE_MESSAGE(batched.ok(), batched.error().message);
+                    REQUIRE_MESSAGE(batched.ok(), (batched.ok() ? "" : batched.error().message));
                     CHECK(batched->batched);
                     const TargetResult& box = batched->observers.front().targets.front();
                     INFO(setup.context, " ", setup.disable, " batched ", algorithmName(algorithm), ": ", box.total, "/",
@@ -155,8 +155,8 @@ TEST_SUITE("samples-gl") {
                 one_by_one.batch = false;
                 Result<FrameResult> a = session->evaluateFrame(scene.observers, algorithm, batched);
                 Result<FrameResult> b = session->evaluateFrame(scene.observers, algorithm, one_by_one);
-                REQUIRE_MESSAGE(a.ok(), what, ": ", a.error().message);
-                REQUIRE_MESSAGE(b.ok(), what, ": ", b.error().message);
+                REQUIRE_MESSAGE(a.ok(), what, ": ", (a.ok() ? "" : a.error().message));
+                REQUIRE_MESSAGE(b.ok(), what, ": ", (b.ok() ? "" : b.error().message));
                 CHECK(a->batched);
                 REQUIRE(a->observers.size() == b->observers.size());
                 std::uint64_t total = 0, visible = 0, hazy = 0;
@@ -211,7 +211,7 @@ TEST_SUITE("samples-gl") {
             CHECK_FALSE(session->evaluateFrame(scene.observers, Algorithm::FalseColor, frame).ok());
             options.sample_pattern = SamplePattern::Auto;
             Result<QueryResult> grid = session->evaluate(observer, Algorithm::FalseColor, options);
-            REQUIRE_MESSAGE(grid.ok(), grid.error().message);
+            REQUIRE_MESSAGE(grid.ok(), (grid.ok() ? "" : grid.error().message));
             CHECK(grid->sample_pattern == "grid");
             CHECK(grid->targets.front().total == BoxView::total(4));
             CHECK(grid->targets.front().visible == BoxView::visible(4));
@@ -224,7 +224,7 @@ TEST_SUITE("samples-gl") {
             QueryOptions options;
             options.samples = n;
             Result<QueryResult> grid = session->evaluate(observer, Algorithm::FalseColor, options);
-            REQUIRE_MESSAGE(grid.ok(), grid.error().message);
+            REQUIRE_MESSAGE(grid.ok(), (grid.ok() ? "" : grid.error().message));
             CHECK(grid->sample_pattern == "grid");
             CHECK(grid->targets.front().total == BoxView::total(n));
         }

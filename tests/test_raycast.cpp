@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "examples/synvis/accuracy_suite.hpp"
 #include "raycast/embree_scene.hpp"
 #include "raycast/line_of_sight.hpp"
 #include "raycast/pixel_rays.hpp"
@@ -246,6 +247,51 @@ TEST_CASE("synvis bench accuracy: bad lists are exit 2 with a message") {
     const synvis::testing::CliRun bad_backend = runCli("bench accuracy --quick --backends fbo-mrt,vulkan");
     CHECK(bad_backend.exit_code == 2);
     CHECK(bad_backend.err.find("'vulkan' is not a back end") != std::string::npos);
+}
+
+TEST_CASE("rays through a scene moved by a geocentric offset count what they count at the origin; in world float they do not") {
+    // The bench's far figures (150 to 1800 units out, two half behind walls): moved by 3.4e7 m on each
+    // axis (whole metres, exact in double); float's steps there are 4 m, coarser than the figures.
+    std::vector<std::string> skipped;
+    std::vector<synvis::cli::AccuracyScene> suite = synvis::cli::accuracySuite({}, skipped);
+    const synvis::Scene* far = nullptr;
+    for (const synvis::cli::AccuracyScene& s : suite)
+        if (s.name == "far") far = &s.scene;
+    REQUIRE(far != nullptr);
+    const glm::dvec3 offset(3.4e7, -3.4e7, 3.4e7);
+    synvis::Scene moved = *far;
+    for (synvis::Object& o : moved.objects) o.model[3] += glm::dvec4(offset, 0.0);
+    for (synvis::Observer& o : moved.observers) o.eye += offset, o.look_at += offset;
+    synvis::Observer view = far->observers.front(), moved_view = moved.observers.front();
+    view.width = view.height = moved_view.width = moved_view.height = 256;
+    raycast::PixelRayOptions options;
+    options.supersampling = 2;
+    const auto count = [&](const synvis::Scene& scene, const synvis::Observer& observer,
+                           const raycast::EmbreeSceneOptions& scene_options) {
+        auto built = raycast::EmbreeScene::build(scene, scene_options);
+        REQUIRE_MESSAGE(built.ok(), (built.ok() ? "" : built.error().message));
+        auto counted = raycast::castPixelRays(**built, observer, options);
+        REQUIRE_MESSAGE(counted.ok(), (counted.ok() ? "" : counted.error().message));
+        return counted->targets;
+    };
+    const auto at_origin = count(*far, view, {});
+    const auto there = count(moved, moved_view, {});
+    raycast::EmbreeSceneOptions world_float;
+    world_float.origin = glm::dvec3(0.0);  // the world itself in float: what the peer did before
+    const auto in_float = count(moved, moved_view, world_float);
+    REQUIRE(at_origin.size() == 4);
+    REQUIRE(there.size() == at_origin.size());
+    int differ_in_float = 0;
+    for (std::size_t k = 0; k < at_origin.size(); ++k) {
+        INFO(at_origin[k].name, ": origin ", at_origin[k].total, "/", at_origin[k].clear, ", moved ", there[k].total, "/",
+             there[k].clear, ", moved in world float ", in_float[k].total, "/", in_float[k].clear);
+        CHECK(at_origin[k].total > 0);
+        CHECK(there[k].total == at_origin[k].total);
+        CHECK(there[k].clear == at_origin[k].clear);
+        CHECK(there[k].reached == at_origin[k].reached);
+        differ_in_float += in_float[k].total != at_origin[k].total || in_float[k].clear != at_origin[k].clear;
+    }
+    CHECK(differ_in_float > 0);  // the control: float's 4 m steps out there move the faces
 }
 
 }  // TEST_SUITE("raycast")

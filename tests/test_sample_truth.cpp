@@ -49,11 +49,11 @@ void checkAgainstRays(Session& session, const cli::AccuracyScene& scene, const S
     Observer observer = scene.scene.observers.front();
     observer.width = observer.height = size;
     auto built = raycast::EmbreeScene::build(scene.scene);
-    REQUIRE_MESSAGE(built.ok(), built.error().message);
+    REQUIRE_MESSAGE(built.ok(), (built.ok() ? "" : built.error().message));
     raycast::PixelRayOptions options = sampling.rays;
     options.whole_view = false;
     auto rays = raycast::castPixelRays(**built, observer, options);
-    REQUIRE_MESSAGE(rays.ok(), rays.error().message);
+    REQUIRE_MESSAGE(rays.ok(), (rays.ok() ? "" : rays.error().message));
     REQUIRE(session.setScene(scene.scene).ok());
     for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Hazy}) {
         const std::string algorithm_name = algorithmName(algorithm);  // INFO keeps a reference
@@ -61,7 +61,7 @@ void checkAgainstRays(Session& session, const cli::AccuracyScene& scene, const S
         query.samples = sampling.samples;
         query.sample_pattern = sampling.pattern;
         Result<QueryResult> counted = session.evaluate(observer, algorithm, query);
-        REQUIRE_MESSAGE(counted.ok(), counted.error().message);
+        REQUIRE_MESSAGE(counted.ok(), (counted.ok() ? "" : counted.error().message));
         REQUIRE(counted->targets.size() == rays->targets.size());
         for (std::size_t k = 0; k < rays->targets.size(); ++k) {
             const raycast::PixelRayTarget& truth = rays->targets[k];

@@ -160,8 +160,8 @@ TEST_SUITE("samples-gl") {
                 one_by_one.batch = false;
                 Result<FrameResult> a = session->evaluateFrame(scene.observers, algorithm, batched);
                 Result<FrameResult> b = session->evaluateFrame(scene.observers, algorithm, one_by_one);
-                REQUIRE_MESSAGE(a.ok(), what, ": ", a.error().message);
-                REQUIRE_MESSAGE(b.ok(), what, ": ", b.error().message);
+                REQUIRE_MESSAGE(a.ok(), what, ": ", (a.ok() ? "" : a.error().message));
+                REQUIRE_MESSAGE(b.ok(), what, ": ", (b.ok() ? "" : b.error().message));
                 CHECK(a->batched);
                 CHECK_FALSE(b->batched);
                 REQUIRE(a->observers.size() == b->observers.size());

@@ -135,7 +135,7 @@ inline std::vector<std::pair<std::string, std::string>> backendsHere() {
 inline QueryResult requireEvaluate(Session& session, const Observer& observer, Algorithm algorithm, const QueryOptions& options,
                             const std::string& what) {
     Result<QueryResult> result = session.evaluate(observer, algorithm, options);
-    REQUIRE_MESSAGE(result.ok(), what, ": ", result.error().message);
+    REQUIRE_MESSAGE(result.ok(), what, ": ", (result.ok() ? "" : result.error().message));
     return *result;
 }
 

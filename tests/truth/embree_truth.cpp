@@ -17,7 +17,7 @@ namespace {
 // Geometry ID of the first hit (an object index), -1 when none.
 int firstHit(const raycast::EmbreeScene& rays, int target_slot, const Ray& ray, float t_near, float t_far) {
     raycast::RaySpec spec;
-    spec.origin = glm::vec3(ray.origin);
+    spec.origin = glm::vec3(glm::dvec3(ray.origin) - rays.origin());  // the scene's float space
     spec.direction = glm::vec3(ray.direction);
     spec.t_near = t_near;
     spec.t_far = t_far;
