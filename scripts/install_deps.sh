@@ -4,6 +4,8 @@ set -euo pipefail
 packages=(g++ cmake make pkg-config libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
           libglfw3-dev libx11-dev libglx-dev libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
           libcli11-dev doctest-dev libembree-dev libmeshoptimizer-dev xvfb xauth gnuplot-nox
+          python3 python3-jsonschema  # the schema tests (docs/schema)
+          slurm-wlm munge  # the slurm test: a single-node Slurm on this machine
           clang libclang-rt-14-dev ninja-build)  # the last three: scripts/sanitize.sh (ASan, UBSan, libFuzzer)
 missing=()
 for p in "${packages[@]}"; do

@@ -23,6 +23,11 @@ endif()
 
 include(register_tests.cmake)
 include(package_tests.cmake)
+# Entries beyond the doctest binary, each in its own file: the guide's links, the JSON Schemas
+# against the reader and real output, and a real single-node Slurm run of the README's array script.
+include(docs_tests.cmake OPTIONAL)
+include(schema_tests.cmake OPTIONAL)
+include(slurm_tests.cmake OPTIONAL)
 
 # No test reads the developer's own calibration cache: `auto` takes the documented default table
 # unless a test writes a calibration of its own.

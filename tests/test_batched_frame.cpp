@@ -192,9 +192,9 @@ TEST_SUITE("frame-gl") {
 
     TEST_CASE("figures of thousands of triangles: batched equals one at a time in every algorithm") {
         SKIP_WITHOUT_GL();
-        const std::vector<std::string> models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/../shared/models");
+        const std::vector<std::string> models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/data/models");
         if (models.empty()) {
-            MESSAGE("not tested: no models in ../shared/models");
+            MESSAGE("not tested: no models in data/models");
             return;
         }
         cli::ScaleSceneOptions options;

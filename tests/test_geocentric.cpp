@@ -86,8 +86,8 @@ Scene figuresScene() {
     options.walls = 8;
     options.width = options.height = 192;
     options.arena_radius = 10.0f;
-    options.target_models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/../shared/models");
-    REQUIRE_MESSAGE(!options.target_models.empty(), "../shared/models has no figures");
+    options.target_models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/data/models");
+    REQUIRE_MESSAGE(!options.target_models.empty(), "data/models has no figures");
     auto scene = cli::makeScaleScene(options);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error().message));
     scene->lights[1].shadows = true;

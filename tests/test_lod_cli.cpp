@@ -18,7 +18,7 @@ using synvis::testing::shellQuoted;
 
 namespace {
 
-const std::string kBunny = SYNVIS_SOURCE_DIR "/../shared/models/stanford-bunny.obj";
+const std::string kBunny = SYNVIS_SOURCE_DIR "/data/models/stanford-bunny.obj";
 
 // The bunny 4 m tall, half behind a wall, 60 m out: 40 pixels tall at 256 x 256.
 std::string bunnyScene() {

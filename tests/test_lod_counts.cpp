@@ -23,7 +23,7 @@ using namespace synvis;
 
 namespace {
 
-// Figures from ../shared/models (the bunny of 69,000 triangles among them) before walls, seen by
+// Figures from data/models (the bunny of 69,000 triangles among them) before walls, seen by
 // two observers from 15 to 40 m: 10 to 40 pixels tall at 256 x 256.
 Result<Scene> figureScene() {
     cli::ScaleSceneOptions options;
@@ -32,9 +32,9 @@ Result<Scene> figureScene() {
     options.walls = 12;
     options.width = options.height = 256;
     options.arena_radius = 16.0f;
-    options.target_models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/../shared/models");
+    options.target_models = cli::scaleSceneModels(SYNVIS_SOURCE_DIR "/data/models");
     options.seed = 5;
-    if (options.target_models.empty()) return badInput("no models in ../shared/models");
+    if (options.target_models.empty()) return badInput("no models in data/models");
     return cli::makeScaleScene(options);
 }
 

@@ -21,7 +21,7 @@ using namespace synvis;
 
 namespace {
 
-const std::string kModelDir = SYNVIS_SOURCE_DIR "/../shared/models";
+const std::string kModelDir = SYNVIS_SOURCE_DIR "/data/models";
 
 glm::dvec3 vertex(const MeshData& mesh, const std::vector<std::uint32_t>& indices, std::size_t i) {
     return glm::dvec3(mesh.positions[indices[i]]);

@@ -25,7 +25,7 @@ using synvis::testing::Evaluation;
 
 namespace {
 
-const std::string kModelDir = SYNVIS_SOURCE_DIR "/../shared/models";
+const std::string kModelDir = SYNVIS_SOURCE_DIR "/data/models";
 
 bool fileExists(const std::string& path) {
     struct stat info;

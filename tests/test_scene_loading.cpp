@@ -50,7 +50,7 @@ struct TempDir {
     }
 };
 
-fs::path modelsDir() { return fs::path(SYNVIS_SOURCE_DIR "/../shared/models"); }
+fs::path modelsDir() { return fs::path(SYNVIS_SOURCE_DIR "/data/models"); }
 
 bool near3(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) { return glm::length(a - b) <= eps; }
 
@@ -388,7 +388,7 @@ TEST_CASE("optional keys take their documented defaults") {
     CHECK(unlit->materials[0].alpha == 1.0f);
 }
 
-// --- models from ../shared/models ---------------------------------------------------------------
+// --- models from data/models ---------------------------------------------------------------
 
 TEST_CASE("shared models: spot with its texture, the Stanford bunny") {
     const fs::path models = modelsDir();

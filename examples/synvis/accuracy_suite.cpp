@@ -141,7 +141,7 @@ std::vector<AccuracyScene> accuracySuite(const SuiteOptions& options, std::vecto
         skipped.push_back("effects: " + effects.error().message);
     }
     if (options.models_dir.empty()) {
-        skipped.push_back("models: ../shared/models not found (give --models DIR)");
+        skipped.push_back("models: data/models not found (give --models DIR)");
     } else if (Result<Scene> models = modelScene(options.models_dir); models) {
         suite.push_back({"models", std::move(*models)});
     } else {

@@ -1,6 +1,6 @@
 // The scenes `synvis bench accuracy` measures: partly hidden, far and small, behind a translucent
 // pane and a cut-out net, the default scene, and real meshes. Built in code, except the effects scene
-// (docs/scenes/effects.json) and the meshes (../shared/models), which are read where found.
+// (docs/scenes/effects.json) and the meshes (data/models), which are read where found.
 #pragma once
 #include <string>
 #include <vector>

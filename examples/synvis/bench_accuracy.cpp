@@ -64,7 +64,7 @@ constexpr const char* kHelpFooter = R"(The scenes (examples/synvis/accuracy_suit
   far      four figures 150 to 1800 units away, two partly behind walls (small and sub-pixel targets)
   effects  docs/scenes/effects.json: in the open, behind glass, behind a cut-out net, mostly behind a
            wall, behind a screen of the target's own colour
-  models   the Stanford bunny behind a crate and the textured Spot behind a fence (../shared/models)
+  models   the Stanford bunny behind a crate and the textured Spot behind a fence (data/models)
   (--quick: the default scene only)
 What is measured:
   Truth, per target: Embree rays through a 4 x 4 grid of sample points in every pixel at the finest
@@ -553,7 +553,7 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
     app->add_option("--data", storage.data_dir, "Directory holding effects.json [default: docs/scenes of the source tree]")
         ->type_name("DIR");
     app->add_option("--models", storage.models_dir,
-                    "Directory holding stanford-bunny.obj, spot.obj, spot_texture.png [default: ../shared/models]")
+                    "Directory holding stanford-bunny.obj, spot.obj, spot_texture.png [default: data/models of the source tree]")
         ->type_name("DIR");
     app->add_option_function<std::string>(
            "--lod-errors",
@@ -622,7 +622,7 @@ int accuracyCommand(const AccuracyOptions& given) {
     const std::filesystem::path repo = suite_options.scenes_dir.empty()
                                            ? exe_dir / ".."
                                            : std::filesystem::path(suite_options.scenes_dir) / ".." / "..";
-    suite_options.models_dir = findDirectory(options.models_dir, {repo / ".." / "shared" / "models"}, "spot.obj");
+    suite_options.models_dir = findDirectory(options.models_dir, {repo / "data" / "models", std::filesystem::current_path() / "data" / "models"}, "spot.obj");
     std::vector<std::string> skipped;
     const std::vector<AccuracyScene> suite = accuracySuite(suite_options, skipped);
     for (const std::string& line : skipped) printMessage("warning: scene left out: " + line);

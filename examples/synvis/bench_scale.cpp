@@ -39,7 +39,7 @@ struct ScaleOptions {
     double one_by_one_budget_s = 20;
     int walls = 40;
     std::string targets_mesh = "box";
-    std::string models_dir = "../shared/models";
+    std::string models_dir = "data/models";  // relative to the working directory: run from the source tree, or give --models
     std::vector<std::string> only;  // "16x16x256": observers x targets x side, instead of the grid
     double lod_error_px = 0.5;  // the LOD columns' bound; 0: none measured
 };
@@ -159,6 +159,17 @@ CLI::App* addScaleCommand(CLI::App& parent, ScaleOptions*& options) {
     return c;
 }
 
+// The default, data/models, is read from the working directory, else from the source tree the binary
+// was built in (build directories sit in the repository root).
+static std::string resolveModelsDir(const std::string& given) {
+    std::error_code error;
+    if (given != "data/models" || std::filesystem::exists(given, error)) return given;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) return given;
+    const std::filesystem::path beside = self.parent_path() / ".." / "data" / "models";
+    return std::filesystem::exists(beside, error) ? beside.lexically_normal().string() : given;
+}
+
 int scaleCommand(const ScaleOptions& given) {
     ScaleOptions o = given;
     if (o.quick) o.frames = 1;
@@ -169,6 +180,7 @@ int scaleCommand(const ScaleOptions& given) {
     measure.one_by_one_budget_ms = o.one_by_one_budget_s * 1000.0;
     measure.lod_error_px = o.lod_error_px;
     if (o.targets_mesh == "models") {
+        o.models_dir = resolveModelsDir(o.models_dir);
         // One OBJ file: every figure is that mesh (the bunny for L1 and L2).
         measure.target_models = std::filesystem::is_regular_file(o.models_dir) ? std::vector<std::string>{o.models_dir}
                                                                                : scaleSceneModels(o.models_dir);

@@ -23,7 +23,7 @@ struct ScaleSceneOptions {
 
 Result<Scene> makeScaleScene(const ScaleSceneOptions& options);
 
-// The meshes of ../shared/models that a scale scene can stand up as figures, where `dir` has them.
+// The meshes of data/models that a scale scene can stand up as figures, where `dir` has them.
 std::vector<std::string> scaleSceneModels(const std::string& dir);
 
 }  // namespace synvis::cli
