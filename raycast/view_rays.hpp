@@ -1,4 +1,4 @@
-// Rays through an observer's window, following DESIGN.md's camera contract: view =
+// Rays through an observer's window, following docs/design.md's camera contract: view =
 // glm::lookAt(eye, look_at, up), projection = glm::perspective(fov_y, width / height, near, far), pixel
 // (x, y) sampled at (x + 0.5, y + 0.5) with y = 0 the bottom row. Evaluated in double precision.
 #pragma once

@@ -1,12 +1,22 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages synvis builds and tests with, when any is missing.
+# Installs the Debian 12 packages synvis needs, when any is missing.
+#   scripts/install_deps.sh run    what the library and the `synvis` command line build with
+#   scripts/install_deps.sh test   that, and what the tests, the demo and CI's sanitizer step add
+# (the default is test). Nothing is installed when everything is there already.
 set -euo pipefail
-packages=(g++ cmake make pkg-config libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
-          libglfw3-dev libx11-dev libglx-dev libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
-          libcli11-dev doctest-dev libembree-dev libmeshoptimizer-dev xvfb xauth gnuplot-nox
-          python3 python3-jsonschema  # the schema tests (docs/schema)
-          slurm-wlm munge  # the slurm test: a single-node Slurm on this machine
-          clang libclang-rt-14-dev ninja-build)  # the last three: scripts/sanitize.sh (ASan, UBSan, libFuzzer)
+what=${1:-test}
+run_packages=(g++ cmake make pkg-config libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev
+              libglfw3-dev libx11-dev libglx-dev libglm-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+              libcli11-dev libembree-dev libmeshoptimizer-dev)
+test_packages=(doctest-dev xvfb xauth gnuplot-nox
+               python3 python3-jsonschema  # the schema tests (docs/schema)
+               slurm-wlm munge             # the slurm test: a single-node Slurm on this machine
+               clang libclang-rt-14-dev ninja-build)  # scripts/sanitize.sh (ASan, UBSan, libFuzzer)
+case "$what" in
+  run) packages=("${run_packages[@]}") ;;
+  test) packages=("${run_packages[@]}" "${test_packages[@]}") ;;
+  *) echo "usage: scripts/install_deps.sh [run|test]" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,15 +1,13 @@
 #!/usr/bin/env bash
-# Builds synvis and runs every test; the GLFW tests get an X server from xvfb-run. Then the sanitizer
-# step (scripts/sanitize.sh).
+# Builds synvis with its tests and runs them, as many at a time as there are cores (ctest -j); the
+# GLFW and demo tests get an X server from xvfb-run. Extra arguments go to ctest (-L unit, -R NAME).
+# CI's sanitizer and fuzz step is scripts/sanitize.sh, run after this by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/build.sh
-(
-  cd build
-  if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
-    exec xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure
-  fi
-  exec ctest --output-on-failure
-)
-# Then the same code under ASan and UBSan, and the fuzz targets (build-asan/; about 10 minutes here).
-exec scripts/sanitize.sh
+scripts/build.sh all
+cd build
+ctest_args=(--output-on-failure -j"$(nproc)" "$@")
+if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" ctest "${ctest_args[@]}"
+fi
+exec ctest "${ctest_args[@]}"

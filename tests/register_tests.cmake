@@ -1,5 +1,5 @@
 # One ctest entry per doctest test suite, so a failure names its area and suites run apart. Every
-# entry has a label saying its tier (DESIGN.md, "Tests in two tiers"):
+# entry has a label saying its tier (docs/design.md, "Tests in two tiers"):
 #   unit  needs no GL context: `ctest -L unit` passes on a machine with no GL at all;
 #   gl    needs one: each case skips, naming what is missing, where none can be made here.
 # An area with both tiers has two suites, NAME (unit) and NAME-gl. A run whose every case skipped

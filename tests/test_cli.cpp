@@ -117,7 +117,7 @@ std::string validScene(const std::string& meshes_extra = "", const std::string& 
 })";
 }
 
-// The result object of DESIGN.md's --json schema, checked key by key.
+// The result object of docs/design.md's --json schema, checked key by key.
 void checkResultSchema(const nlohmann::json& result) {
     REQUIRE(result.is_object());
     const std::vector<std::string> keys = {"observer", "algorithm", "backend",  "context", "reduction",
@@ -136,7 +136,7 @@ void checkResultSchema(const nlohmann::json& result) {
     for (const nlohmann::json& target : result["targets"]) {
         INFO("target: " << target.dump());
         REQUIRE(target.is_object());
-        // DESIGN.md's nine keys and depth_resolution_m, then only the detection keys synvis/detection.hpp
+        // docs/design.md's nine keys and depth_resolution_m, then only the detection keys synvis/detection.hpp
         // adds and depth_ambiguous_reason with that status.
         REQUIRE(target.contains("depth_resolution_m"));
         CHECK((target["depth_resolution_m"].is_null() || target["depth_resolution_m"].get<double>() > 0.0));
@@ -262,7 +262,7 @@ TEST_CASE("finaliseCounts fills hidden, the fractions and the status") {
     CHECK(huge.hidden == (std::uint64_t(1) << 39) + 2);
 }
 
-TEST_CASE("toJson writes DESIGN.md's schema") {
+TEST_CASE("toJson writes docs/design.md's schema") {
     const synvis::QueryResult result = handMadeResult();
     const nlohmann::json j = nlohmann::json::parse(synvis::toJson(result));
     checkResultSchema(j);

@@ -1,4 +1,4 @@
-// The built-in default scene (DESIGN.md's thesis scene) against one Embree ray per pixel centre,
+// The built-in default scene (docs/design.md's thesis scene) against one Embree ray per pixel centre,
 // through the same observer. Pixels allowed to differ from the truth: those whose five rays (centre
 // and +-0.02 px in x and y) disagree, i.e. centres on an edge that GL's tie-breaking decides.
 #include <doctest/doctest.h>

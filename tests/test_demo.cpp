@@ -198,7 +198,7 @@ TEST_SUITE("demo") {
         CHECK(demo_figure.hazy == cli_figure.hazy);
         CHECK(demo_figure.hidden == cli_figure.hidden);
         REQUIRE(cli_figure.total > 0);
-        CHECK(cli_figure.hidden > 0);  // the scene at eye x 5 as DESIGN.md describes it: partly hidden
+        CHECK(cli_figure.hidden > 0);  // the scene at eye x 5 as docs/design.md describes it: partly hidden
 
         Picture picture;
         auto loaded = synvis::loadImageRgba8(shot.string());

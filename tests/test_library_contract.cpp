@@ -1,4 +1,4 @@
-// What the public surface promises a host: target statuses spelled as DESIGN.md spells them, the
+// What the public surface promises a host: target statuses spelled as docs/design.md spells them, the
 // README's example is the file CI builds, the library never writes to stdout or stderr itself, and
 // setScene keeps the scene so that nothing the caller frees can dangle.
 #include <doctest/doctest.h>
@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace synvis;
 
-// DESIGN.md's statuses, written out here rather than taken from the library.
+// docs/design.md's statuses, written out here rather than taken from the library.
 const std::vector<std::pair<TargetStatus, std::string>> kStatuses = {
     {TargetStatus::Ok, "ok"},
     {TargetStatus::NotInView, "not_in_view"},

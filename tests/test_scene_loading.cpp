@@ -56,7 +56,7 @@ bool near3(glm::vec3 a, glm::vec3 b, float eps = 1e-5f) { return glm::length(a -
 
 glm::vec3 transformPoint(const glm::mat4& m, glm::vec3 p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
 
-// A valid scene using only primitives, after DESIGN.md's example; bad-input tests break one thing.
+// A valid scene using only primitives, after docs/design.md's example; bad-input tests break one thing.
 json baseScene() {
     return json::parse(R"({
       "synvis_scene": 1,

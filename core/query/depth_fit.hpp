@@ -1,5 +1,5 @@
 // The depth range a query draws with: the observer's near and far pulled in to what is drawn, so a
-// scope's near of 1 cm costs no depth precision where nothing is that close (DESIGN.md: the planner
+// scope's near of 1 cm costs no depth precision where nothing is that close (docs/design.md: the planner
 // may draw with a tighter near/far, which changes no coverage, only depth precision).
 #pragma once
 #include <string>

@@ -185,7 +185,7 @@ void planBlending(PassPlan& plan, const Scene& scene, Algorithm algorithm) {
 }
 
 // Every opaque object with triangles, in view or not: a caster outside the frustum still shades
-// what is in it. Translucent surfaces cast no shadows (DESIGN.md, Counts).
+// what is in it. Translucent surfaces cast no shadows (docs/design.md, Counts).
 std::vector<int> shadowCasters(const Scene& scene, const std::vector<Placement>& placed) {
     std::vector<int> casters;
     for (int i = 0; i < int(scene.objects.size()); ++i)

@@ -47,7 +47,7 @@ nlohmann::ordered_json orNull(const std::optional<T>& value) {
     return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-// Keys after DESIGN.md's: the apparent contrast and the detection model's answer (synvis/detection.hpp).
+// Keys after docs/design.md's: the apparent contrast and the detection model's answer (synvis/detection.hpp).
 void addDetectionKeys(nlohmann::ordered_json& j, const TargetResult& target) {
     if (target.contrast) {
         const ApparentContrast& c = *target.contrast;
@@ -79,7 +79,7 @@ void addDetectionKeys(nlohmann::ordered_json& j, const TargetResult& target) {
                              {"draw", d.draw}};
 }
 
-// ordered_json keeps DESIGN.md's key order, so the output reads like the documented schema.
+// ordered_json keeps docs/design.md's key order, so the output reads like the documented schema.
 nlohmann::ordered_json targetObject(const TargetResult& target) {
     nlohmann::ordered_json j;
     j["name"] = target.name;
@@ -91,7 +91,7 @@ nlohmann::ordered_json targetObject(const TargetResult& target) {
     j["hazy_fraction"] = target.hazy_fraction;
     j["mean_color_difference"] = target.mean_color_difference;
     j["status"] = to_string(target.status);
-    // After DESIGN.md's keys: how finely depth resolved the target, null where no pass ran.
+    // After docs/design.md's keys: how finely depth resolved the target, null where no pass ran.
     j["depth_resolution_m"] =
         target.depth_resolution_m > 0.0 ? nlohmann::ordered_json(target.depth_resolution_m) : nlohmann::ordered_json(nullptr);
     if (target.status == TargetStatus::DepthAmbiguous) j["depth_ambiguous_reason"] = target.depth_ambiguous_reason;

@@ -40,7 +40,7 @@ public:
     virtual bool drawableBindsToTexture() const { return false; }
 };
 
-// One row per provider: DESIGN.md's creator table.
+// One row per provider: docs/design.md's creator table.
 struct ContextProviderInfo {
     const char* name;
     const char* summary;

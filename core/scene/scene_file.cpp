@@ -1,4 +1,4 @@
-// Scene file reader. Keys and their defaults when left out (DESIGN.md "Scene file"):
+// Scene file reader. Keys and their defaults when left out (docs/design.md "Scene file"):
 //   synvis_scene   required, 1
 //   meshes         {}      name -> exactly one of
 //                          {"obj": "path"} | {"box": [sx, sy, sz]} | {"quad": [w, h]} |
@@ -9,7 +9,7 @@
 //   objects        []      [{"name" required, "mesh" required, "material" required, "target": false,
 //                            "transform": {"translate": [0, 0, 0], "rotate_deg": [0, 0, 0], "scale": 1}}]
 //   lights         ambient [0.3, 0.3, 0.3] + directional [-1, -2, -1] [0.7, 0.7, 0.7] without shadows
-//                          (DESIGN.md's example); an explicit [] means no lights at all.
+//                          (docs/design.md's example); an explicit [] means no lights at all.
 //                          {"type": "ambient", "color": [1, 1, 1]}
 //                          {"type": "directional", "direction" required, "color": [1, 1, 1],
 //                           "shadows": false}

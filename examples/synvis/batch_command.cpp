@@ -20,6 +20,7 @@
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/cli_output.hpp"
 #include "examples/synvis/cli_report.hpp"
+#include "examples/synvis/frames_stream.hpp"
 
 namespace synvis::cli {
 namespace {
@@ -110,8 +111,9 @@ int batchCommand(const BatchOptions& options) {
     Scene scene = std::move(*loaded);
     if (options.seed) scene.detection.seed = *options.seed;
     const DetectionModel model = scene.detection;
-    std::ifstream frames(options.frames_path, std::ios::binary);
-    if (!frames) return reportError(badInput("--frames " + options.frames_path + ": cannot be read"));
+    FramesStream frames(options.frames_path);
+    if (!frames.isOpen())
+        return reportError(badInput("--frames " + options.frames_path + ": cannot be read (give a file, or - for standard input)"));
     std::ofstream output_file;
     if (!options.output_path.empty()) {
         output_file.open(options.output_path, std::ios::binary | std::ios::trunc);
@@ -150,9 +152,17 @@ int batchCommand(const BatchOptions& options) {
     std::uint64_t ordinal = 0;
     double time_s = 0.0;
     std::string text;
-    for (std::size_t line_number = 1; std::getline(frames, text); ++line_number) {
+    for (std::size_t line_number = 1;; ++line_number) {
+        const std::string source = frames.name() + ":" + std::to_string(line_number);
+        const FramesStream::Next next = frames.next(text);
+        if (next == FramesStream::Next::end) break;
+        if (next == FramesStream::Next::read_failed) return reportError(internalError("--frames " + source + ": reading failed"));
+        if (next == FramesStream::Next::too_long)  // the steps before it are already on disk
+            return reportError(badInput(source + ": a frames line is longer than " +
+                                        std::to_string(frames.maxLineBytes() >> 20) + " MiB (" +
+                                        std::to_string(frames.maxLineBytes()) +
+                                        " bytes), the bound on one line, or the input has no newline within it"));
         if (text.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines carry no step
-        const std::string source = options.frames_path + ":" + std::to_string(line_number);
         Result<FrameLine> line = parseFrameLine(text, source, has_entity, observer_named);
         if (!line) return reportError(line.error());  // what was written is already flushed
         if (Status applied = applyLine(world, *line, observer_ids); !applied) {
@@ -182,7 +192,6 @@ int batchCommand(const BatchOptions& options) {
         time_s += dt;
         ++ordinal;
     }
-    if (frames.bad()) return reportError(internalError("--frames " + options.frames_path + ": reading failed"));
     return 0;
 }
 

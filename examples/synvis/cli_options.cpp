@@ -144,7 +144,7 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->check(sizeValidator());
     run.add_option("--observer", options.observer, "Evaluate only this observer of the scene")
         ->type_name("NAME");
-    run.add_flag("--json", options.json, "Print one JSON array of results on stdout (DESIGN.md's schema)");
+    run.add_flag("--json", options.json, "Print one JSON array of results on stdout (docs/design.md's schema)");
     run.add_option("--output", options.output_path,
                    "Write the JSON document (as --json prints it) to FILE; stdout keeps the tables unless --json")
         ->type_name("FILE");

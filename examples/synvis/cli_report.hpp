@@ -9,7 +9,7 @@ namespace synvis::cli {
 
 void printMessage(const std::string& message);
 
-// Prints the error, with a hint at the options that change it, and returns its exit code (DESIGN.md:
+// Prints the error, with a hint at the options that change it, and returns its exit code (docs/design.md:
 // 2 bad input, 3 unavailable, 1 other).
 int reportError(const Error& error);
 

@@ -24,7 +24,7 @@ std::string padRight(const std::string& text, std::size_t width) {
 
 }  // namespace
 
-void printTable(std::ostream& out, const QueryResult& result) {
+void printTable(std::ostream& out, const QueryResult& result, TimedFrame timed) {
     out << "observer " << result.observer << " \u2014 " << result.algorithm << " on " << result.backend << "/"
         << result.context << ", " << result.width << "x" << result.height << ", reduction "
         << result.reduction;
@@ -71,6 +71,8 @@ void printTable(std::ostream& out, const QueryResult& result) {
         << " ms, reduce " << formatFixed(t.reduce, 3) << " ms, total " << formatFixed(t.total, 3) << " ms";
     if (t.gpu >= 0.0) out << " (GPU timer: " << formatFixed(t.gpu, 3) << " ms)";
     out << "\n";
+    if (timed == TimedFrame::first)
+        out << "  (the first frame: its times include shader compiles and allocations; --frames 3 times warm frames)\n";
 }
 
 }  // namespace synvis::cli

@@ -1,5 +1,5 @@
 // The `synvis` command line: subcommands `run`, `batch`, `info`, `bench` and `calibrate`, and exit codes as
-// DESIGN.md says.
+// docs/design.md says.
 #include <exception>
 #include <iostream>
 #include <string>

@@ -165,12 +165,15 @@ Result<FrameResult> evaluateFrames(Session& session, const std::vector<Observer>
         runs.push_back(std::move(*result));
     }
     FrameResult last = runs.back();
+    // The first frame compiles shaders (the driver's JIT included) and allocates: it is a warm-up,
+    // and its time counts only when it is the only frame (the table then says so).
+    const std::size_t first_timed = runs.size() > 1 ? 1 : 0;
     std::vector<TimingMs> frame_times;
-    for (const FrameResult& run : runs) frame_times.push_back(run.timing_ms);
+    for (std::size_t r = first_timed; r < runs.size(); ++r) frame_times.push_back(runs[r].timing_ms);
     last.timing_ms = medianTiming(frame_times);
     for (std::size_t o = 0; o < last.observers.size(); ++o) {
         std::vector<TimingMs> times;
-        for (const FrameResult& run : runs) times.push_back(run.observers[o].timing_ms);
+        for (std::size_t r = first_timed; r < runs.size(); ++r) times.push_back(runs[r].observers[o].timing_ms);
         last.observers[o].timing_ms = medianTiming(times);
     }
     return last;
@@ -256,7 +259,7 @@ int runCommand(const RunOptions& options) {
             const QueryResult& result = by_algorithm[a][o];
             if (!options.json) {
                 if (o + a > 0) resultOutput() << "\n";
-                printTable(resultOutput(), result);
+                printTable(resultOutput(), result, options.frames == 1 ? TimedFrame::first : TimedFrame::warm);
             }
             results.push_back(result);
         }

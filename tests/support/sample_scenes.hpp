@@ -56,7 +56,7 @@ struct BoxView {
     static constexpr double kFovDeg = 50.0, kFront = 10.0, kWallDepth = 5.0;
     static constexpr double kX0 = 22.3, kX1 = 57.85, kY0 = 12.6, kY1 = 41.1, kWallEdge = 31.7;
 
-    // Window pixel to eye space at depth d, by DESIGN.md's projection written out:
+    // Window pixel to eye space at depth d, by docs/design.md's projection written out:
     // x_window = W/2 (1 + x / (d aspect tan(fov/2))), y likewise with H and without the aspect.
     static double eyeX(double window_x, double depth) {
         const double aspect = double(kWidth) / double(kHeight);

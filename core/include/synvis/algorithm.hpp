@@ -1,4 +1,4 @@
-// The visibility algorithms a query can run (DESIGN.md): colour-based, false-colour, depth+alpha hazy.
+// The visibility algorithms a query can run (docs/design.md): colour-based, false-colour, depth+alpha hazy.
 #pragma once
 #include <optional>
 #include <string>

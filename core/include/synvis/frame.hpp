@@ -1,4 +1,4 @@
-// A frame: every observer against every target at once (DESIGN.md, "A frame, not a query").
+// A frame: every observer against every target at once (docs/design.md, "A frame, not a query").
 #pragma once
 #include <string>
 #include <vector>

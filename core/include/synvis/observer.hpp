@@ -1,4 +1,4 @@
-// The observer's eye and the camera/pixel contract of DESIGN.md.
+// The observer's eye and the camera/pixel contract of docs/design.md.
 #pragma once
 #include <string>
 

@@ -1,4 +1,4 @@
-// A rectangle of an observer's pixels: window coordinates, y = 0 the bottom row (DESIGN.md).
+// A rectangle of an observer's pixels: window coordinates, y = 0 the bottom row (docs/design.md).
 #pragma once
 
 namespace synvis {

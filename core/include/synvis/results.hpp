@@ -1,4 +1,4 @@
-// What a visibility query returns (DESIGN.md's counts), and its JSON rendering.
+// What a visibility query returns (docs/design.md's counts), and its JSON rendering.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -63,7 +63,7 @@ struct QueryResult {
 // Fills hidden and the fractions from total/visible/hazy, and the status.
 void finaliseCounts(TargetResult& target);
 
-std::string toJson(const QueryResult& result);  // one object, DESIGN.md's schema
+std::string toJson(const QueryResult& result);  // one object, docs/design.md's schema
 std::string toJsonArray(const std::vector<QueryResult>& results);
 
 }  // namespace synvis

@@ -1,4 +1,4 @@
-// The scene file of DESIGN.md ("synvis_scene": 1) into a Scene, with errors a user can act on.
+// The scene file of docs/design.md ("synvis_scene": 1) into a Scene, with errors a user can act on.
 #pragma once
 #include <cstdint>
 #include <string>

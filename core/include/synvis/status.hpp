@@ -6,7 +6,7 @@
 
 namespace synvis {
 
-// What went wrong, in the three tiers of DESIGN.md (misuse is an assert, not an Error).
+// What went wrong, in the three tiers of docs/design.md (misuse is an assert, not an Error).
 enum class ErrorKind {
     BadInput,     // a scene, option or size the caller can fix   -> exit code 2
     Unavailable,  // no usable context, back end or capability    -> exit code 3
