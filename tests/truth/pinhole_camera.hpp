@@ -1,5 +1,5 @@
 // The ground truth's own camera: built from an Observer's fields in double precision, following the
-// camera contract of DESIGN.md (glm::lookAt + glm::perspective conventions) without calling them, so
+// camera contract of docs/design.md (glm::lookAt + glm::perspective conventions) without calling them, so
 // the truth does not inherit a mistake of the code it checks.
 #pragma once
 #include <glm/glm.hpp>
