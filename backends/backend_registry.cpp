@@ -4,7 +4,7 @@
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
-#include "core/query/depth_fit.hpp"
+#include "core/rhi/depth_format.hpp"
 #include "core/rhi/backend.hpp"
 
 namespace synvis {
@@ -14,19 +14,22 @@ struct BackendRow {
     BackendInfo info;
     std::string (*missing)(const Caps&);
     Result<std::unique_ptr<rhi::Device>> (*create)(Context&, const Caps&);
+    DepthFormat (*scene_depth)(const Caps&);  // what its declaration will say, before a device is made
 };
+
+DepthFormat fixed24(const Caps&) { return DepthFormat::Fixed24; }
 
 const BackendRow kBackendRows[] = {
     {{"fbo-mrt", "framebuffer objects with multiple render targets; GPU compare and ping-pong reduction",
       "GL 3.3 core features: GLSL 3.30, FBOs, integer textures, 2 draw buffers"},
-     &FboMrtDevice::missing, &gl::DeviceBase::create<FboMrtDevice>},
+     &FboMrtDevice::missing, &gl::DeviceBase::create<FboMrtDevice>, &FboMrtDevice::sceneDepth},
     {{"rtt-copy", "GL 2.1 render-to-texture: draw into the drawable, glCopyTexSubImage2D into textures, "
                   "copy-back reductions",
       "GLSL 1.10, ARB_depth_texture and a drawable (pbuffer, OSMesa buffer or window); no FBO"},
-     &RttCopyDevice::missing, &gl::DeviceBase::create<RttCopyDevice>},
+     &RttCopyDevice::missing, &gl::DeviceBase::create<RttCopyDevice>, &fixed24},
     {{"cpu-readback", "fixed-function passes read back with glReadPixels; compare and count on the CPU",
       "GL 1.1 fixed function (compatibility context), and FBOs or a drawable"},
-     &CpuReadbackDevice::missing, &gl::DeviceBase::create<CpuReadbackDevice>},
+     &CpuReadbackDevice::missing, &gl::DeviceBase::create<CpuReadbackDevice>, &fixed24},
 };
 
 const BackendRow* findRow(const std::string& name) {
@@ -53,8 +56,8 @@ const std::vector<BackendInfo>& backends() {
 }
 
 std::string sceneDepthText(const std::string& backend, const Caps& caps) {
-    const bool reversed = backend == "fbo-mrt" && FboMrtDevice::drawsReversedFloatDepth(caps);
-    return depthFormatText(reversed ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24);
+    const BackendRow* row = findRow(backend);
+    return row ? depthFormatText(row->scene_depth(caps)) : "unknown back end '" + backend + "'";
 }
 
 std::string whyBackendCannotRun(const std::string& backend, const Caps& caps) {

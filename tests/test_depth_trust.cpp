@@ -72,7 +72,7 @@ TEST_CASE("a figure behind a wall at 10 km that 24-bit depth cannot part from it
                                 Config{"cpu-readback", ""}}) {
         std::unique_ptr<Session> session = testing::requireSession("osmesa", config.backend, 256, 256, config.disable);
         const std::string backend = std::string(config.backend) + (*config.disable ? " without clip_control" : "");
-        const bool reversed = SessionAccess::device(*session).caps().reversed_float_depth;
+        const bool reversed = SessionAccess::device(*session).declaration().scene_depth == DepthFormat::ReversedFloat32;
         for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color, Algorithm::Hazy}) {
             const Both behind = figureIn(*session, scopeWithMuzzle(true, false), algorithm);
             for (const TargetResult* t : {&behind.one_at_a_time, &behind.batched}) {

@@ -121,7 +121,7 @@ TEST_CASE("near 1e-30: fitted to what is drawn it counts as near 0.1 does; where
     const auto refused_frame = session->evaluateFrame({scope}, Algorithm::FalseColor);
     REQUIRE_FALSE(refused_frame.ok());
     // Past 2^24 for 24-bit depth; past 2^100 for reversed float depth (fbo-mrt where it has it).
-    const bool reversed = SessionAccess::device(*session).caps().reversed_float_depth;
+    const bool reversed = SessionAccess::device(*session).declaration().scene_depth == DepthFormat::ReversedFloat32;
     CHECK_MESSAGE(says(refused_frame.error(), reversed ? "2^100" : "2^24"), refused_frame.error().message);
 }
 

@@ -1,4 +1,4 @@
-// Reversed Z with 32-bit float depth on fbo-mrt (Caps::reversed_float_depth): the projection's
+// Reversed Z with 32-bit float depth on fbo-mrt (DeviceDeclaration::scene_depth): the projection's
 // depth row alone changes (x, y and w, and so coverage, bit for bit the 24-bit path's), a scope
 // whose near the planner cannot pull in (something reaches its near plane) still parts a figure
 // 0.5 m behind a wall at 10 km, where 24-bit depth shows it through the wall, ordinary scenes count
@@ -71,7 +71,9 @@ std::unique_ptr<Session> fboMrtSession(const std::string& disable, int width = 2
     return session;
 }
 
-bool drawsReversed(Session& session) { return SessionAccess::device(session).caps().reversed_float_depth; }
+bool drawsReversed(Session& session) {
+    return SessionAccess::device(session).declaration().scene_depth == DepthFormat::ReversedFloat32;
+}
 
 // Every target's counts, rectangle and colour difference, or the first that differs.
 std::string firstDifference(const std::vector<QueryResult>& a, const std::vector<QueryResult>& b) {
@@ -156,17 +158,17 @@ TEST_CASE("the depth-range refusal: 24-bit refuses far / near past 2^24; reverse
 
 TEST_SUITE("depth-gl") {
 
-TEST_CASE("fbo-mrt caps: reversed float depth where clip_control and depth_buffer_float are; masked, 24-bit; other back ends 24-bit") {
+TEST_CASE("fbo-mrt declares reversed float depth where clip_control and depth_buffer_float are; masked, 24-bit; other back ends 24-bit") {
     SKIP_WITHOUT_GL();
     std::unique_ptr<Session> reversed = fboMrtSession("");
     const Caps& caps = SessionAccess::device(*reversed).caps();
     INFO(caps.versionLine());
-    CHECK(caps.reversed_float_depth == (caps.clip_control && caps.depth_buffer_float));
-    if (!caps.reversed_float_depth) {
+    const DepthFormat declared = SessionAccess::device(*reversed).declaration().scene_depth;
+    CHECK((declared == DepthFormat::ReversedFloat32) == (caps.clip_control && caps.depth_buffer_float));
+    if (declared != DepthFormat::ReversedFloat32) {
         testing::recordSkip("this context has no glClipControl or float depth: fbo-mrt draws 24-bit depth");
         return;
     }
-    CHECK(caps.depth_bits == 32);
     CHECK(sceneDepthText("fbo-mrt", caps) == "32-bit float, reversed");
     CHECK(sceneDepthText("rtt-copy", caps) == "24-bit fixed");
     CHECK(SessionAccess::device(*reversed).choices().find("depth: 32-bit float, reversed") != std::string::npos);
@@ -174,13 +176,11 @@ TEST_CASE("fbo-mrt caps: reversed float depth where clip_control and depth_buffe
         std::unique_ptr<Session> fixed = fboMrtSession(mask);
         const Caps& masked = SessionAccess::device(*fixed).caps();
         INFO(mask);
-        CHECK_FALSE(masked.reversed_float_depth);
-        CHECK(masked.depth_bits == 24);
+        CHECK(SessionAccess::device(*fixed).declaration().scene_depth == DepthFormat::Fixed24);
         CHECK(sceneDepthText("fbo-mrt", masked) == "24-bit fixed");
     }
     std::unique_ptr<Session> cpu = testing::requireSession("egl", "cpu-readback", 64, 64);
-    CHECK_FALSE(SessionAccess::device(*cpu).caps().reversed_float_depth);
-    CHECK(SessionAccess::device(*cpu).caps().depth_bits == 24);
+    CHECK(SessionAccess::device(*cpu).declaration().scene_depth == DepthFormat::Fixed24);
 
     const Scene scene = scopeScene(false);
     REQUIRE(reversed->setScene(scene).ok());

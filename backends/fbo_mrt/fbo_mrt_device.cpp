@@ -8,11 +8,12 @@ namespace {
 
 // Everything runs on the GPU here (the declaration's defaults: framebuffer objects, native MRT):
 // the compare in GLSL 3.30 into integer, float or RGBA8 class buffers, and every reduction there is.
-rhi::DeviceDeclaration fboMrtDeclaration() {
+rhi::DeviceDeclaration fboMrtDeclaration(const Caps& caps) {
     using Kind = Reduction::Kind;
     rhi::DeviceDeclaration d;
     d.reductions = {Kind::PingPong, Kind::Occlusion, Kind::Compute, Kind::Mipmap, Kind::Cpu};
     d.count_encodings = {CountEncoding::Uint32, CountEncoding::Float32, CountEncoding::Rgba8Digits};
+    d.scene_depth = FboMrtDevice::sceneDepth(caps);
     return d;
 }
 
@@ -38,21 +39,12 @@ std::string FboMrtDevice::missing(const Caps& c) {
     return "fbo-mrt needs " + lacks.text() + "; this context has " + c.versionLine();
 }
 
-bool FboMrtDevice::drawsReversedFloatDepth(const Caps& c) { return c.clip_control && c.depth_buffer_float; }
-
-namespace {
-
-// The context's caps with what this device does with them: reversed float depth where it can.
-Caps withSceneDepth(Caps caps) {
-    caps.reversed_float_depth = FboMrtDevice::drawsReversedFloatDepth(caps);
-    if (caps.reversed_float_depth) caps.depth_bits = 32;
-    return caps;
+DepthFormat FboMrtDevice::sceneDepth(const Caps& c) {
+    return c.clip_control && c.depth_buffer_float ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24;
 }
 
-}  // namespace
-
 FboMrtDevice::FboMrtDevice(Context& context, const Caps& caps)
-    : DeviceBase("fbo-mrt", context, withSceneDepth(caps), fboMrtDeclaration(), gl::MeshStorage::VertexArrays) {}
+    : DeviceBase("fbo-mrt", context, caps, fboMrtDeclaration(caps), gl::MeshStorage::VertexArrays) {}
 
 Status FboMrtDevice::init() {
     SYNVIS_TRY(loadFunctions());
@@ -64,7 +56,7 @@ Status FboMrtDevice::init() {
     for (const rhi::MultisamplePattern& p : declaration_.multisample)
         multisampled += (multisampled.empty() ? "" : ", ") + std::to_string(p.samples);
     choices_ = std::string("MRT: native (colour + ID + depth in one pass); depth: ") +
-               (caps_.reversed_float_depth ? "32-bit float, reversed (glClipControl [0, 1], GREATER)"
+               (declaration_.scene_depth == DepthFormat::ReversedFloat32 ? "32-bit float, reversed (glClipControl [0, 1], GREATER)"
                                            : "24-bit fixed") +
                "; samples: " +
                (multisampled.empty() ? std::string("supersampled (no multisampled textures here)")
@@ -101,7 +93,7 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
     } else if (rt.depth) {
         gl_.GenRenderbuffers(1, &rt.depth_buffer);
         gl_.BindRenderbuffer(GL_RENDERBUFFER, rt.depth_buffer);
-        gl_.RenderbufferStorage(GL_RENDERBUFFER, gl::glFormatOf(rhi::sceneDepthFormat(caps_)).internal, desc.width,
+        gl_.RenderbufferStorage(GL_RENDERBUFFER, gl::glFormatOf(rhi::depthTextureFormat(declaration_.scene_depth)).internal, desc.width,
                                 desc.height);
         gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rt.depth_buffer);
     }
@@ -124,7 +116,7 @@ Result<rhi::RenderTargetId> FboMrtDevice::createRenderTarget(const rhi::RenderTa
 Result<rhi::ProgramId> FboMrtDevice::createProgram(const rhi::ProgramDesc& desc) {
     // Passes that read scene depth (the hazy compare) read it as this device draws it.
     std::vector<std::string> defines;
-    if (caps_.reversed_float_depth) defines.push_back("SV_FLOAT_DEPTH 1");
+    if (declaration_.scene_depth == DepthFormat::ReversedFloat32) defines.push_back("SV_FLOAT_DEPTH 1");
     return buildFullscreenProgram(desc, gl::GlslDialect::Glsl330, desc.name, defines);
 }
 

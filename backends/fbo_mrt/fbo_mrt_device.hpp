@@ -43,10 +43,10 @@ public:
     // For the creator table: what fbo-mrt lacks here of GL 3.3 (GLSL 3.30, FBOs, vertex arrays,
     // 2 draw buffers); empty if nothing.
     static std::string missing(const Caps& caps);
-    // Whether this device's scene passes draw reversed Z into 32-bit float depth with these caps:
-    // where glClipControl (GL 4.5 / ARB_clip_control) and float depth (GL 3.0 / ARB_depth_buffer_float)
-    // both are. Its caps() then say so (reversed_float_depth, depth_bits 32).
-    static bool drawsReversedFloatDepth(const Caps& caps);
+    // How this device's scene passes hold depth with these caps, as it declares them: reversed Z into
+    // 32-bit float depth where glClipControl (GL 4.5 / ARB_clip_control) and float depth (GL 3.0 /
+    // ARB_depth_buffer_float) both are, else 24-bit fixed.
+    static DepthFormat sceneDepth(const Caps& caps);
 
 private:
     // fbo_mrt_multisample.cpp: the counts this context draws multisampled, with their positions

@@ -40,7 +40,7 @@ std::optional<rhi::Rect> inPixels(const rhi::Rect& r, const rhi::MultisampleGrid
 std::vector<rhi::MultisamplePattern> FboMrtDevice::probeMultisamplePatterns() {
     std::vector<rhi::MultisamplePattern> patterns;
     if (!caps_.texture_multisample) return patterns;
-    const GLint depth_internal = gl::glFormatOf(rhi::sceneDepthFormat(caps_)).internal;
+    const GLint depth_internal = gl::glFormatOf(rhi::depthTextureFormat(declaration_.scene_depth)).internal;
     GLuint framebuffer = 0;
     gl_.GenFramebuffers(1, &framebuffer);
     for (int n : kCounts) {
@@ -102,7 +102,7 @@ Status FboMrtDevice::createMultisampledTwin(gl::TargetRecord& rt, const rhi::Ren
                                      twin.colors.back(), 0);
     }
     if (desc.depth) {
-        twin.depth = multisampledTexture(gl_, n, gl::glFormatOf(rhi::sceneDepthFormat(caps_)).internal, twin.width,
+        twin.depth = multisampledTexture(gl_, n, gl::glFormatOf(rhi::depthTextureFormat(declaration_.scene_depth)).internal, twin.width,
                                          twin.height);
         gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, twin.depth, 0);
     }
@@ -207,7 +207,7 @@ Status FboMrtDevice::unpackSamples(const gl::TargetRecord& rt, const rhi::SceneP
         gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     }
     gl_.ActiveTexture(GL_TEXTURE0);
-    gl_.DepthFunc(caps_.reversed_float_depth ? GL_GREATER : GL_LESS);
+    gl_.DepthFunc(declaration_.scene_depth == DepthFormat::ReversedFloat32 ? GL_GREATER : GL_LESS);
     gl_.Disable(GL_DEPTH_TEST);
     gl_.Disable(GL_SCISSOR_TEST);
     counters_.pixels_touched += pass.scissor ? pass.scissor->area() : (long long)rt.width * rt.height;

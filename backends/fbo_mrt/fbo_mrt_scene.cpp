@@ -61,7 +61,7 @@ Status FboMrtDevice::drawScenePass(const gl::TargetRecord& rt, GLuint framebuffe
     const GLfloat zero[4] = {0, 0, 0, 0};
     // Cleared to the far plane's depth: 1, or 0 reversed. A fragment passes where it is strictly
     // nearer (LESS, or GREATER reversed), so of two at the same depth the first drawn wins, alike.
-    const bool reversed = caps_.reversed_float_depth;
+    const bool reversed = declaration_.scene_depth == DepthFormat::ReversedFloat32;
     const GLfloat far_depth = reversed ? 0.0f : 1.0f;
     if (buffers[0] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 0, glm::value_ptr(pass.clear_color));
     if (buffers[1] != GL_NONE) gl_.ClearBufferfv(GL_COLOR, 1, zero);

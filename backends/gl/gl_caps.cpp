@@ -112,7 +112,6 @@ Result<Caps> queryCaps(Context& context, const std::string& mask) {
         c.max_color_texture_samples = std::min(max_samples, getInt(gl, GL_MAX_COLOR_TEXTURE_SAMPLES));
         c.max_depth_texture_samples = std::min(max_samples, getInt(gl, GL_MAX_DEPTH_TEXTURE_SAMPLES));
     }
-    c.depth_bits = 24;  // what every back end asks for (GL_DEPTH_COMPONENT24); fbo-mrt may raise it to 32
     gl::drainErrors(gl);  // queries a profile lacks may raise GL_INVALID_ENUM; they are answered above
 
     std::string env_mask;

@@ -115,7 +115,7 @@ Result<rhi::RenderTargetId> DeviceBase::keepRenderTarget(const rhi::RenderTarget
         rt.textures.push_back(*texture);
     }
     if (desc.depth && desc.depth_texture) {
-        auto texture = make(desc.width, desc.height, rhi::sceneDepthFormat(caps_));
+        auto texture = make(desc.width, desc.height, rhi::depthTextureFormat(declaration_.scene_depth));
         if (!texture) return failed(texture.error());
         rt.depth_texture = *texture;
     }

@@ -86,7 +86,7 @@ protected:
     // ---- render targets
     using MakeAttachment = std::function<Result<rhi::TextureId>(int width, int height, rhi::TextureFormat format)>;
     // A render target within the declared size whose attachments `make` creates (the depth texture
-    // in rhi::sceneDepthFormat(caps_)); what was made before a failure is released again.
+    // in rhi::depthTextureFormat(declaration_.scene_depth)); what was made before a failure is released again.
     Result<rhi::RenderTargetId> keepRenderTarget(const rhi::RenderTargetDesc& desc, const MakeAttachment& make);
     const TargetRecord* target(rhi::RenderTargetId id) const;  // null for none, unknown or destroyed
     TargetRecord* target(rhi::RenderTargetId id);

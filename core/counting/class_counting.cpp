@@ -206,7 +206,7 @@ Result<ClassCounts> countOnCpu(rhi::Device& device, const CompareInputs& in, Cou
     if (classes) classes->resize(n);
     static const std::uint8_t kNone[4] = {0, 0, 0, 0};
     // Depths as ordered integers in the format the device draws them (24-bit or float bits).
-    const rhi::TextureFormat depth_format = rhi::sceneDepthFormat(device.caps());
+    const rhi::TextureFormat depth_format = rhi::depthTextureFormat(device.declaration().scene_depth);
     const auto depthAt = [&](const std::vector<std::uint8_t>& d, std::size_t i) -> std::uint32_t {
         return d.empty() ? 0 : depthKey(depth_format, &d[i * 4]);
     };

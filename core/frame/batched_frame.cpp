@@ -19,7 +19,9 @@ AlgorithmNeeds frameNeeds(const FrameLayout& layout) {
     for (const ObserverSlot& o : layout.observers) {
         if (o.page < 0) continue;
         const AlgorithmNeeds n = needsOf(o.plan.compare_as);
-        all.scene_color |= n.scene_color;
+        // The compare's, or kept for contrast (planContrastColour); an unplanned run draws every
+        // attachment but reads only what its compare needs.
+        all.scene_color |= o.plan.enabled ? o.plan.scene_color : n.scene_color;
         all.scene_id |= n.scene_id;
         all.target_only_color |= n.target_only_color;
         all.depth_textures |= n.depth_textures;

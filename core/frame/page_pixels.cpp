@@ -7,7 +7,7 @@ namespace synvis {
 Status readPage(rhi::Device& device, rhi::RenderTargetId target, const rhi::RenderTargetDesc& desc, rhi::Rect area,
                 bool color, bool id, bool depth, PagePixels& into) {
     into.area = area;
-    into.depth_format = rhi::sceneDepthFormat(device.caps());
+    into.depth_format = rhi::depthTextureFormat(device.declaration().scene_depth);
     const rhi::Rect used = area;
     const std::size_t bytes = std::size_t(area.area()) * 4;
     const auto read = [&](rhi::TextureId texture, std::vector<std::uint8_t>& dst, const char* what) -> Status {

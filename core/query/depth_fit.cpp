@@ -121,8 +121,4 @@ std::string depthRangeProblemFor(double near, double far, DepthFormat format) {
     return what.str();
 }
 
-const char* depthFormatText(DepthFormat format) {
-    return format == DepthFormat::ReversedFloat32 ? "32-bit float, reversed" : "24-bit fixed";
-}
-
 }  // namespace synvis

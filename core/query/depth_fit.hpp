@@ -8,13 +8,9 @@
 #include <synvis/observer.hpp>
 #include <synvis/scene.hpp>
 
-namespace synvis {
+#include "core/rhi/depth_format.hpp"
 
-// How a device's scene passes hold depth.
-enum class DepthFormat {
-    Fixed24,          // 24-bit fixed point, window depth 0 at near and 1 at far (every back end)
-    ReversedFloat32,  // 32-bit float, reversed: 1 at near, 0 at far (Caps::reversed_float_depth)
-};
+namespace synvis {
 
 struct DepthRange {
     float near_plane = 0.0f, far_plane = 0.0f;
@@ -48,8 +44,5 @@ glm::mat4 modelViewProjectionFor(const Observer& drawn, const glm::dmat4& model,
 // Why the range cannot be drawn in its format, or empty: for Fixed24 depthRangeProblem (far / near
 // at most 2^24); for ReversedFloat32 only what float cannot hold (see depth_fit.cpp).
 std::string depthRangeProblemFor(double near_plane, double far_plane, DepthFormat format);
-
-// "24-bit fixed" or "32-bit float, reversed": for --explain and `synvis info`.
-const char* depthFormatText(DepthFormat format);
 
 }  // namespace synvis

@@ -157,6 +157,20 @@ Algorithm comparisonFor(PassPlan& plan, const Scene& scene, Algorithm algorithm)
     return Algorithm::FalseColor;
 }
 
+// Hazy compared as false-colour needs no shaded colour to count, but its detection levels need the
+// apparent contrast, which is measured in the shaded scene: the colour attachment stays.
+void planContrastColour(PassPlan& plan, Algorithm algorithm) {
+    if (plan.scene_color || !needsOf(algorithm).scene_color) return;
+    plan.scene_color = true;
+    const std::string dropped = "whole-scene colour attachment: ";
+    plan.left_out.erase(std::remove_if(plan.left_out.begin(), plan.left_out.end(),
+                                       [&](const std::string& line) { return line.rfind(dropped, 0) == 0; }),
+                        plan.left_out.end());
+    plan.kept.push_back("whole-scene colour: " + std::string(algorithmName(algorithm)) + " compares as " +
+                        algorithmName(plan.compare_as) +
+                        ", which reads no colour, but the apparent contrast (detection) is measured in the shaded scene");
+}
+
 void planSceneDraws(PassPlan& plan, const Scene& scene, const std::vector<Placement>& placed) {
     std::vector<int> drawn;
     for (int i = 0; i < int(scene.objects.size()); ++i) {
@@ -281,6 +295,7 @@ PassPlan planWithoutLevels(const Scene& scene, const Observer& observer, Algorit
     planSceneDraws(plan, scene, placed);
     plan.compare_as = comparisonFor(plan, scene, algorithm);
     planAttachments(plan, plan.compare_as);
+    planContrastColour(plan, algorithm);
     planBlending(plan, scene, algorithm);
     planShadows(plan, scene, placed, algorithm);
     planTargets(plan, scene, observer, placed);
@@ -414,6 +429,10 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
     if (plan.lod_error_px > 0.0) {
         out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
         for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";
+    }
+    if (!plan.kept.empty()) {
+        out << "kept, though the compare does not read it:\n";
+        for (const std::string& line : plan.kept) out << "  " << line << "\n";
     }
     if (!plan.left_out.empty()) {
         out << "left out:\n";

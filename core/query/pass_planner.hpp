@@ -50,6 +50,7 @@ struct PassPlan {
     std::vector<int> shadow_casters;
     std::vector<PlannedTarget> targets;
     std::vector<std::string> left_out;  // "what: why", one line each
+    std::vector<std::string> kept;      // drawn though the compare does not read it: "what: why"
     // Per object, the level of detail it is drawn at in the scene pass and, for a target, alone
     // (0: full detail; core/lod/level_choice.hpp). Shadow maps draw full detail.
     std::vector<int> level_of;
@@ -69,7 +70,7 @@ struct PlanOptions {
     // projects to at most this many pixels.
     double lod_error_px = 0.0;
     const std::vector<MeshLevels>* levels = nullptr;
-    // How the device's scene passes hold depth (Caps::reversed_float_depth): what the plan's depth
+    // How the device's scene passes hold depth (DeviceDeclaration::scene_depth): what the plan's depth
     // range and every target's depth resolution are reckoned in.
     DepthFormat depth_format = DepthFormat::Fixed24;
     // > 1x1: the observer is held at its samples and drawn multisampled (core/query/sample_grid.hpp);

@@ -24,7 +24,7 @@ int levelOf(const PassPlan& plan, int object);
 inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px,
                                rhi::MultisampleGrid multisample = {}) {
     return {plan, lod_error_px, &device.meshLevels(),
-            device.caps().reversed_float_depth ? DepthFormat::ReversedFloat32 : DepthFormat::Fixed24, multisample};
+            device.declaration().scene_depth, multisample};
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is

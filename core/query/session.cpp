@@ -85,8 +85,7 @@ void backToPixels(QueryResult& result, const Observer& observer, const SampleGri
 
 struct Session::State {
     std::unique_ptr<Context> context;
-    Caps caps;
-    std::unique_ptr<rhi::Device> device;
+    std::unique_ptr<rhi::Device> device;  // its caps() are the context's, after the mask: the session's one Caps
     std::string reason;
     std::unique_ptr<FrameResources> resources;
     std::shared_ptr<const Scene> scene;
@@ -190,15 +189,14 @@ Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) 
     session->state_ = std::make_unique<State>();
     State& s = *session->state_;
     s.context = std::move(*context);
-    s.caps = *caps;
     s.device = std::move(created->device);
     s.reason = std::move(created->reason);
     s.resources = std::make_unique<FrameResources>(*s.device);
     s.log = options.log;
-    s.say(LogLevel::Info, selectionLine(s.device->name(), s.context->provider(), s.caps));
+    s.say(LogLevel::Info, selectionLine(s.device->name(), s.context->provider(), s.device->caps()));
     s.say(LogLevel::Debug, "context: " + s.context->description());
     s.say(LogLevel::Debug, "back end " + std::string(s.device->name()) + ": " + s.reason);
-    s.say(LogLevel::Debug, s.caps.versionLine());
+    s.say(LogLevel::Debug, s.device->caps().versionLine());
     s.say(LogLevel::Debug, "back end choices: " + s.device->choices());
     return session;
 }
@@ -349,13 +347,13 @@ std::string Session::backendName() const { return state_->device->name(); }
 std::string Session::contextName() const { return state_->context->provider(); }
 std::string Session::contextDescription() const { return state_->context->description(); }
 const std::string& Session::selectionReason() const { return state_->reason; }
-std::string Session::glVersion() const { return state_->caps.versionLine(); }
+std::string Session::glVersion() const { return state_->device->caps().versionLine(); }
 std::string Session::implementationChoices() const { return state_->device->choices(); }
 // The back end's own limit: rtt-copy draws into no renderbuffer, so only the texture size binds it.
 int Session::maxViewWidth() const { return state_->device->declaration().max_target_width; }
 int Session::maxViewHeight() const { return state_->device->declaration().max_target_height; }
 
 rhi::Device& SessionAccess::device(Session& session) { return *session.state_->device; }
-const Caps& SessionAccess::caps(const Session& session) { return session.state_->caps; }
+const Caps& SessionAccess::caps(const Session& session) { return session.state_->device->caps(); }
 
 }  // namespace synvis

@@ -23,8 +23,8 @@ Result<Caps> queryCaps(Context& context, const std::string& mask);
 // Empty when `backend` can run with these caps; otherwise what it lacks.
 std::string whyBackendCannotRun(const std::string& backend, const Caps& caps);
 
-// How `backend`'s scene passes hold depth with these caps: "32-bit float, reversed" (fbo-mrt where
-// clip_control and depth_buffer_float are) or "24-bit fixed".
+// How `backend`'s scene passes hold depth with these caps, as its creator-table row declares:
+// "32-bit float, reversed" (fbo-mrt where clip_control and depth_buffer_float are) or "24-bit fixed".
 std::string sceneDepthText(const std::string& backend, const Caps& caps);
 
 struct CreatedDevice {

@@ -56,9 +56,9 @@ const MaskEntry kMaskEntries[] = {
     {"compute_shader", [](Caps& c) { c.compute_shader = false; }},
     {"pixel_buffer_object", [](Caps& c) { c.pixel_buffer_object = false; }},
     {"vertex_array_object", [](Caps& c) { c.vertex_array_object = false; }},
-    // Either one gone takes reversed float depth with it: the device falls back to 24-bit.
-    {"clip_control", [](Caps& c) { c.clip_control = false; c.reversed_float_depth = false; }},
-    {"depth_buffer_float", [](Caps& c) { c.depth_buffer_float = false; c.reversed_float_depth = false; }},
+    // Either one gone takes reversed float depth with it: fbo-mrt then declares 24-bit depth.
+    {"clip_control", [](Caps& c) { c.clip_control = false; }},
+    {"depth_buffer_float", [](Caps& c) { c.depth_buffer_float = false; }},
     // Gone: multisampled cut-out surfaces (alpha_cutoff) are cut per pixel, not per sample.
     {"sample_shading", [](Caps& c) { c.sample_shading = false; }},
     // Gone: fbo-mrt supersamples every --samples count on a regular grid instead.

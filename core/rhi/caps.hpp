@@ -29,16 +29,12 @@ struct Caps {
     bool depth_buffer_float = false;  // GL 3.0 / ARB_depth_buffer_float (GL_DEPTH_COMPONENT32F)
     bool texture_multisample = false; // GL 3.2 / ARB_texture_multisample (sampler2DMS, texelFetch per sample)
     bool sample_shading = false;      // GL 4.0 / ARB_sample_shading (a fragment per sample, glMinSampleShading)
-    // The device draws scene passes with reversed Z into 32-bit float depth (near at 1, far at 0):
-    // set by a back end that does (fbo-mrt, where clip_control and depth_buffer_float are both here).
-    bool reversed_float_depth = false;
 
     int max_texture_size = 0;
     int max_renderbuffer_size = 0;
     int max_viewport_width = 0, max_viewport_height = 0;
     int max_color_attachments = 0;
     int max_draw_buffers = 0;
-    int depth_bits = 0;  // of the depth attachments the back end creates
     // The most samples a multisampled texture may have: colour (GL_MAX_COLOR_TEXTURE_SAMPLES) and
     // depth (GL_MAX_DEPTH_TEXTURE_SAMPLES), both also bounded by GL_MAX_SAMPLES; 0 without
     // texture_multisample.

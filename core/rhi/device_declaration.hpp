@@ -10,6 +10,7 @@
 #include <synvis/reduction.hpp>
 
 #include "core/counting/count_encoding.hpp"
+#include "core/rhi/depth_format.hpp"
 
 namespace synvis::rhi {
 
@@ -50,6 +51,9 @@ struct DeviceDeclaration {
     // The sample counts it draws multisampled (RenderTargetDesc::multisample), each with its
     // positions; empty where it has no multisampled attachments (the regular grid serves).
     std::vector<MultisamplePattern> multisample;
+    // How its scene passes hold depth here: what the plan's depth range and depth trust are reckoned
+    // in, and what its depth read-backs hold.
+    DepthFormat scene_depth = DepthFormat::Fixed24;
 
     const MultisamplePattern* multisamplePattern(int samples) const {
         for (const MultisamplePattern& p : multisample)

@@ -41,7 +41,7 @@ enum class TextureFormat {
     RGBA32F,   // float, 16 bytes per pixel: integers exact up to 2^24
     Depth24,   // a render target's depth: read back as one uint32 per pixel, the 24-bit value in
                // the high bits (GL_UNSIGNED_INT), sampled as a float in [0, 1]
-    DepthFloat32  // a render target's depth as 32-bit float (Caps::reversed_float_depth): read back
+    DepthFloat32  // a render target's depth as 32-bit float (DepthFormat::ReversedFloat32): read back
                   // as one float per pixel (GL_FLOAT), sampled as that float
 };
 std::size_t bytesPerPixel(TextureFormat format);
@@ -49,8 +49,8 @@ inline bool isDepthFormat(TextureFormat format) {
     return format == TextureFormat::Depth24 || format == TextureFormat::DepthFloat32;
 }
 // The format of the depth attachments a device's scene passes draw into (and read back).
-inline TextureFormat sceneDepthFormat(const Caps& caps) {
-    return caps.reversed_float_depth ? TextureFormat::DepthFloat32 : TextureFormat::Depth24;
+inline TextureFormat depthTextureFormat(DepthFormat format) {
+    return format == DepthFormat::ReversedFloat32 ? TextureFormat::DepthFloat32 : TextureFormat::Depth24;
 }
 
 // What a scene draw writes into a colour attachment.

@@ -115,7 +115,7 @@ void printCaps(std::ostream& out, const Caps& caps) {
         << caps.max_renderbuffer_size << ", max viewport " << caps.max_viewport_width << "x"
         << caps.max_viewport_height << ",\n"
         << "                max colour attachments " << caps.max_color_attachments << ", max draw buffers "
-        << caps.max_draw_buffers << ", depth bits " << caps.depth_bits << ",\n"
+        << caps.max_draw_buffers << ",\n"
         << "                max texture samples " << caps.max_color_texture_samples << " colour, "
         << caps.max_depth_texture_samples << " depth\n";
     std::vector<std::string> present, missing;
@@ -161,7 +161,6 @@ nlohmann::ordered_json capsObject(const Caps& caps) {
                    {"max_viewport", {caps.max_viewport_width, caps.max_viewport_height}},
                    {"max_color_attachments", caps.max_color_attachments},
                    {"max_draw_buffers", caps.max_draw_buffers},
-                   {"depth_bits", caps.depth_bits},
                    {"max_texture_samples", {caps.max_color_texture_samples, caps.max_depth_texture_samples}},
                    {"max_target_size", {caps.maxTargetWidth(), caps.maxTargetHeight()}}};
     nlohmann::ordered_json flags = nlohmann::ordered_json::object();
