@@ -174,6 +174,13 @@ if(SYNVIS_INSTALL)
   include(cmake/install_package.cmake)
 endif()
 
+# The Python module (python/): built where pybind11 and Python's headers are found, else left out
+# with a message; `pip install .` at the root builds it through this same file.
+option(SYNVIS_BUILD_PYTHON "The pybind11 module synvis (needs pybind11-dev and python3-dev)" ${PROJECT_IS_TOP_LEVEL})
+if(SYNVIS_BUILD_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+
 if(SYNVIS_BUILD_TESTS)
   if(NOT SYNVIS_BUILD_CLI)
     message(FATAL_ERROR "SYNVIS_BUILD_TESTS needs SYNVIS_BUILD_CLI (the tests run the command line)")

@@ -28,6 +28,7 @@ include(package_tests.cmake)
 include(docs_tests.cmake OPTIONAL)
 include(schema_tests.cmake OPTIONAL)
 include(slurm_tests.cmake OPTIONAL)
+include(python_tests.cmake OPTIONAL)
 
 # No test reads the developer's own calibration cache: `auto` takes the documented default table
 # unless a test writes a calibration of its own.

@@ -254,7 +254,12 @@ TEST_SUITE("batch-cli") {
         stops(R"({"entities": {"runner": {"visible": "yes"}}})", "entities.runner.visible: expected true or false");
         stops(R"({"dt": -1})", "dt: expected a number of seconds >= 0");
         stops(R"({"step": 1.5})", "step: expected a whole number >= 0");
-        stops(R"({"entities": )", "(line): expected one JSON object on the line");
+        stops(R"({"entities": )", "entities: expected valid JSON");
+        stops(R"({"dt": 1, "dt": 2})", "dt: duplicate key");
+        stops(R"({"observers": {"tower": {"near": 1e-50}}})", "observers.tower.near: expected a positive finite number");
+        // Nesting past the bound is refused before anything recurses into it (it crashed the reader).
+        stops("{\"entities\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
+              "(line): arrays and objects nest 100001 deep; a frames line nests at most 64 deep");
         stops(R"({"speed": 3})", "speed: unknown key");
     }
 

@@ -18,6 +18,7 @@
 #include <synvis/session.hpp>
 
 #include "core/query/session_access.hpp"
+#include "core/rhi/device_declaration.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"

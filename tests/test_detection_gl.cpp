@@ -72,6 +72,36 @@ TEST_SUITE("detection-gl") {
         }
     }
 
+    TEST_CASE("contrast is measured on every path: hazy compared as false-colour keeps its shaded scene, one at a time equals batched") {
+        SKIP_WITHOUT_GL();
+        std::unique_ptr<Session> session = synvis::testing::requireSession("auto", "auto");
+        const Scene scene = squareScene(0.2, 0.8, false);  // nothing translucent, no fog, no shadow
+        const std::string plan = [&] {
+            REQUIRE(session->setScene(scene).ok());
+            return session->explain(scene.observers[0], Algorithm::Hazy);
+        }();
+        CHECK(plan.find("compared as false-colour") != std::string::npos);
+        CHECK(plan.find("whole-scene colour: hazy compares as false-color") != std::string::npos);
+        const TargetResult color = evaluateOne(*session, scene, Algorithm::Color);
+        REQUIRE(color.contrast);
+        for (Algorithm algorithm : {Algorithm::Color, Algorithm::Hazy}) {
+            for (bool batch : {true, false}) {
+                INFO(std::string(algorithmName(algorithm)), batch ? " batched" : " one at a time");
+                const TargetResult t = evaluateOne(*session, scene, algorithm, batch);
+                REQUIRE_MESSAGE(t.contrast, t.contrast_absent_reason);
+                // The same pixels seen against the same ring: the same measure, to the bit.
+                CHECK(t.contrast->contrast == color.contrast->contrast);
+                CHECK(t.contrast->target_pixels == color.contrast->target_pixels);
+                CHECK(t.contrast->ring_pixels == color.contrast->ring_pixels);
+                REQUIRE(t.detection);
+                CHECK(t.detection->contrast_source == "measured");
+                REQUIRE(t.detection->p_detect);
+                CHECK(*t.detection->p_detect == *color.detection->p_detect);
+                CHECK(t.detection->level == color.detection->level);
+            }
+        }
+    }
+
     TEST_CASE("camouflage, the target's own colour as the background, lowers contrast and p_detect") {
         SKIP_WITHOUT_GL();
         std::unique_ptr<Session> session = synvis::testing::requireSession("auto", "auto");
@@ -104,7 +134,7 @@ TEST_SUITE("detection-gl") {
         }
     }
 
-    TEST_CASE("where no scene colour is read back the contrast is absent and says why") {
+    TEST_CASE("where no shaded scene is drawn (false-colour) the contrast is absent and says why") {
         SKIP_WITHOUT_GL();
         std::unique_ptr<Session> session = synvis::testing::requireSession("auto", "auto");
         const Scene scene = squareScene(0.2, 0.8, false);
@@ -113,12 +143,9 @@ TEST_SUITE("detection-gl") {
         CHECK(false_color.contrast_absent_reason.find("false-color") != std::string::npos);
         CHECK_FALSE(false_color.detection->p_detect);
         CHECK_FALSE(false_color.detection->level);
-        const TargetResult hazy = evaluateOne(*session, scene, Algorithm::Hazy);
-        CHECK_FALSE(hazy.contrast);
-        CHECK(hazy.contrast_absent_reason.find("hazy compares as false-color") != std::string::npos);
-        const TargetResult one_by_one = evaluateOne(*session, scene, Algorithm::Color, false);
+        const TargetResult one_by_one = evaluateOne(*session, scene, Algorithm::FalseColor, false);
         CHECK_FALSE(one_by_one.contrast);
-        CHECK(one_by_one.contrast_absent_reason.find("one query at a time") != std::string::npos);
+        CHECK(one_by_one.contrast_absent_reason == false_color.contrast_absent_reason);
         // An assumed contrast stands in where none is measured.
         Scene assumed = scene;
         assumed.detection.assumed_contrast = 0.6;

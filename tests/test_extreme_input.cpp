@@ -11,6 +11,7 @@
 #include <synvis/session.hpp>
 
 #include "core/query/session_access.hpp"
+#include "core/rhi/device_declaration.hpp"
 #include "core/scene/obj_loader.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/gl_skips.hpp"

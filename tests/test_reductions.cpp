@@ -65,9 +65,21 @@ std::vector<Evaluation> evaluateStrategies(const Scene& scene, const std::vector
                 Result<QueryResult> result = session->evaluate(observer, algorithm, query);
                 REQUIRE_MESSAGE(result.ok(), (result.ok() ? std::string() : result.error().message));
                 CHECK(result->reduction == query.reduction.name());
-                // Histograms and query answers come back without a single pixel read back.
-                if (strategy.reduction == "compute" || strategy.reduction == "occlusion")
-                    CHECK(synvis::SessionAccess::device(*session).counters().pixels_read_back == 0);
+                // Histograms and query answers come back without a single pixel read back. What a
+                // colour or hazy query reads is the apparent contrast's: in each target's rectangle, the
+                // scene's colour and the classes of one compare more (outside the strategy; a class
+                // texel of the integer encoding counts as up to two pixels), never the view.
+                if (strategy.reduction == "compute" || strategy.reduction == "occlusion") {
+                    const std::uint64_t read = synvis::SessionAccess::device(*session).counters().pixels_read_back;
+                    std::uint64_t rectangles = 0;
+                    for (const TargetResult& t : result->targets) rectangles += std::uint64_t(t.screen_rect.area());
+                    if (algorithm != Algorithm::FalseColor) {  // colour and hazy draw a shaded scene
+                        CHECK(read > 0);
+                        CHECK(read <= 3 * rectangles);
+                    } else {
+                        CHECK(read == 0);
+                    }
+                }
                 if (strategy.reduction == "compute") CHECK(result->count_encoding == "atomic-uint64");
                 if (strategy.reduction == "mipmap") CHECK(result->count_encoding == "float32-mipmap");
                 out.push_back({combination, std::move(*result)});

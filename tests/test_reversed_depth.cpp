@@ -20,6 +20,7 @@
 
 #include "core/query/depth_fit.hpp"
 #include "core/query/session_access.hpp"
+#include "core/rhi/device_declaration.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "tests/support/every_combination.hpp"

@@ -4,6 +4,7 @@
 
 #include "core/counting/class_counting.hpp"
 #include "core/detection/apparent_contrast.hpp"
+#include "core/query/pass_images.hpp"
 #include "core/frame/page_pixels.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/query/query_passes.hpp"
@@ -54,7 +55,7 @@ Result<std::vector<rhi::RenderTargetId>> pagesFor(FrameResources& resources, con
 // in the observer's view. Where the scene's colour was read back, also the apparent contrast of what
 // is seen of the target against the pixels around it.
 ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePixels& scene, const PagePixels& atlas,
-                      Algorithm asked, int ring_px, ContrastMeasure& contrast) {
+                      int ring_px, ContrastMeasure& contrast, ClassImage* classes) {
     static const std::uint8_t kNone[4] = {0, 0, 0, 0};
     const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
     const std::uint32_t id = targetId(planned.slot);
@@ -68,6 +69,7 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
             for (int x = r.x; x < r.x + r.width; ++x) scene_colors.insert(scene_colors.end(), scene.colorAt(x, y), scene.colorAt(x, y) + 4);
     }
     ClassCounts counts;
+    if (classes) classes->assign(std::size_t(r.area()), PixelClass{});
     for (int y = r.y; y < r.y + r.height; ++y) {
         for (int x = r.x; x < r.x + r.width; ++x) {
             PixelInputs in;
@@ -81,6 +83,7 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
             in.scene_depth = scene.depthAt(x, y);
             in.target_depth = atlas.depthAt(x, y);
             const PixelClass c = classifyPixel(o.plan.compare_as, id, in);
+            if (classes) (*classes)[std::size_t(y - r.y) * std::size_t(r.width) + std::size_t(x - r.x)] = c;
             counts.covered += c.covered;
             counts.visible += c.visible;
             counts.hazy += c.hazy;
@@ -91,14 +94,48 @@ ClassCounts countPair(const ObserverSlot& o, const PairSlot& pair, const PagePix
     }
     if (measure)
         contrast = measureApparentContrast(r.width, r.height, shows_target, scene_colors, ring_px);
-    else if (o.plan.compare_as == asked)
+    else  // hazy compared as false-colour keeps its shaded scene for this (planContrastColour)
         contrast.absent_reason = "false-color draws no shaded scene to measure contrast in";
-    else
-        contrast.absent_reason = std::string(algorithmName(asked)) + " compares as " +
-                                 algorithmName(o.plan.compare_as) +
-                                 " here (the plan found them equal), which draws no shaded scene to measure "
-                                 "contrast in; the color algorithm always does";
     return counts;
+}
+
+// Each observer's pass pictures from its pages, as one query at a time hands them out: the whole
+// scene (colour, IDs, depth), each target alone in its rectangle, its visible surface, and every
+// target's. Read apart from the counts' read-backs, so that counting reads only what it compares.
+Status deliverPictures(rhi::Device& device, const FrameLayout& layout, const std::vector<rhi::RenderTargetId>& scene_rts,
+                       const std::vector<rhi::RenderTargetDesc>& scene_made,
+                       const std::vector<rhi::RenderTargetId>& atlas_rts,
+                       const std::vector<rhi::RenderTargetDesc>& atlas_made, const std::vector<ClassImage>& classes,
+                       const Scene& scene, Algorithm algorithm, const QueryOptions& options) {
+    for (std::size_t k = 0; k < layout.observers.size(); ++k) {
+        const ObserverSlot& o = layout.observers[k];
+        if (o.page < 0) continue;
+        const int w = o.observer.width, h = o.observer.height;
+        const rhi::Rect view{0, 0, w, h};
+        const AlgorithmNeeds needs = needsOf(o.plan.compare_as);
+        PassImages images(options, o.observer.name, algorithmName(algorithm));
+        PagePixels page;
+        SYNVIS_TRY(readPage(device, scene_rts[std::size_t(o.page)], scene_made[std::size_t(o.page)], view,
+                            needs.scene_color, needs.scene_id, true, page));
+        if (needs.scene_color) SYNVIS_TRY(images.writePixels(page.color, w, h, "scene", PassImages::Kind::Color));
+        if (needs.scene_id) SYNVIS_TRY(images.writePixels(page.id, w, h, "false-color", PassImages::Kind::Ids));
+        SYNVIS_TRY(images.writeDepthPixels(page.depth, w, h, page.depth_format, o.plan.depth));
+        for (std::size_t p = 0; p < layout.pairs.size(); ++p) {
+            const PairSlot& pair = layout.pairs[p];
+            if (pair.observer != int(k)) continue;
+            const PlannedTarget& planned = o.plan.targets[std::size_t(pair.target)];
+            const std::string& name = scene.objects[std::size_t(planned.object)].name;
+            PagePixels alone;
+            SYNVIS_TRY(readPage(device, atlas_rts[std::size_t(pair.page)], atlas_made[std::size_t(pair.page)], view,
+                                needs.target_only_color, !needs.target_only_color, false, alone));
+            SYNVIS_TRY(images.writePixels(needs.target_only_color ? alone.color : alone.id, w, h, name + "-target-only",
+                                          needs.target_only_color ? PassImages::Kind::Color : PassImages::Kind::Ids,
+                                          planned.rect));
+            SYNVIS_TRY(images.writeVisibleSurface(w, h, planned.rect, classes[p], name + "-visible"));
+        }
+        SYNVIS_TRY(images.writeAllVisible(w, h));
+    }
+    return {};
 }
 
 }  // namespace
@@ -107,8 +144,7 @@ Result<FrameLayout> batchedFrameLayout(const rhi::Device& device, const Scene& s
                                        const std::vector<Observer>& observers, Algorithm algorithm,
                                        const FrameOptions& options) {
     for (const Observer& observer : observers) SYNVIS_TRY(checkObserverSize(observer, device.declaration()));
-    FrameLayout layout = layoutFrame(scene, observers, algorithm, planOptions(device, options.plan, options.lod_error_px,
-                                                                               multisampleGridOf(options.samples, options.sample_pattern)));
+    FrameLayout layout = layoutFrame(scene, observers, algorithm, planOptions(device, options));
     for (const ObserverSlot& o : layout.observers) SYNVIS_TRY(checkDepthRange(o.observer, o.plan));
     return layout;
 }
@@ -226,13 +262,18 @@ Result<FrameResult> runBatchedFrame(rhi::Device& device, FrameResources& resourc
     const int ring_samples = scene.detection.ring_px * (grid ? std::max(grid->columns, grid->rows) : 1);
     std::vector<ClassCounts> counts(layout.pairs.size());
     std::vector<ContrastMeasure> contrasts(layout.pairs.size());
+    const bool pictures = !layout.observers.empty() && layout.observers.front().plan.pictures;
+    std::vector<ClassImage> classes(pictures ? layout.pairs.size() : 0);
     for (std::size_t p = 0; p < layout.pairs.size(); ++p) {
         const PairSlot& pair = layout.pairs[p];
         const ObserverSlot& o = layout.observers[std::size_t(pair.observer)];
         counts[p] = countPair(o, pair, scene_pixels[std::size_t(o.page)], atlas_pixels[std::size_t(pair.page)],
-                              algorithm, ring_samples, contrasts[p]);
+                              ring_samples, contrasts[p], pictures ? &classes[p] : nullptr);
     }
     frame.timing_ms.compare = msSince(t_compare);
+    if (pictures)
+        SYNVIS_TRY(deliverPictures(device, layout, *scene_rts, scene_made, *atlas_rts, atlas_made, classes, scene,
+                                   algorithm, options));
 
     std::size_t next_pair = 0;
     for (std::size_t k = 0; k < layout.observers.size(); ++k) {

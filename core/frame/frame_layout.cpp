@@ -70,6 +70,9 @@ FrameLayout layoutFrame(const Scene& scene, const std::vector<Observer>& observe
                 rects.push_back(o.plan.targets[t].rect);
                 o.region = boundingBox(o.region, o.plan.targets[t].rect);
             }
+        // Pictures show each view whole, as one query at a time draws it: every view then has a page
+        // of its own (whole views overlap), which changes what is drawn around targets, not counts.
+        if (o.plan.pictures) o.region = rhi::Rect{0, 0, observer.width, observer.height};
         regions.push_back(o.region);
         if (o.region.empty()) continue;
         addAttachments(layout.scene_desc, sceneTargetDesc(o.plan, observer.width, observer.height));

@@ -1,10 +1,14 @@
 #include "core/query/pass_images.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <utility>
 #include <vector>
 
+#include "core/query/depth_key.hpp"
 #include "core/query/pixel_compare.hpp"
 #include "core/scene/image_io.hpp"
 
@@ -65,6 +69,12 @@ Status PassImages::writeAttachment(rhi::Device& device, rhi::TextureId texture, 
     if (!enabled() || texture == 0) return {};
     std::vector<std::uint8_t> rgba(std::size_t(width) * std::size_t(height) * 4);
     SYNVIS_TRY(device.readTexture(texture, {0, 0, width, height}, rgba.data(), rgba.size()));
+    return writePixels(std::move(rgba), width, height, what, kind, region);
+}
+
+Status PassImages::writePixels(std::vector<std::uint8_t> rgba, int width, int height, const std::string& what,
+                               Kind kind, rhi::Rect region) {
+    if (!enabled()) return {};
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             std::uint8_t* p = &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
@@ -81,6 +91,51 @@ Status PassImages::writeAttachment(rhi::Device& device, rhi::TextureId texture, 
         }
     }
     return deliver(what, width, height, std::move(rgba));
+}
+
+Status PassImages::writeDepthAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
+                                        rhi::TextureFormat format, const DepthRange& range) {
+    if (!enabled() || texture == 0) return {};
+    std::vector<std::uint8_t> texels(std::size_t(width) * std::size_t(height) * 4);
+    SYNVIS_TRY(device.readTexture(texture, {0, 0, width, height}, texels.data(), texels.size()));
+    return writeDepthPixels(texels, width, height, format, range);
+}
+
+Status PassImages::writeDepthPixels(const std::vector<std::uint8_t>& texels, int width, int height,
+                                    rhi::TextureFormat format, const DepthRange& range) {
+    if (!enabled()) return {};
+    const double n = range.near_plane, f = range.far_plane;
+    const std::size_t count = std::size_t(width) * std::size_t(height);
+    // Window depth back to distance along the view axis: GL's row (0 at near, 1 at far) or the
+    // reversed float row (1 at near, 0 at far; core/query/depth_fit.hpp), each inverted exactly.
+    // 0 where nothing was drawn (the clear value).
+    std::vector<double> distance(count, 0.0);
+    double nearest = f, farthest = n;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t key = depthKey(format, &texels[i * 4]);
+        double z = 0.0;
+        if (format == rhi::TextureFormat::DepthFloat32) {
+            float d;
+            std::memcpy(&d, &key, 4);
+            if (d > 0.0f) z = n * f / (n + double(d) * (f - n));
+        } else if (key < 0xFFFFFFu) {
+            z = n * f / (f - double(key) / 16777215.0 * (f - n));
+        }
+        if (z <= 0.0) continue;
+        distance[i] = z;
+        nearest = std::min(nearest, z), farthest = std::max(farthest, z);
+    }
+    // Grey by the logarithm of distance over what this view shows: white the nearest, dark grey the
+    // farthest, black nothing, so that near and far both keep detail.
+    const double span = farthest > nearest ? std::log(farthest / nearest) : 1.0;
+    std::vector<std::uint8_t> rgba(count * 4);
+    for (std::size_t i = 0; i < count; ++i) {
+        const double t = distance[i] > 0.0 ? std::clamp(std::log(distance[i] / nearest) / span, 0.0, 1.0) : 0.0;
+        const std::uint8_t grey = distance[i] > 0.0 ? std::uint8_t(std::lround(255.0 - 200.0 * t)) : 0;
+        rgba[i * 4] = rgba[i * 4 + 1] = rgba[i * 4 + 2] = grey;
+        rgba[i * 4 + 3] = 255;
+    }
+    return deliver("depth", width, height, std::move(rgba));
 }
 
 void PassImages::paint(std::vector<std::uint8_t>& rgba, int width, rhi::Rect rect, const ClassImage& classes) const {

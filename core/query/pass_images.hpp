@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/counting/class_counting.hpp"
+#include "core/query/depth_fit.hpp"
 #include "core/rhi/rhi.hpp"
 #include <synvis/session.hpp>
 
@@ -24,6 +25,18 @@ public:
     // get a palette so they can be told apart. Only `region` is meaningful when given (the rest is black).
     Status writeAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
                            const std::string& what, Kind kind, rhi::Rect region = {});
+    // The same from pixels already on the CPU (a batched frame's page read-backs): width x height
+    // RGBA8 texels, rows bottom-up.
+    Status writePixels(std::vector<std::uint8_t> rgba, int width, int height, const std::string& what, Kind kind,
+                       rhi::Rect region = {});
+
+    // The scene's depth ("depth"): 4-byte texels in `format` drawn with `range` (the plan's near and
+    // far), shown grey by the logarithm of distance along the view axis, from white at the nearest
+    // drawn pixel to dark grey at the farthest; black where nothing was drawn.
+    Status writeDepthAttachment(rhi::Device& device, rhi::TextureId texture, int width, int height,
+                                rhi::TextureFormat format, const DepthRange& range);
+    Status writeDepthPixels(const std::vector<std::uint8_t>& texels, int width, int height, rhi::TextureFormat format,
+                            const DepthRange& range);
 
     // Visible pixels green, hazy yellow, covered-but-hidden red, the rest black. Each target's
     // surface is also painted into one picture of every target, written by writeAllVisible().

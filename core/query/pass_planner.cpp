@@ -321,6 +321,7 @@ rhi::Rect toWholeBlocks(const rhi::Rect& r, const rhi::MultisampleGrid& grid, in
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options) {
     PassPlan plan = planWithoutLevels(scene, observer, algorithm, options);
     plan.multisample = options.multisample;
+    plan.pictures = options.pictures;
     for (PlannedTarget& t : plan.targets) t.rect = toWholeBlocks(t.rect, options.multisample, observer.width, observer.height);
     planLevels(plan, scene, observer, options);
     plan.depth = fitDepthRange(scene, observer, plan.scene_draws);

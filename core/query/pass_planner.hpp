@@ -62,6 +62,7 @@ struct PassPlan {
     // Multisampled render targets (PlanOptions::multisample): every target's rectangle is then whole
     // blocks of this grid, so that no two rectangles share a pixel's samples.
     rhi::MultisampleGrid multisample;
+    bool pictures = false;  // PlanOptions::pictures
 };
 
 struct PlanOptions {
@@ -76,6 +77,9 @@ struct PlanOptions {
     // > 1x1: the observer is held at its samples and drawn multisampled (core/query/sample_grid.hpp);
     // rectangles are grown to whole blocks of the grid and the render targets ask for it.
     rhi::MultisampleGrid multisample;
+    // Pass pictures asked for (QueryOptions::pass_images, dump_images_dir): the scene's depth is kept
+    // in a texture for its picture, and a batched frame draws each view whole.
+    bool pictures = false;
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);

@@ -60,7 +60,7 @@ Status checkObserverSize(const Observer& o, const rhi::DeviceDeclaration& device
 }
 
 rhi::RenderTargetDesc sceneTargetDesc(const PassPlan& plan, int w, int h) {
-    rhi::RenderTargetDesc d{"scene", w, h, {}, true, plan.scene_depth_texture, plan.multisample};
+    rhi::RenderTargetDesc d{"scene", w, h, {}, true, plan.scene_depth_texture || plan.pictures, plan.multisample};
     if (plan.scene_color) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ShadedColor});
     if (plan.scene_id) d.colors.push_back({rhi::TextureFormat::RGBA8, rhi::AttachmentRole::ObjectId});
     return d;

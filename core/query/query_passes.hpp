@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include <synvis/evaluation_options.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
 #include <synvis/scene.hpp>
 
 #include "core/counting/class_counting.hpp"
 #include "core/query/pass_planner.hpp"
+#include "core/query/sample_grid.hpp"
 #include "core/query/shadow_projection.hpp"
 #include "core/rhi/device_declaration.hpp"
 #include "core/rhi/rhi.hpp"
@@ -21,10 +23,10 @@ namespace synvis {
 int levelOf(const PassPlan& plan, int object);
 
 // The plan's options for a query or frame: the device's levels of detail go with the bound.
-inline PlanOptions planOptions(const rhi::Device& device, bool plan, double lod_error_px,
-                               rhi::MultisampleGrid multisample = {}) {
-    return {plan, lod_error_px, &device.meshLevels(),
-            device.declaration().scene_depth, multisample};
+inline PlanOptions planOptions(const rhi::Device& device, const QueryOptions& options) {
+    const bool pictures = !options.dump_images_dir.empty() || options.pass_images != nullptr;
+    return {options.plan, options.lod_error_px, &device.meshLevels(), device.declaration().scene_depth,
+            multisampleGridOf(options.samples, options.sample_pattern), pictures};
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is

@@ -33,9 +33,8 @@ std::string selectionLine(const std::string& backend, const std::string& provide
 }
 
 // Why a frame runs one observer and target at a time.
-std::string oneByOneReason(const FrameOptions& options) {
-    if (!options.batch) return "no batching asked for: each observer and target its own passes";
-    return "pass images were asked for (--dump-images), and only the one-at-a-time passes have them";
+std::string oneByOneReason(const FrameOptions&) {
+    return "no batching asked for: each observer and target its own passes";
 }
 
 // The reference path as a frame: Session::evaluate for each observer in turn.
@@ -44,13 +43,7 @@ Result<FrameResult> evaluateOneByOne(Session& session, const std::vector<Observe
     const auto t_start = Clock::now();
     FrameResult frame;
     frame.not_batched_reason = oneByOneReason(options);
-    QueryOptions query;
-    query.reduction = options.reduction;
-    query.plan = options.plan;
-    query.dump_images_dir = options.dump_images_dir;
-    query.lod_error_px = options.lod_error_px;
-    query.samples = options.samples;
-    query.sample_pattern = options.sample_pattern;
+    const QueryOptions& query = options;  // a frame's options are a query's and its layout
     for (const Observer& observer : observers) {
         auto result = session.evaluate(observer, algorithm, query);
         if (!result) {
@@ -270,9 +263,10 @@ std::string Session::explain(const Observer& observer, Algorithm algorithm, cons
     const auto grid = state_->sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error().message + "\n";
     const Observer drawn = sampleSpaceObserver(observer, *grid);
-    const PassPlan plan = planPasses(*state_->scene, drawn, algorithm,
-                                     planOptions(*state_->device, options.plan, lodBoundInSamples(options.lod_error_px, *grid),
-                                                 multisampleGridOf(*grid)));
+    QueryOptions in_samples = options;
+    in_samples.lod_error_px = lodBoundInSamples(options.lod_error_px, *grid);
+    in_samples.sample_pattern = samplePatternOf(*grid);
+    const PassPlan plan = planPasses(*state_->scene, drawn, algorithm, planOptions(*state_->device, in_samples));
     std::string text = grid->samples() > 1
                            ? describeSampleGrid(observer, *grid, state_->device->declaration()) + "\n"
                            : std::string();
@@ -291,7 +285,7 @@ Result<FrameResult> Session::evaluateFrame(const std::vector<Observer>& observer
     if (!s.scene) return badInput("no scene: call Session::setScene before evaluateFrame");
     SYNVIS_TRY(s.context->makeCurrent());
     SYNVIS_TRY(s.ensureLevels(options.lod_error_px));
-    if (!options.batch || !options.dump_images_dir.empty()) return evaluateOneByOne(*this, observers, algorithm, options);
+    if (!options.batch) return evaluateOneByOne(*this, observers, algorithm, options);
     // Supersampled: the frame lays out and draws every observer at its samples (see evaluate).
     auto grid = s.sampleGrid(options.samples, options.sample_pattern);
     if (!grid) return grid.error();
@@ -317,15 +311,9 @@ std::string Session::explainFrame(const std::vector<Observer>& observers, Algori
                                   const FrameOptions& options) const {
     if (Status thread = state_->onOwnerThread("explainFrame"); !thread) return thread.error().message;
     if (!state_->scene) return "no scene: call Session::setScene first";
-    if (!options.batch || !options.dump_images_dir.empty()) {
+    if (!options.batch) {
         std::string text = "one at a time: " + oneByOneReason(options) + "\n";
-        QueryOptions query;
-        query.reduction = options.reduction;
-        query.plan = options.plan;
-        query.lod_error_px = options.lod_error_px;
-        query.samples = options.samples;
-        query.sample_pattern = options.sample_pattern;
-        for (const Observer& observer : observers) text += explain(observer, algorithm, query);
+        for (const Observer& observer : observers) text += explain(observer, algorithm, options);
         return text;
     }
     const auto grid = state_->sampleGrid(options.samples, options.sample_pattern);

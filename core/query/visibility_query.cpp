@@ -3,7 +3,11 @@
 #include <chrono>
 #include <optional>
 
+#include <algorithm>
+#include <vector>
+
 #include "core/counting/class_counting.hpp"
+#include "core/detection/apparent_contrast.hpp"
 #include "core/query/lighting.hpp"
 #include "core/query/shadow_projection.hpp"
 #include "core/counting/count_encoding.hpp"
@@ -16,6 +20,34 @@
 #include "core/util/clock.hpp"
 
 namespace synvis {
+namespace {
+
+// Every pixel's class in the target's rectangle, by a compare through the class buffer (or on the
+// CPU where the device compares there), outside the strategy's timings: what the apparent contrast
+// reads where the strategy itself never sees a pixel's class.
+Result<ClassImage> pixelClasses(rhi::Device& device, FrameResources& resources, const CompareInputs& in) {
+    ClassImage classes;
+    CountTimes untimed;
+    auto counted = device.declaration().compares_on_cpu
+                       ? countOnCpu(device, in, untimed, &classes)
+                       : countOnGpu(device, resources, in, Reduction{Reduction::Kind::Cpu, 1}, untimed, &classes);
+    if (!counted) return counted.error();
+    return classes;
+}
+
+// The apparent contrast of what is seen of the target against the ring around it, in the scene's
+// shaded colour over its rectangle: the batched frame's measure, from the same pixels.
+Result<ContrastMeasure> contrastOf(rhi::Device& device, rhi::TextureId scene_color, const rhi::Rect& rect,
+                                   const ClassImage& classes, int ring_px) {
+    std::vector<std::uint8_t> colors(std::size_t(rect.area()) * 4);
+    SYNVIS_TRY(device.readTexture(scene_color, rect, colors.data(), colors.size()));
+    std::vector<std::uint8_t> shows_target(std::size_t(rect.area()), 0);
+    for (std::size_t i = 0; i < shows_target.size() && i < classes.size(); ++i)
+        shows_target[i] = classes[i].visible || classes[i].hazy;
+    return measureApparentContrast(rect.width, rect.height, shows_target, colors, ring_px);
+}
+
+}  // namespace
 
 Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& resources, const Scene& scene,
                                        const Observer& observer, Algorithm algorithm, const QueryOptions& options) {
@@ -24,8 +56,7 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     SYNVIS_TRY(checkObserverSize(observer, declared));
     auto reduction = resolveReduction(options.reduction, device.caps(), declared);
     if (!reduction) return reduction.error();
-    const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options.plan, options.lod_error_px,
-                                                                              multisampleGridOf(options.samples, options.sample_pattern)));
+    const PassPlan plan = planPasses(scene, observer, algorithm, planOptions(device, options));
     SYNVIS_TRY(checkDepthRange(observer, plan));
     // What the compare runs: the algorithm asked for, or a cheaper one the plan found equivalent.
     const Algorithm compared = plan.compare_as;
@@ -62,10 +93,21 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         return needed ? attachmentWithRole(device, *scene_target, scene_desc, role) : 0;
     };
     const rhi::TextureId scene_color = sceneInput(needs.scene_color, rhi::AttachmentRole::ShadedColor);
+    // The shaded colour the contrast is measured in: the compare's, or kept for it (planContrastColour).
+    const rhi::TextureId contrast_color =
+        plan.enabled && plan.scene_color ? attachmentWithRole(device, *scene_target, scene_desc, rhi::AttachmentRole::ShadedColor)
+                                         : scene_color;
+    // Supersampled, the ring is ring_px of the observer's pixels in samples (as the batched frame's).
+    const auto grid = sampleGridFor(options.samples);
+    const int ring_samples = scene.detection.ring_px * (grid ? std::max(grid->columns, grid->rows) : 1);
+    std::vector<ContrastMeasure> contrasts;
     const rhi::TextureId scene_id = sceneInput(needs.scene_id, rhi::AttachmentRole::ObjectId);
     const rhi::TextureId scene_depth = needs.depth_textures ? device.depthAttachment(*scene_target) : 0;
     SYNVIS_TRY(images.writeAttachment(device, scene_color, w, h, "scene", PassImages::Kind::Color));
     SYNVIS_TRY(images.writeAttachment(device, scene_id, w, h, "false-color", PassImages::Kind::Ids));
+    if (images.enabled())  // the plan keeps the scene's depth in a texture for this picture
+        SYNVIS_TRY(images.writeDepthAttachment(device, device.depthAttachment(*scene_target), w, h,
+                                               rhi::depthTextureFormat(declared.scene_depth), plan.depth));
 
     const rhi::RenderTargetDesc target_desc = targetOnlyDesc(plan, w, h);
     rhi::RenderTargetId target_rt = 0;
@@ -116,6 +158,16 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
         result.timing_ms.compare += times.compare_ms;
         result.timing_ms.reduce += times.reduce_ms;
         counted.emplace_back(result.targets.size() - 1, *ticket);
+        ContrastMeasure& contrast = contrasts.emplace_back();
+        if (contrast_color) {
+            Result<ClassImage> measured = keep ? Result<ClassImage>(classes) : pixelClasses(device, resources, in);
+            if (!measured) return measured.error();
+            auto contrast_measured = contrastOf(device, contrast_color, target.screen_rect, *measured, ring_samples);
+            if (!contrast_measured) return contrast_measured.error();
+            contrast = *contrast_measured;
+        } else {
+            contrast.absent_reason = "false-color draws no shaded scene to measure contrast in";
+        }
 
         const rhi::TextureId shown = in.target_color ? in.target_color : in.target_id_texture;
         SYNVIS_TRY(images.writeAttachment(device, shown, w, h, object.name + "-target-only",
@@ -126,11 +178,11 @@ Result<QueryResult> runVisibilityQuery(rhi::Device& device, FrameResources& reso
     CountTimes resolve_times;
     SYNVIS_TRY(frame_counts.resolve(resolve_times));
     result.timing_ms.reduce += resolve_times.reduce_ms;
-    for (const auto& [index, ticket] : counted) {
+    for (std::size_t c = 0; c < counted.size(); ++c) {
+        const auto& [index, ticket] = counted[c];
         applyCounts(result.targets[index], frame_counts.counts(ticket));
-        // Contrast is measured where the scene's colour is on the CPU: the batched frame.
-        result.targets[index].contrast_absent_reason =
-            "one query at a time counts on the GPU and reads no scene colour back (the batched frame measures it)";
+        result.targets[index].contrast = contrasts[c].contrast;
+        result.targets[index].contrast_absent_reason = contrasts[c].absent_reason;
     }
     assessDetections(result, observer, scene.detection);
     result.timing_ms.gpu = gpu_timer.stop();

@@ -17,6 +17,7 @@
 
 #include "core/lod/mesh_levels.hpp"
 #include "core/rhi/caps.hpp"
+#include "core/rhi/depth_format.hpp"
 
 namespace synvis {
 struct Scene;

@@ -42,6 +42,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/detection/detection_json.hpp"
+#include "core/scene/guarded_json.hpp"
 #include "core/scene/image_io.hpp"
 #include "core/scene/input_limits.hpp"
 #include "core/scene/transform_json.hpp"
@@ -57,67 +58,6 @@ using json = nlohmann::json;
 constexpr int kMaxObserverSide = 16384;  // an observer's width and height; the context may allow less
 constexpr int kMinSphereSegments = 4;
 constexpr int kMaxSphereSegments = 1024;
-
-// nlohmann keeps the last of two equal keys silently and reports no JSON path on number overflow;
-// this parse callback tracks the path of the value being read and notes the first repeated key.
-class PathTracker {
-public:
-    bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-        switch (event) {
-            case json::parse_event_t::object_start:
-            case json::parse_event_t::array_start:
-                frames_.push_back({event == json::parse_event_t::array_start, currentPath(), "", 0, {}});
-                break;
-            case json::parse_event_t::key: {
-                Frame& top = frames_.back();
-                top.key = parsed.get<std::string>();
-                if (!top.keys.insert(top.key).second && duplicate_.empty())
-                    duplicate_ = jsonMember(top.path, top.key);
-                break;
-            }
-            case json::parse_event_t::object_end:
-            case json::parse_event_t::array_end:
-                frames_.pop_back();
-                elementDone();
-                break;
-            case json::parse_event_t::value: elementDone(); break;
-        }
-        return true;
-    }
-
-    // The path of the value being read now ("" for the document itself).
-    std::string currentPath() const {
-        if (frames_.empty()) return "";
-        const Frame& top = frames_.back();
-        return top.is_array ? jsonElement(top.path, top.index) : jsonMember(top.path, top.key);
-    }
-    const std::string& duplicateKeyPath() const { return duplicate_; }
-
-private:
-    struct Frame {
-        bool is_array;
-        std::string path;
-        std::string key;
-        std::size_t index;
-        std::set<std::string> keys;
-    };
-    void elementDone() {
-        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
-    }
-    std::vector<Frame> frames_;
-    std::string duplicate_;
-};
-
-// The message after nlohmann's "[json.exception.parse_error.101] parse error at " prefix.
-std::string jsonErrorText(const json::exception& e) {
-    std::string text = e.what();
-    const std::size_t bracket = text.find("] ");
-    if (text.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos)
-        text = text.substr(bracket + 2);
-    const std::string at = "parse error at ";
-    if (text.rfind(at, 0) == 0) text = text.substr(at.size());
-    return text;
-}
 
 // (sin, cos), exact at multiples of 90 degrees, where std::sin and std::cos leave 1e-16 residues.
 glm::dvec2 sinCosDegrees(double degrees) {
@@ -731,27 +671,10 @@ Result<glm::dmat4> readTransformJson(const json& spec, const std::string& source
 Result<Scene> parseSceneJson(const std::string& json_text, const std::string& base_dir,
                              const std::string& source_name, const SceneLimits& limits) {
     const std::string source = source_name.empty() ? std::string("<scene>") : source_name;
-    if (const int depth = jsonNestingDepth(json_text); depth > kMaxJsonNesting)
-        return badInput(source + ": (document): arrays and objects nest " + std::to_string(depth) +
-                        " deep; a scene nests at most " + std::to_string(kMaxJsonNesting) + " deep");
+    Result<json> root = parseGuardedJson(json_text, source, "(document)", "a scene");
+    if (!root) return root.error();
     try {
-        PathTracker tracker;
-        json root;
-        try {
-            root = json::parse(json_text, std::ref(tracker));
-        } catch (const json::parse_error& e) {
-            const std::string path = tracker.currentPath();
-            return badInput(source + ": " + (path.empty() ? "(document)" : path) +
-                            ": expected valid JSON: " + jsonErrorText(e));
-        } catch (const json::exception& e) {  // e.g. out_of_range 406: "number overflow parsing '1e999'"
-            const std::string path = tracker.currentPath();
-            return badInput(source + ": " + (path.empty() ? "(document)" : path) +
-                            ": expected a finite number: " + jsonErrorText(e));
-        }
-        if (!tracker.duplicateKeyPath().empty())
-            return badInput(source + ": " + tracker.duplicateKeyPath() +
-                            ": duplicate key (expected each key at most once in an object)");
-        return SceneReader(source, base_dir, limits).read(root);
+        return SceneReader(source, base_dir, limits).read(*root);
     } catch (const std::exception& e) {
         // Nothing above should throw past here; if it does, it is still the scene's fault to report.
         return badInput(source + ": (document): expected a readable scene: " + e.what());

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/scene/guarded_json.hpp"
 #include "core/scene/transform_json.hpp"
 #include "core/util/json_reader.hpp"
 
@@ -130,7 +131,9 @@ private:
             if (!value) continue;
             auto metres = readNumber(*value, jsonMember(path, key), "a positive finite number");
             SYNVIS_TRY(metres);
-            if (!(*metres > 0.0)) return expected(jsonMember(path, key), "a positive finite number", value);
+            // Held as float: a value that rounds to 0 there is refused here, naming its key, not when drawn.
+            if (!(*metres > 0.0) || !(float(*metres) > 0.0f))
+                return expected(jsonMember(path, key), "a positive finite number (at least 2^-149, float's least)", value);
             (std::string(key) == "near" ? o.near_plane : std::string(key) == "far" ? o.far_plane : o.range) = float(*metres);
         }
         if (!(o.far_plane > o.near_plane)) return problem(jsonMember(path, "far"), "expected far greater than near");
@@ -146,13 +149,9 @@ private:
 Result<FrameLine> parseFrameLine(const std::string& text, const std::string& source,
                                  const std::function<bool(const std::string&)>& has_entity,
                                  const std::function<const Observer*(const std::string&)>& observer_named) {
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::exception& e) {
-        return badInput(source + ": (line): expected one JSON object on the line: " + e.what());
-    }
-    return FrameLineReader(source, has_entity, observer_named).read(root);
+    Result<json> root = parseGuardedJson(text, source, "(line)", "a frames line");
+    if (!root) return root.error();
+    return FrameLineReader(source, has_entity, observer_named).read(*root);
 }
 
 }  // namespace synvis::cli

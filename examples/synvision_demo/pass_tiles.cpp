@@ -42,8 +42,7 @@ std::array<Tile, kSlotCount> tilesFor(const PassImages& passes, synvis::Algorith
         tiles[kHazyClasses] = classes;  // green visible, yellow hazy, red hidden
     else
         tiles[kHazyClasses].note = unused;
-    // The library hands out no depth picture yet (README: what the demo does not show).
-    tiles[kDepth].note = "not handed out";
+    tiles[kDepth] = fromPass(passes, "depth", "no scene pass");  // white near, dark grey far, black empty
     return tiles;
 }
 

@@ -3,29 +3,21 @@
 #include <string>
 #include <vector>
 
+#include <synvis/evaluation_options.hpp>
 #include <synvis/reduction.hpp>
 #include <synvis/results.hpp>
 #include <synvis/sampling.hpp>
 
 namespace synvis {
 
-struct FrameOptions {
+// A query's options (reduction, plan, pictures, level of detail, samples), and how the frame is laid out.
+struct FrameOptions : QueryOptions {
     // true: the observers' scene passes and every (observer, target) "target alone" pass drawn
     // onto a few render targets (pages) with no wait in between, each at its own pixels, counts from
     // one read-back per page.
-    // false: each observer and each target its own passes (Session::evaluate, the reference path).
-    // Both give the same counts, bit for bit.
+    // false: each observer and each target its own passes (Session::evaluate, the reference path),
+    // reduced with `reduction`. Both give the same counts, bit for bit.
     bool batch = true;
-    Reduction reduction;  // what the one-at-a-time path reduces with (batch = false)
-    bool plan = true;     // false: the unplanned run (everything drawn), for comparison
-    // Non-empty: a PNG of every pass there; such a frame runs one at a time, which has the passes.
-    std::string dump_images_dir;
-    // As QueryOptions::lod_error_px: 0 (the default) full detail; > 0 the coarsest level whose error
-    // projects to at most this many pixels, per (observer, object).
-    double lod_error_px = 0.0;
-    // As QueryOptions::samples and sample_pattern: per-sample counts, batched or not alike.
-    int samples = 1;
-    SamplePattern sample_pattern = SamplePattern::Auto;
 };
 
 struct FrameResult {

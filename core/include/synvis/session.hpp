@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <synvis/algorithm.hpp>
+#include <synvis/evaluation_options.hpp>
 #include <synvis/frame.hpp>
 #include <synvis/log.hpp>
 #include <synvis/pass_image.hpp>
@@ -24,29 +25,6 @@ struct SessionOptions {
     std::string disable;           // capability mask, "a,b"; SYNVIS_DISABLE is added to it
     int width = 512, height = 512; // initial drawable size
     LogCallback log;               // where diagnostics go; none: the library stays silent
-};
-
-struct QueryOptions {
-    Reduction reduction;
-    bool plan = true;             // false: the unplanned run (everything drawn), for comparison
-    std::string dump_images_dir;  // non-empty: write a PNG of every pass there
-    // Set: every pass's picture is handed here as well (in memory, on the calling thread, during
-    // evaluate()); with or without dump_images_dir. Costs a read-back per pass: off by default.
-    std::function<void(const PassImage&)> pass_images;
-    // Level of detail (`--lod-error PX`): > 0 draws each object at the coarsest simplified level
-    // whose measured geometric error projects to at most this many pixels at its distance, the
-    // same level in the scene pass and alone. Counts then differ from full detail's near
-    // silhouettes (bench accuracy measures by how much). 0, the default: full detail, exact.
-    double lod_error_px = 0.0;
-    // Samples per pixel (`--samples N`): 1, 2, 4, 8 or 16. Counts are then in samples and
-    // QueryResult::samples_per_pixel says N; any other N is BadInput, and so is a view whose samples
-    // are more than the context renders (they are held width*sx by height*sy, a 2x1, 2x2, 4x2 or 4x4
-    // block per pixel, however they were drawn).
-    int samples = 1;
-    // Where they lie (`--sampling`): multisampled attachments where the back end has them for N,
-    // else a supersampled regular grid (Auto); or one of the two, asked for (see <synvis/sampling.hpp>).
-    // QueryResult::sample_pattern says which ran.
-    SamplePattern sample_pattern = SamplePattern::Auto;
 };
 
 // A session belongs to the thread that created it (its GL context is current there): setScene,
