@@ -3,7 +3,7 @@
 # build-asan/, its unit and GL tests run under ASan/UBSan/LSan, and each libFuzzer target run for a
 # bounded time on a copy of its seed corpus (fuzz/corpus stays as committed).
 #
-# What runs, and what is left out and why (README "Fuzzing and sanitizers"):
+# What runs, and what is left out and why (docs/guide/testing.md, "Fuzzing and sanitizers"):
 #   - the unit tier (no GL) with ASan, UBSan and LeakSanitizer: no suppression is needed there;
 #   - the GL suites named below (every context provider that works here: egl, egl-device, egl-pbuffer,
 #     osmesa, glx, glfw under Xvfb) and the cli suite (it runs `synvis info`, which opens every provider) with ASan

@@ -24,7 +24,7 @@ endif()
 include(register_tests.cmake)
 include(package_tests.cmake)
 # Entries beyond the doctest binary, each in its own file: the guide's links, the JSON Schemas
-# against the reader and real output, and a real single-node Slurm run of the README's array script.
+# against the reader and real output, and a real single-node Slurm run of the job-array script examples/slurm/synvis-array.sbatch (docs/guide/command-line.md).
 include(docs_tests.cmake OPTIONAL)
 include(schema_tests.cmake OPTIONAL)
 include(slurm_tests.cmake OPTIONAL)

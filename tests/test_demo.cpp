@@ -1,6 +1,6 @@
 // The SynVision demo (examples/synvision_demo), run as a user would under an X server (Xvfb where
 // there is no display): a few frames of the default scene, the window saved with --screenshot, and
-// the picture checked against the README's layout, the library's own false-colour image and the
+// the picture checked against the layout of docs/guide/demo.md, the library's own false-colour image and the
 // command line's counts for the same eye.
 #include <doctest/doctest.h>
 
@@ -36,7 +36,7 @@ using synvis::testing::shellQuoted;
 
 #ifdef SYNVIS_DEMO_PATH
 
-// The README's layout rule ("The SynVision demo"), restated here rather than taken from the demo's
+// The layout rule of docs/guide/demo.md ("The layout rule"), restated here rather than taken from the demo's
 // source, so that a change to either shows. GL window coordinates: y = 0 the bottom row.
 struct Box {
     int x, y, width, height;
@@ -152,7 +152,7 @@ synvis::PassImage libraryFalseColour(const std::string& context, const std::stri
 }  // namespace
 
 TEST_SUITE("demo") {
-    TEST_CASE("the demo's screenshot: the strip where the README says, the false-colour tile in proportion, "
+    TEST_CASE("the demo's screenshot: the strip where docs/guide/demo.md says, the false-colour tile in proportion, "
               "and the overlay's counts those of synvis run --json") {
 #ifndef SYNVIS_DEMO_PATH
         SYNVIS_SKIP("synvision-demo is not built here (SYNVIS_BUILD_DEMO off, or GLFW 3.3 not found)");

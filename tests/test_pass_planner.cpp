@@ -181,7 +181,12 @@ TEST_CASE("hazy where nothing can change a colour at the same depth compares as 
     const Scene scene = wallAndTarget();  // opaque, no fog, no shadows
     const PassPlan p = plan(scene, Algorithm::Hazy);
     CHECK(p.compare_as == Algorithm::FalseColor);
-    CHECK_FALSE(p.scene_color);
+    // The compare reads no colour, but hazy's detection levels need the apparent contrast, which is
+    // measured in the shaded scene: the colour attachment is kept, and the plan says why.
+    CHECK(p.scene_color);
+    REQUIRE(p.kept.size() == 1);
+    CHECK(p.kept[0].find("apparent contrast") != std::string::npos);
+    CHECK(plan(scene, Algorithm::FalseColor).kept.empty());
     CHECK(p.scene_id);
     CHECK_FALSE(p.scene_depth_texture);
     CHECK_FALSE(p.target_only_color);

@@ -91,14 +91,16 @@ TEST_SUITE("backends") {
                     CHECK((a->targets[i].status == synvis::TargetStatus::Ok) == (i < 4));
                 }
                 CHECK(seen == 4);
-                // The scene pass (one attachment: colour or IDs) draws only the 4 boxes in view; each is
-                // then drawn alone once per attachment pass (cpu-readback emulates MRT): colour + ID for
-                // color, ID only for false-color and for hazy (nothing here is translucent, fogged or
-                // shadowed, so hazy compares as false-colour).
+                // The scene pass draws only the 4 boxes in view, once per attachment (cpu-readback
+                // emulates MRT): colour for color, IDs for false-color, and both for hazy (nothing here
+                // is translucent, fogged or shadowed, so hazy compares as false-colour, by IDs, and keeps
+                // the shaded colour for its contrast). Each box is then drawn alone once per attachment:
+                // colour + ID for color, ID only for false-color and hazy.
+                const long long scene_passes = algorithm == Algorithm::Hazy ? 2 : 1;
                 const long long per_target_passes = algorithm == Algorithm::Color ? 2 : 1;
                 if (backend == "cpu-readback") {
-                    CHECK(with_plan.draw_calls == 4 + 4 * per_target_passes);
-                    CHECK(with_plan.passes == 1 + 4 * per_target_passes);
+                    CHECK(with_plan.draw_calls == 4 * scene_passes + 4 * per_target_passes);
+                    CHECK(with_plan.passes == scene_passes + 4 * per_target_passes);
                 } else {
                     // Scene and target draws, plus at least the full-screen compare of 4 targets.
                     CHECK(with_plan.draw_calls >= 4 + 4);

@@ -1,6 +1,6 @@
 #!/bin/bash
-# `synvis batch` as a Slurm job array, one shard per array task (README, "synvis batch: time steps,
-# shards, merging"). Submit from the directory the paths below are relative to (the tasks' working
+# `synvis batch` as a Slurm job array, one shard per array task (docs/guide/command-line.md,
+# "`synvis batch`: time steps, shards, merging"). Submit from the directory the paths below are relative to (the tasks' working
 # directory, where each writes its slurm-JOB_TASK.out), then merge the shards:
 #   sbatch --wait synvis-array.sbatch
 #   cat out/shard-*.jsonl | sort > all.jsonl    # the unsharded run's output, sorted the same way

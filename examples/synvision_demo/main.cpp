@@ -1,4 +1,4 @@
-// synvision-demo: the SynVision window (README, "The SynVision demo").
+// synvision-demo: the SynVision window (docs/guide/demo.md).
 #include "demo_app.hpp"
 #include "demo_options.hpp"
 

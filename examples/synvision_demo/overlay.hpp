@@ -1,4 +1,4 @@
-// The on-screen overlay: what the query found and how (README, "The SynVision demo"), painted with
+// The on-screen overlay: what the query found and how (docs/guide/demo.md), painted with
 // the embedded font. Its text layout is part of what the screenshot test reads back:
 //   scale 2 (cells 12 x 18 px), line k's top 10 + 18 k px below the window's top, 10 px from the left;
 //   lines 0-4 the scene, the eye, the algorithm and back end, the reduction, the times; then one line

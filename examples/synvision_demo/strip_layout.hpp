@@ -1,4 +1,4 @@
-// Where everything goes in the window (README, "The SynVision demo"); the screenshot test checks the
+// Where everything goes in the window (docs/guide/demo.md); the screenshot test checks the
 // picture against the same rule, so change the two together.
 //   pad = 8, w = (W - 7 pad) / 6, t = w (H - 26) / (W + w), strip height S = t + 26 (integer maths).
 //   The main view is the top H - S rows, the whole width; the observer renders at that size.

@@ -1,4 +1,4 @@
-# A project that uses synvis, as the README tells one to: the README's example, built either against
+# A project that uses synvis, as docs/guide/library.md tells one to: the README's example, built either against
 # an installed synvis (find_package) or with synvis's source tree as a sub-directory.
 cmake_minimum_required(VERSION 3.22)
 project(synvis_consumer LANGUAGES CXX)

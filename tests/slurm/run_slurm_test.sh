@@ -2,7 +2,7 @@
 # The slurm ctest entry: runs examples/slurm/synvis-array.sbatch as a real job array on a
 # single-node Slurm started here (munged, slurmctld, slurmd, all under a temporary directory, on
 # ports of their own, with nothing from /etc/slurm, /etc/munge or systemd), merges the shards as the
-# README does and compares them with the unsharded run.
+# guide (docs/guide/command-line.md) does and compares them with the unsharded run.
 #   run_slurm_test.sh SYNVIS SOURCE_DIR
 # Exit 0: pass, 1: fail, 77: skip (Slurm or munge not installed, or a daemon cannot start here;
 # the daemon's own log says why). KEEP=1 keeps the temporary directory (its path is printed).
@@ -261,7 +261,7 @@ done
 say "Slurm $(sinfo --version | sed 's/^slurm //'), node $host idle with $cpus CPUs (slurmctld port $port, slurmd $((port + 1)))"
 sinfo
 
-# The README's job array, as users submit it: from the working directory, with the scene and the
+# The documented job array (docs/guide/command-line.md), as users submit it: from the working directory, with the scene and the
 # binary from the environment sbatch passes on; one CPU a task so that they run side by side here.
 cd "$tmp/work" || fail "cannot cd to $tmp/work"
 export SYNVIS=$synvis SYNVIS_SCENE=$scene SYNVIS_FRAMES=$frames SYNVIS_OUT=out
@@ -286,7 +286,7 @@ if [ ! -f "${shards[0]}" ] || [ ${#shards[@]} -ne "$tasks" ]; then
   fail "expected $tasks shards in out/, found: $(ls out 2>&1 | tr '\n' ' ')"
 fi
 
-# The README's merge, against the unsharded run sorted the same way.
+# The documented merge, against the unsharded run sorted the same way.
 cat out/shard-*.jsonl | sort >all.jsonl
 if ! "$synvis" batch "$scene" --frames "$frames" --seed 7 --no-timing >unsharded.jsonl 2>unsharded.err; then
   cat unsharded.err

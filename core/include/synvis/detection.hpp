@@ -1,7 +1,7 @@
-// Detection levels from measured pixels: what a simulation's detection model consumes (the README's
-// "Detection levels" says where every number comes from). A model of trained observers, not a
-// measurement: the pixels are measured, the probabilities are the target transfer probability
-// function applied to them.
+// Detection levels from measured pixels: what a simulation's detection model consumes
+// (docs/guide/frames-and-worlds.md, "Detection levels", says where every number comes from). A
+// model of trained observers, not a measurement: the pixels are measured, the probabilities are
+// the target transfer probability function applied to them.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -38,7 +38,7 @@ double resolvableCyclesPerMrad(const SensorTable& sensor, double contrast);
 // Why a table is unusable ("" when it is fine): for the scene reader and hosts that build one.
 std::string sensorTableProblem(const SensorTable& sensor);
 
-// The model's parameters. Every default is the one the README cites.
+// The model's parameters. Every default is the one docs/guide/frames-and-worlds.md cites.
 struct DetectionModel {
     // Hazy pixels (seen through glass, fog, a net, or in another's shadow) count this much of a
     // clear pixel toward the presented area: an assumption, not a published value.
