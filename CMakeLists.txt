@@ -65,8 +65,16 @@ file(GLOB SYNVIS_BACKEND_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/backends/*.cpp ${PROJECT_SOURCE_DIR}/backends/gl/*.cpp
   ${PROJECT_SOURCE_DIR}/backends/fbo_mrt/*.cpp ${PROJECT_SOURCE_DIR}/backends/rtt_copy/*.cpp
   ${PROJECT_SOURCE_DIR}/backends/cpu_readback/*.cpp)
+# The raycast back end and the Embree scene building it shares with the ray-casting peer (raycast/)
+# are part of the library where Embree is.
+if(SYNVIS_WITH_EMBREE)
+  file(GLOB SYNVIS_RAYCAST_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/raycast/*.cpp ${PROJECT_SOURCE_DIR}/backends/raycast/*.cpp)
+  list(APPEND SYNVIS_BACKEND_SOURCES ${SYNVIS_RAYCAST_SOURCES})
+endif()
 set(SYNVIS_CONTEXT_SOURCES
   backends/context/context_registry.cpp
+  backends/context/no_gl_context.cpp
   backends/context/egl_common.cpp
   backends/context/egl_surfaceless_context.cpp
   backends/context/egl_device_context.cpp
@@ -98,7 +106,8 @@ target_compile_definitions(synvis
   PUBLIC GLM_FORCE_CTOR_INIT
   PRIVATE $<$<BOOL:${SYNVIS_WITH_OSMESA}>:SYNVIS_WITH_OSMESA=1>
           $<$<BOOL:${SYNVIS_WITH_GLFW}>:SYNVIS_WITH_GLFW=1>
-          $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>)
+          $<$<BOOL:${SYNVIS_WITH_GLX}>:SYNVIS_WITH_GLX=1>
+          $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>)
 # No libGL: every GL entry point comes from the context's own getProcAddress (see backends/gl).
 # nlohmann_json is header-only and stays out of the exported interface; Debian's stb is a library.
 target_link_libraries(synvis PUBLIC glm::glm
@@ -109,6 +118,9 @@ if(SYNVIS_WITH_OSMESA)
 endif()
 if(SYNVIS_WITH_GLFW)
   target_link_libraries(synvis PRIVATE glfw)
+endif()
+if(SYNVIS_WITH_EMBREE)
+  target_link_libraries(synvis PRIVATE embree)
 endif()
 if(SYNVIS_WITH_GLX)
   # libGLX (glvnd) and libX11 only: GLX entry points, not libGL's gl* symbols.
@@ -126,11 +138,10 @@ target_compile_definitions(synvis_internals INTERFACE
   $<$<BOOL:${SYNVIS_WITH_EMBREE}>:SYNVIS_WITH_EMBREE=1>)
 
 # The ray-casting peer (Embree): line-of-sight rays and rays per pixel, beside synthetic vision.
+# Its sources are in the library (see above); this target gives the tools Embree's headers too.
 if(SYNVIS_WITH_EMBREE)
-  file(GLOB SYNVIS_RAYCAST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/raycast/*.cpp)
-  add_library(synvis_raycast STATIC ${SYNVIS_RAYCAST_SOURCES})
-  target_compile_options(synvis_raycast PRIVATE ${SYNVIS_WARNINGS})
-  target_link_libraries(synvis_raycast PUBLIC synvis_internals embree)
+  add_library(synvis_raycast INTERFACE)
+  target_link_libraries(synvis_raycast INTERFACE synvis embree)
   target_link_libraries(synvis_internals INTERFACE synvis_raycast)
 endif()
 

@@ -1,9 +1,15 @@
 // The back-end creator table: one row per back end, in the order `auto` tries them.
+#include <cstdlib>
+#include <cstring>
 #include <iterator>
 
+#include "backends/backend_registry.hpp"
 #include "backends/cpu_readback/cpu_readback_device.hpp"
 #include "backends/fbo_mrt/fbo_mrt_device.hpp"
 #include "backends/rtt_copy/rtt_copy_device.hpp"
+#if SYNVIS_WITH_EMBREE
+#include "backends/raycast/raycast_device.hpp"
+#endif
 #include "core/rhi/depth_format.hpp"
 #include "core/rhi/backend.hpp"
 
@@ -15,6 +21,7 @@ struct BackendRow {
     std::string (*missing)(const Caps&);
     Result<std::unique_ptr<rhi::Device>> (*create)(Context&, const Caps&);
     DepthFormat (*scene_depth)(const Caps&);  // what its declaration will say, before a device is made
+    Caps (*caps_without_context)() = nullptr;  // set for a back end that draws with no GL context
 };
 
 DepthFormat fixed24(const Caps&) { return DepthFormat::Fixed24; }
@@ -30,6 +37,13 @@ const BackendRow kBackendRows[] = {
     {{"cpu-readback", "fixed-function passes read back with glReadPixels; compare and count on the CPU",
       "GL 1.1 fixed function (compatibility context), and FBOs or a drawable"},
      &CpuReadbackDevice::missing, &gl::DeviceBase::create<CpuReadbackDevice>, &fixed24},
+#if SYNVIS_WITH_EMBREE
+    // Last: `auto` reaches it on a GL context only when no GL back end runs there (or by the rule of
+    // autoPrefersBackendWithoutGpu, before any GL context is kept).
+    {{"raycast", "Embree rays through every pixel centre; no GL context; compare and count on the CPU",
+      "Embree 3 (a build with SYNVIS_WITH_EMBREE); no GL at all"},
+     &RaycastDevice::missing, &RaycastDevice::create, &fixed24, &raycastCaps},
+#endif
 };
 
 const BackendRow* findRow(const std::string& name) {
@@ -45,6 +59,37 @@ std::string knownNames() {
 }
 
 }  // namespace
+
+bool backendNeedsNoContext(const std::string& backend) {
+    const BackendRow* row = findRow(backend);
+    return row && row->caps_without_context;
+}
+
+Result<Caps> capsWithoutContext(const std::string& backend, const std::string& mask) {
+    const BackendRow* row = findRow(backend);
+    if (!row || !row->caps_without_context)
+        return internalError("back end '" + backend + "' needs a GL context for its capabilities");
+    Caps caps = row->caps_without_context();
+    if (std::string problem = applyCapabilityMask(caps, mask); !problem.empty()) return badInput(problem);
+    return caps;
+}
+
+bool isSoftwareRenderer(const Caps& caps) {
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "OSMesa", "osmesa", "Software Rasterizer"})
+        if (caps.renderer.find(name) != std::string::npos) return true;
+    return false;
+}
+
+std::string autoBackendWithoutGpu() {
+    for (const BackendRow& row : kBackendRows)
+        if (row.caps_without_context) return row.info.name;
+    return {};
+}
+
+bool autoPrefersBackendWithoutGpu() {
+    const char* on = std::getenv("SYNVIS_AUTO_RAYCAST");
+    return on && std::strcmp(on, "1") == 0 && !autoBackendWithoutGpu().empty();
+}
 
 const std::vector<BackendInfo>& backends() {
     static const std::vector<BackendInfo> infos = [] {
@@ -76,6 +121,8 @@ Result<CreatedDevice> createDevice(const std::string& backend, Context& context,
     }
     std::string tried;
     for (const BackendRow& row : kBackendRows) {
+        // A back end that needs no GL is auto's only where the session makes no GL context for it.
+        if (row.caps_without_context) continue;
         std::string why = row.missing(caps);
         if (why.empty()) {
             auto device = row.create(context, caps);

@@ -3,7 +3,6 @@
 // display is Mesa's surfaceless platform where EGL has it (no X server, no device node), else the
 // default display (NVIDIA's EGL gives a headless one).
 #include <GL/gl.h>  // for the bind-to-texture probe; entry points come from eglGetProcAddress
-#include <dlfcn.h>
 
 #include <cstdlib>
 #include <memory>
@@ -12,14 +11,13 @@
 #include <vector>
 
 #include "backends/context/egl_common.hpp"
+#include "legacy/pbuffer_sizes.hpp"
 
 namespace synvis::context_detail {
 
 namespace {
 
 constexpr const char* kProvider = "egl-pbuffer";
-
-std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 struct OpenedDisplay {
     EGLDisplay display = EGL_NO_DISPLAY;
@@ -188,7 +186,7 @@ public:
           width_(width),
           height_(height),
           where_(std::move(where)),
-          all_proc_addresses_(all_proc_addresses) {}
+          proc_addresses_(all_proc_addresses) {}
 
     ~EglPbufferContext() override {
         eglBindAPI(EGL_OPENGL_API);
@@ -198,7 +196,6 @@ public:
         if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
         eglDestroyContext(display_, context_);
         egl::releaseDisplay(display_);
-        if (gl_library_ != nullptr) dlclose(gl_library_);
     }
 
     EglPbufferContext(const EglPbufferContext&) = delete;
@@ -217,14 +214,7 @@ public:
         return text;
     }
 
-    void* getProcAddress(const char* name) const override {
-        if (!all_proc_addresses_) {
-            // Without EGL_KHR_get_all_proc_addresses, eglGetProcAddress may return null (or a
-            // useless stub) for core functions such as glClear: take those from libOpenGL/libGL.
-            if (void* symbol = coreLibrarySymbol(name)) return symbol;
-        }
-        return reinterpret_cast<void*>(eglGetProcAddress(name));
-    }
+    void* getProcAddress(const char* name) const override { return proc_addresses_.get(name); }
 
     Status makeCurrent() override { return bind(surface_, width_, height_); }
 
@@ -233,12 +223,9 @@ public:
     // A new pbuffer of exactly the new size (not grow-only: glReadPixels of "the whole drawable"
     // must mean width x height). The viewport is left alone, as for any rebind: callers set it.
     Status resizeDefaultFramebuffer(int width, int height) override {
-        if (width <= 0 || height <= 0 || width > config_.max_width || height > config_.max_height) {
-            return badInput(std::string(kProvider) + ": cannot resize the pbuffer to " +
-                            sizeText(width, height) + "; each side must be positive and at most " +
-                            sizeText(config_.max_width, config_.max_height) +
-                            " (EGL_MAX_PBUFFER_WIDTH/HEIGHT)");
-        }
+        if (Status checked = checkPbufferResize(kProvider, "EGL", width, height, config_.max_width, config_.max_height);
+            !checked)
+            return checked;
         if (width == width_ && height == height_) return {};
         EGLSurface resized = createPbuffer(display_, config_.config, width, height, texture_pbuffer_);
         if (resized == EGL_NO_SURFACE) {
@@ -381,17 +368,6 @@ private:
         return result;
     }
 
-    void* coreLibrarySymbol(const char* name) const {
-        if (gl_library_ == nullptr && !gl_library_tried_) {
-            gl_library_tried_ = true;
-            for (const char* library : {"libOpenGL.so.0", "libGL.so.1"}) {
-                gl_library_ = dlopen(library, RTLD_LAZY | RTLD_LOCAL);
-                if (gl_library_ != nullptr) break;
-            }
-        }
-        return gl_library_ != nullptr ? dlsym(gl_library_, name) : nullptr;
-    }
-
     EGLDisplay display_;
     EGLint egl_major_;
     EGLint egl_minor_;
@@ -401,21 +377,17 @@ private:
     int width_;
     int height_;
     std::string where_;
-    bool all_proc_addresses_;
     bool texture_pbuffer_ = false;  // surface_ was created with EGL_TEXTURE_RGBA / EGL_TEXTURE_2D
     std::string texture_pbuffer_error_;
     BindToTexture bind_to_texture_;
-    mutable void* gl_library_ = nullptr;  // opened on first use, only without get_all_proc_addresses
-    mutable bool gl_library_tried_ = false;
+    egl::ProcAddresses proc_addresses_;
 };
 
 }  // namespace
 
 Result<std::unique_ptr<Context>> createEglPbufferContext(const ContextOptions& options) {
-    if (options.width <= 0 || options.height <= 0) {
-        return badInput(std::string(kProvider) + ": pbuffer size " + sizeText(options.width, options.height) +
-                        " is invalid; width and height must be positive");
-    }
+    if (Status checked = checkRequestedPbufferSize(kProvider, options.width, options.height); !checked)
+        return checked.error();
     auto opened = openDisplay();
     if (!opened) return opened.error();
     auto initialized = egl::acquireDisplay(opened->display, kProvider);
@@ -434,11 +406,10 @@ Result<std::unique_ptr<Context>> createEglPbufferContext(const ContextOptions& o
     }
     auto config = choosePbufferConfig(initialized->display);
     if (!config) return config.error();
-    if (options.width > config->max_width || options.height > config->max_height) {
-        return badInput(std::string(kProvider) + ": a " + sizeText(options.width, options.height) +
-                        " pbuffer is larger than this EGL allows (" +
-                        sizeText(config->max_width, config->max_height) + ", EGL_MAX_PBUFFER_WIDTH/HEIGHT)");
-    }
+    if (Status checked = checkPbufferMaximum(kProvider, "EGL", options.width, options.height, config->max_width,
+                                             config->max_height);
+        !checked)
+        return checked.error();
     auto gl_context = egl::createGlContext(*initialized, config->config, options.core_profile, kProvider);
     if (!gl_context) return gl_context.error();
 

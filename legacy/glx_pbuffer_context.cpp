@@ -13,6 +13,7 @@
 
 #include "backends/context/gl_version_requests.hpp"
 #include "core/rhi/context.hpp"
+#include "legacy/pbuffer_sizes.hpp"
 
 // Xlib last, and its `#define Status int` undone: it would turn synvis::Status into int.
 #include <GL/glx.h>
@@ -24,8 +25,6 @@ namespace synvis::context_detail {
 namespace {
 
 constexpr const char* kProvider = "glx";
-
-std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 // Catches the X errors of one display while it lives, instead of Xlib's default handler (which
 // prints and exits). Process-wide handler, so one trap at a time; errors of other displays go
@@ -270,12 +269,9 @@ public:
     // A new pbuffer of exactly the new size (not grow-only: glReadPixels of "the whole drawable"
     // must mean width x height). The viewport is left alone, as for any rebind: callers set it.
     Status resizeDefaultFramebuffer(int width, int height) override {
-        if (width <= 0 || height <= 0 || width > config_.max_width || height > config_.max_height) {
-            return badInput(std::string(kProvider) + ": cannot resize the pbuffer to " +
-                            sizeText(width, height) + "; each side must be positive and at most " +
-                            sizeText(config_.max_width, config_.max_height) +
-                            " (GLX_MAX_PBUFFER_WIDTH/HEIGHT)");
-        }
+        if (Status checked = checkPbufferResize(kProvider, "GLX", width, height, config_.max_width, config_.max_height);
+            !checked)
+            return checked;
         if (width == width_ && height == height_) return {};
         auto resized = createPbuffer(display_, config_.config, width, height);
         if (!resized) return resized.error();
@@ -366,10 +362,8 @@ Result<std::unique_ptr<Context>> createGlxPbufferContext(const ContextOptions& o
     if (display_name == nullptr || *display_name == '\0') {
         return unavailable("glx: no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
     }
-    if (options.width <= 0 || options.height <= 0) {
-        return badInput(std::string(kProvider) + ": pbuffer size " + sizeText(options.width, options.height) +
-                        " is invalid; width and height must be positive");
-    }
+    if (Status checked = checkRequestedPbufferSize(kProvider, options.width, options.height); !checked)
+        return checked.error();
     DisplayConnection connection(XOpenDisplay(nullptr), XCloseDisplay);
     Display* display = connection.get();
     if (display == nullptr) {
@@ -390,11 +384,10 @@ Result<std::unique_ptr<Context>> createGlxPbufferContext(const ContextOptions& o
     }
     auto config = choosePbufferConfig(display, screen);
     if (!config) return config.error();
-    if (options.width > config->max_width || options.height > config->max_height) {
-        return badInput(std::string(kProvider) + ": a " + sizeText(options.width, options.height) +
-                        " pbuffer is larger than this GLX allows (" +
-                        sizeText(config->max_width, config->max_height) + ", GLX_MAX_PBUFFER_WIDTH/HEIGHT)");
-    }
+    if (Status checked = checkPbufferMaximum(kProvider, "GLX", options.width, options.height, config->max_width,
+                                             config->max_height);
+        !checked)
+        return checked.error();
     auto context =
         std::make_unique<GlxPbufferContext>(std::move(connection), *config, options.width, options.height);
     SYNVIS_TRY(context->createContextAndDrawable(screen, options.core_profile));

@@ -2,6 +2,8 @@
 
 #include <embree3/rtcore.h>
 
+#include "raycast/embree_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,49 +13,12 @@ namespace synvis::raycast {
 
 namespace {
 
-// What the intersection filter needs to know about one object's surface.
-struct SurfaceData {
-    const MeshData* mesh = nullptr;
-    const Image* image = nullptr;  // the cut-out texture
-    float alpha = 1.0f;            // material alpha, multiplied with the texel's
-    float cutoff = 0.0f;
-    bool cut_out = false;
-    bool translucent = false;
-};
-
 // The context every query passes: Embree's own first (the filter receives a pointer to it), then the
 // nearest translucent surface passed by each ray of the packet, indexed by the ray's id (its lane).
 struct PeerContext {
     RTCIntersectContext base;
     float translucent_t[16];
 };
-
-// GL_LINEAR sampling of level 0 with GL_REPEAT, texel centres at (i + 0.5) / size; rows are uploaded
-// bottom-up (Image::bottomUpRows), so v = 0 is the image's bottom row.
-float texelAlpha(const Image& image, int column, int row) {
-    const int w = image.width, h = image.height;
-    column = ((column % w) + w) % w;
-    row = ((row % h) + h) % h;
-    const std::size_t top_down_row = std::size_t(h - 1 - row);
-    return float(image.rgba[(top_down_row * std::size_t(w) + std::size_t(column)) * 4 + 3]) / 255.0f;
-}
-
-float filteredAlpha(const Image& image, float u, float v) {
-    const float x = u * float(image.width) - 0.5f, y = v * float(image.height) - 0.5f;
-    const float x0 = std::floor(x), y0 = std::floor(y);
-    const float fx = x - x0, fy = y - y0;
-    const int i = int(x0), j = int(y0);
-    return (1 - fx) * (1 - fy) * texelAlpha(image, i, j) + fx * (1 - fy) * texelAlpha(image, i + 1, j) +
-           (1 - fx) * fy * texelAlpha(image, i, j + 1) + fx * fy * texelAlpha(image, i + 1, j + 1);
-}
-
-bool cutAway(const SurfaceData& surface, unsigned primitive, float u, float v) {
-    const MeshData& mesh = *surface.mesh;
-    const std::uint32_t* corner = &mesh.indices[3 * std::size_t(primitive)];
-    // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2, the same weights GL interpolates with.
-    const glm::vec2 uv = (1.0f - u - v) * mesh.uvs[corner[0]] + u * mesh.uvs[corner[1]] + v * mesh.uvs[corner[2]];
-    return surface.alpha * filteredAlpha(*surface.image, uv.x, uv.y) < surface.cutoff;
-}
 
 // Cut-away texels are not there; translucent surfaces are remembered and passed through.
 void surfaceFilter(const RTCFilterFunctionNArguments* args) {
@@ -167,11 +132,6 @@ void cast(RTCScene scene, const RaySpec* rays, RayHit* hits, int count, int widt
     }
 }
 
-void recordError(void* user, RTCError code, const char* message) {
-    auto* last = static_cast<std::string*>(user);
-    *last = "error " + std::to_string(int(code)) + (message ? std::string(": ") + message : std::string());
-}
-
 }  // namespace
 
 struct EmbreeScene::Impl {
@@ -206,12 +166,9 @@ bool EmbreeScene::packetsSupported(int width) const {
 Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, const EmbreeSceneOptions& options) {
     std::unique_ptr<EmbreeScene> self(new EmbreeScene(scene));
     Impl& impl = *self->impl_;
-    const std::string config = "threads=" + std::to_string(std::max(1, options.build_threads));
-    impl.device = rtcNewDevice(config.c_str());
-    if (!impl.device)
-        return unavailable("embree: rtcNewDevice(\"" + config + "\") failed: error " +
-                           std::to_string(int(rtcGetDeviceError(nullptr))));
-    rtcSetDeviceErrorFunction(impl.device, recordError, &impl.last_error);
+    std::string failure;
+    impl.device = newEmbreeDevice(std::max(1, options.build_threads), &impl.last_error, &failure);
+    if (!impl.device) return unavailable(failure);
     impl.packets[4] = rtcGetDeviceProperty(impl.device, RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED) != 0;
     impl.packets[8] = rtcGetDeviceProperty(impl.device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
     impl.packets[16] = rtcGetDeviceProperty(impl.device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
@@ -225,13 +182,7 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
     self->origin_ = options.origin.value_or(scene.observers.empty() ? glm::dvec3(0.0) : scene.observers.front().eye);
     impl.surfaces.assign(scene.objects.size(), SurfaceData{});
 
-    const auto newScene = [&] {
-        RTCScene s = rtcNewScene(impl.device);
-        // Robust: watertight along shared edges, as GL's rasterisation rules are.
-        rtcSetSceneFlags(s, RTC_SCENE_FLAG_ROBUST);
-        rtcSetSceneBuildQuality(s, RTC_BUILD_QUALITY_HIGH);
-        return s;
-    };
+    const auto newScene = [&] { return newEmbreeScene(impl.device); };
     impl.whole = newScene();
     for (std::size_t k = 0; k < self->targets_.size(); ++k) impl.alone.push_back(newScene());
 
@@ -244,6 +195,7 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
             object.material >= 0 && object.material < int(scene.materials.size()) ? &scene.materials[object.material] : nullptr;
         SurfaceData& surface = impl.surfaces[std::size_t(i)];
         surface.mesh = &mesh;
+        surface.indices = mesh.indices.data();
         if (material && options.honour_materials) {
             surface.alpha = material->alpha;
             surface.cutoff = material->alpha_cutoff;
@@ -261,31 +213,13 @@ Result<std::unique_ptr<EmbreeScene>> EmbreeScene::build(const Scene& scene, cons
             return unavailable("raycast: object " + object.name +
                                " is cut out or translucent, and this Embree was built without filter functions");
 
-        RTCGeometry geometry = rtcNewGeometry(impl.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
-        auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangleCount()));
-        if (!vertices || !indices) {
-            rtcReleaseGeometry(geometry);
-            return internalError("embree: allocating the buffers of " + object.name + " failed: " + impl.lastError());
-        }
         // World space, transformed in double, taken relative to the origin in double, and only then
         // stored in float, as GL receives its eye-relative matrices.
-        const glm::dmat4 model(object.model);
-        Bounds& box = self->bounds_[std::size_t(i)];
-        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-            const glm::dvec4 world = model * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
-            const glm::dvec3 p = glm::dvec3(world) / world.w;
-            const glm::dvec3 stored = p - self->origin_;
-            vertices[3 * v + 0] = float(stored.x);
-            vertices[3 * v + 1] = float(stored.y);
-            vertices[3 * v + 2] = float(stored.z);
-            box.low = box.empty ? p : glm::min(box.low, p);
-            box.high = box.empty ? p : glm::max(box.high, p);
-            box.empty = false;
-        }
-        std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(3 * mesh.triangleCount()), indices);
+        RTCGeometry geometry = newTriangleGeometry(impl.device, mesh, mesh.indices.data(), mesh.triangleCount(),
+                                                   glm::dmat4(object.model), self->origin_,
+                                                   &self->bounds_[std::size_t(i)]);
+        if (!geometry)
+            return internalError("embree: allocating the buffers of " + object.name + " failed: " + impl.lastError());
         if (surface.cut_out || surface.translucent) {
             rtcSetGeometryUserData(geometry, &surface);
             rtcSetGeometryIntersectFilterFunction(geometry, surfaceFilter);

@@ -127,3 +127,17 @@ synvis_add_suite(lod-gl LABEL gl)
 # default, batched equal to one at a time, the JSON key, the size limit (gl).
 synvis_add_suite(samples LABEL unit)
 synvis_add_suite(samples-gl LABEL gl)
+
+# Back end raycast (Embree rays, no GL context): counts against the analytic, hazy and Embree truths,
+# batched frames, samples, levels of detail, threads (unit: it needs no GL); against fbo-mrt at edge
+# pixels, and the CLI where no EGL can load (gl).
+synvis_add_suite(raycast-backend LABEL unit)
+synvis_add_suite(raycast-backend-gl LABEL gl)
+
+# glTF 2.0 in the scene file (imports and the "gltf" mesh kind) and heightfield terrain: what the
+# readers make of tests/data/gltf and tests/data/heightfield against hand-computed truths, and hostile
+# files refused (unit); counts against the same scenes written with boxes and OBJ files (gl).
+synvis_add_suite(gltf LABEL unit)
+synvis_add_suite(gltf-gl LABEL gl)
+synvis_add_suite(heightfield LABEL unit)
+synvis_add_suite(heightfield-gl LABEL gl)

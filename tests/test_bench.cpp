@@ -22,6 +22,7 @@
 #include "tests/support/gl_test_fixtures.hpp"
 #include "tests/truth/analytic_truth.hpp"
 #include "core/query/session_access.hpp"
+#include "examples/synvis/bench_lists.hpp"
 
 using namespace synvis;
 using namespace synvis::testing;
@@ -76,15 +77,6 @@ Evaluation evaluateWith(Session& session, const BackendUnderTest& b, const Obser
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> fields;
-    std::stringstream in(line);
-    std::string field;
-    while (std::getline(in, field, ',')) fields.push_back(field);
-    if (!line.empty() && line.back() == ',') fields.push_back("");
-    return fields;
-}
 
 }  // namespace
 
@@ -272,7 +264,7 @@ TEST_CASE("synvis bench crossover --quick writes the CSV, every strategy countin
     std::ifstream csv(dir / "crossover.csv");
     std::string line;
     REQUIRE(std::getline(csv, line));
-    const std::vector<std::string> header = splitCsvLine(line);
+    const std::vector<std::string> header = cli::splitCommas(line);
     const std::vector<std::string> expected = {
         "scene", "backend", "context", "algorithm", "width", "height", "strategy", "k", "runs",
         "total_ms_median", "total_ms_min", "total_ms_max", "render_ms_median", "compare_ms_median",
@@ -285,7 +277,7 @@ TEST_CASE("synvis bench crossover --quick writes the CSV, every strategy countin
     std::map<std::string, std::set<std::string>> checksums;
     int rows = 0;
     while (std::getline(csv, line)) {
-        const std::vector<std::string> f = splitCsvLine(line);
+        const std::vector<std::string> f = cli::splitCommas(line);
         REQUIRE(f.size() == header.size());
         ++rows;
         CHECK(f[col("scene")] == "default");
@@ -358,7 +350,7 @@ TEST_CASE("synvis bench scale --quick writes a row per configuration, batched an
     std::ifstream csv(csv_path);
     std::string line;
     REQUIRE(std::getline(csv, line));
-    const std::vector<std::string> header = splitCsvLine(line);
+    const std::vector<std::string> header = cli::splitCommas(line);
     const std::vector<std::string> expected = {
         "observers", "targets", "width", "height", "pairs", "pairs_drawn", "scene_pages", "atlas_pages", "batched",
         "frames", "batched_ms", "batched_pairs_per_s", "one_by_one_ms", "one_by_one_pairs_per_s", "speedup",
@@ -372,7 +364,7 @@ TEST_CASE("synvis bench scale --quick writes a row per configuration, batched an
 
     std::set<std::pair<int, int>> configs;
     while (std::getline(csv, line)) {
-        const std::vector<std::string> f = splitCsvLine(line);
+        const std::vector<std::string> f = cli::splitCommas(line);
         REQUIRE(f.size() == header.size());
         INFO(line);
         const int observers = std::stoi(f[col("observers")]), targets = std::stoi(f[col("targets")]);

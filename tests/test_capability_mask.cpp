@@ -26,9 +26,7 @@
 #include "tests/support/gl_test_fixtures.hpp"
 #include "core/query/session_access.hpp"
 #include "tests/truth/analytic_truth.hpp"
-#if SYNVIS_WITH_EMBREE
-#include "tests/truth/embree_truth.hpp"
-#endif
+#include "tests/truth/embree_truth.hpp"  // defined only where SYNVIS_WITH_EMBREE builds it
 
 using namespace synvis;
 using namespace synvis::truth;

@@ -22,10 +22,7 @@ std::string describeAllProvidersFailed(const std::vector<std::pair<std::string, 
 
 namespace {
 
-using synvis::Context;
-using synvis::ContextOptions;
-using synvis::ErrorKind;
-using synvis::Status;
+using namespace synvis;
 using namespace synvis::testing;
 
 int profileMask(const Context& context) { return DrawableGl(context).integer(GL_CONTEXT_PROFILE_MASK); }
@@ -37,15 +34,8 @@ int majorVersion(const Context& context) { return DrawableGl(context).integer(GL
 // No GL needed: the provider table, bad input, and the all-failed message.
 TEST_SUITE("contexts") {
     TEST_CASE("the provider table lists egl-device, egl, osmesa, glfw in auto order, then the pbuffer ones") {
-        const auto& providers = synvis::contextProviders();
-        REQUIRE(providers.size() == 6);
-        CHECK(std::string(providers[0].name) == "egl-device");
-        CHECK(std::string(providers[1].name) == "egl");
-        CHECK(std::string(providers[2].name) == "osmesa");
-        CHECK(std::string(providers[3].name) == "glfw");
-        CHECK(std::string(providers[4].name) == "egl-pbuffer");
-        CHECK(std::string(providers[5].name) == "glx");
-        for (const auto& provider : providers) CHECK(std::string(provider.summary).size() > 10);
+        checkProviderTable();
+        for (const auto& provider : synvis::contextProviders()) CHECK(std::string(provider.summary).size() > 10);
     }
 
     TEST_CASE("an unknown provider name is bad input that lists the valid names") {
@@ -83,19 +73,11 @@ TEST_SUITE("contexts") {
     }
 
 #ifndef SYNVIS_WITH_OSMESA
-    TEST_CASE("osmesa: not built in, and says how to build it") {
-        auto created = synvis::createContext("osmesa", {});
-        REQUIRE(!created.ok());
-        CHECK(contains(created.error().message, "not built in (configure with -DSYNVIS_WITH_OSMESA=ON)"));
-    }
+    TEST_CASE("osmesa: not built in, and says how to build it") { checkNotBuiltIn("osmesa", "SYNVIS_WITH_OSMESA"); }
 #endif
 
 #ifndef SYNVIS_WITH_GLFW
-    TEST_CASE("glfw: not built in, and says how to build it") {
-        auto created = synvis::createContext("glfw", {});
-        REQUIRE(!created.ok());
-        CHECK(contains(created.error().message, "not built in (configure with -DSYNVIS_WITH_GLFW=ON)"));
-    }
+    TEST_CASE("glfw: not built in, and says how to build it") { checkNotBuiltIn("glfw", "SYNVIS_WITH_GLFW"); }
 #endif
 }
 
@@ -119,10 +101,7 @@ TEST_SUITE("contexts-gl") {
 
     TEST_CASE("egl: a core profile context when asked") {
         SKIP_WITHOUT_GL();
-        ContextOptions options;
-        options.core_profile = true;
-        auto context = createWorking("egl", options);
-        CHECK(profileMask(*context) == GL_CONTEXT_CORE_PROFILE_BIT);
+        auto context = createWorkingCoreProfile("egl");
         CHECK(majorVersion(*context) >= 3);
     }
 
@@ -139,11 +118,7 @@ TEST_SUITE("contexts-gl") {
 
     TEST_CASE("auto takes egl-device only for real hardware, else egl, and says why") {
         SKIP_WITHOUT_GL();
-        bool hardware_device = false;
-        {
-            auto device = synvis::createContext("egl-device", {});
-            hardware_device = device.ok() && !contains((*device)->description(), "software device");
-        }
+        const bool hardware_device = eglDeviceIsHardware();
         auto context = createWorking("auto");
         if (hardware_device) {
             CHECK(std::string(context->provider()) == "egl-device");
@@ -183,10 +158,7 @@ TEST_SUITE("contexts-gl") {
 
     TEST_CASE("osmesa: a core profile context when asked") {
         SKIP_WITHOUT_GL();
-        ContextOptions options;
-        options.core_profile = true;
-        auto context = createWorking("osmesa", options);
-        CHECK(profileMask(*context) == GL_CONTEXT_CORE_PROFILE_BIT);
+        createWorkingCoreProfile("osmesa");
     }
 
     TEST_CASE("osmesa: resizeDefaultFramebuffer gives a buffer of the new size") {
@@ -196,12 +168,8 @@ TEST_SUITE("contexts-gl") {
         const float colour[4] = {0.25f, 0.5f, 0.75f, 1.0f};
         checkClearAndReadBack(*context, 300, 200, colour);
 
-        // Resized while another provider is bound: the new buffer is used from the next bind.
-        auto other = createWorking("egl");
-        REQUIRE(context->resizeDefaultFramebuffer(120, 80).ok());
-        requireMakeCurrent(*context);
         const float red[4] = {1.0f, 0.0f, 0.0f, 1.0f};
-        checkClearAndReadBack(*context, 120, 80, red);
+        checkResizedWhileOtherBound(*context, red);
 
         const Status bad = context->resizeDefaultFramebuffer(0, 80);
         REQUIRE(!bad.ok());
@@ -210,14 +178,11 @@ TEST_SUITE("contexts-gl") {
 
     TEST_CASE("makeCurrent really switches between egl, egl-device and osmesa, back and forth") {
         SKIP_WITHOUT_GL();
-        auto egl = createWorking("egl");
-        auto device = createWorking("egl-device");
-        auto osmesa = createWorking("osmesa");
         // Without a real bind, egl after osmesa would still answer with osmesa's state.
-        std::vector<SwitchProbe> probes = {{egl.get(), {1.0f, 0.0f, 0.0f, 1.0f}},
-                                           {osmesa.get(), {0.0f, 1.0f, 0.0f, 1.0f}},
-                                           {device.get(), {0.0f, 0.0f, 1.0f, 1.0f}}};
-        checkSwitchingBetween(probes, 3);
+        checkSwitchingBetweenProviders({{"egl", {1.0f, 0.0f, 0.0f, 1.0f}},
+                                        {"osmesa", {0.0f, 1.0f, 0.0f, 1.0f}},
+                                        {"egl-device", {0.0f, 0.0f, 1.0f, 1.0f}}},
+                                       3);
     }
 
     TEST_CASE("destroying a context of one provider leaves another provider's context usable") {
@@ -240,12 +205,8 @@ TEST_SUITE("contexts-gl") {
 
 #ifdef SYNVIS_WITH_GLFW
     TEST_CASE("glfw: a hidden window under an X server") {
-        if (!haveXDisplay()) {
-            auto created = synvis::createContext("glfw", {});
-            REQUIRE(!created.ok());
-            CHECK(created.error().message == "glfw: no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
-            SYNVIS_SKIP("glfw needs an X display: " + created.error().message);
-        }
+        if (const std::string refused = refusalWithoutXDisplay("glfw"); !refused.empty())
+            SYNVIS_SKIP("glfw needs an X display: " + refused);
         SKIP_WITHOUT_CONTEXT("glfw");
         auto context = createWorking("glfw");
         CHECK(std::string(context->provider()) == "glfw");
@@ -275,13 +236,10 @@ TEST_SUITE("contexts-gl") {
 #if defined(SYNVIS_WITH_GLFW) && defined(SYNVIS_WITH_OSMESA)
     TEST_CASE("makeCurrent really switches between glfw, egl and osmesa") {
         SKIP_WITHOUT_CONTEXT("glfw");
-        auto glfw = createWorking("glfw");
-        auto egl = createWorking("egl");
-        auto osmesa = createWorking("osmesa");
-        std::vector<SwitchProbe> probes = {{glfw.get(), {1.0f, 1.0f, 0.0f, 1.0f}},
-                                           {egl.get(), {0.0f, 1.0f, 1.0f, 1.0f}},
-                                           {osmesa.get(), {1.0f, 0.0f, 1.0f, 1.0f}}};
-        checkSwitchingBetween(probes, 3);
+        checkSwitchingBetweenProviders({{"glfw", {1.0f, 1.0f, 0.0f, 1.0f}},
+                                        {"egl", {0.0f, 1.0f, 1.0f, 1.0f}},
+                                        {"osmesa", {1.0f, 0.0f, 1.0f, 1.0f}}},
+                                       3);
     }
 #endif
 }

@@ -29,7 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using synvis::testing::CliRun;
-using synvis::testing::readFile;
 using synvis::testing::runCli;
 using synvis::testing::scratchDir;
 using synvis::testing::shellQuoted;
@@ -78,19 +77,7 @@ std::string xServerPrefix(std::string& why) {
 }
 
 CliRun runDemo(const std::string& prefix, const std::string& args) {
-    const fs::path err_path = scratchDir() / "demo-stderr.txt";
-    const std::string command =
-        prefix + shellQuoted(SYNVIS_DEMO_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
-    CliRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE_MESSAGE(pipe != nullptr, "cannot run " << command);
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    run.err = readFile(err_path);
-    return run;
+    return synvis::testing::runProgram(SYNVIS_DEMO_PATH, args, prefix);
 }
 
 // Reads one line of overlay text back with the demo's font: scale 2, cells 12 x 18 px, line k's top

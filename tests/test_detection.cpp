@@ -32,24 +32,20 @@ TargetResult presented(std::uint64_t visible, std::uint64_t hazy, double contras
     return t;
 }
 
-// A telescope's narrow view, fine enough per pixel that a few pixels sit around N50.
-Observer scope() {
+// A square view `size` pixels across, `fov_y_deg` high; what detection asks of an observer.
+Observer squareView(const char* name, float fov_y_deg, int size) {
     Observer o;
-    o.name = "scope";
-    o.fov_y_deg = 3.0f;
-    o.height = 1024;
-    o.width = 1024;
+    o.name = name;
+    o.fov_y_deg = fov_y_deg;
+    o.height = size;
+    o.width = size;
     return o;
 }
 
-Observer eye512() {
-    Observer o;
-    o.name = "eye";
-    o.fov_y_deg = 60.0f;
-    o.height = 512;
-    o.width = 512;
-    return o;
-}
+// A telescope's narrow view, fine enough per pixel that a few pixels sit around N50.
+Observer scope() { return squareView("scope", 3.0f, 1024); }
+
+Observer eye512() { return squareView("eye", 60.0f, 512); }
 
 // Mannos & Sakrison's CSF, restated here from the 1974 paper's formula (cycles per degree).
 double mannosSakrison(double f) { return 2.6 * (0.0192 + 0.114 * f) * std::exp(-std::pow(0.114 * f, 1.1)); }

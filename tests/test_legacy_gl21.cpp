@@ -34,9 +34,7 @@
 #include "tests/truth/analytic_truth.hpp"
 #include "tests/truth/pinhole_camera.hpp"
 #include "core/query/session_access.hpp"
-#if SYNVIS_WITH_EMBREE
-#include "tests/truth/embree_truth.hpp"
-#endif
+#include "tests/truth/embree_truth.hpp"  // defined only where SYNVIS_WITH_EMBREE builds it
 
 using namespace synvis;
 using namespace synvis::truth;

@@ -237,6 +237,40 @@ TEST_CASE("the level chosen is the coarsest whose error projects within the boun
     CHECK(chooseLevel(observer, object, mesh, levels, 100.0) == 0);
 }
 
+TEST_CASE("the relative bound keeps a small object at full detail and a large one coarse (worked by hand)") {
+    // 90 degrees, 200 x 200: a point at view depth z and x metres across lands at 100 + 100 x / z px.
+    Observer observer;
+    observer.eye = {0, 0, 0};
+    observer.look_at = {0, 0, -1};
+    observer.fov_y_deg = 90.0f;
+    observer.width = observer.height = 200;
+    MeshData mesh = makeBox({2, 2, 2});
+
+    // A 2 m box whose near face is 100 m away projects to 2 x 2 px: a band of e px around it is
+    // e * 2 (2 + 2) / (2 * 2) = 2e of its area, so no level of 0.1 px or more moves less than 2%.
+    Object small;
+    small.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -101));
+    CHECK(silhouetteBandFraction(observer, small, mesh, 1.0) == doctest::Approx(2.0));
+    MeshLevels levels;
+    for (double error : {0.1, 0.2, 0.4, 0.8}) levels.coarser.push_back({mesh.indices, error});
+    CHECK(chooseLevel(observer, small, mesh, levels, 1.0) == 4);        // the pixel bound alone
+    CHECK(chooseLevel(observer, small, mesh, levels, 1.0, 0.02) == 0);  // 0.2 of its area at the least
+    CHECK(chooseLevel(observer, small, mesh, levels, 1.0, 0.5) == 2);   // 0.2 px: a band of 0.4; 0.4 px: 0.8
+
+    // Scaled 20 times, its near face still 100 m away: 40 x 40 px, a band of e px is
+    // e * 2 * 80 / 1600 = 0.1 e of it. A model unit spans 20 * sqrt(1 + 800 / 100^2) px at most, so
+    // errors of 0.001, 0.004, 0.02 and 0.1 units cost 0.0208, 0.0831, 0.416 and 2.08 px.
+    Object large;
+    large.model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -120)), glm::vec3(20.0f));
+    CHECK(silhouetteBandFraction(observer, large, mesh, 1.0) == doctest::Approx(0.1));
+    MeshLevels fine;
+    for (double error : {0.001, 0.004, 0.02, 0.1}) fine.coarser.push_back({mesh.indices, error});
+    CHECK(chooseLevel(observer, large, mesh, fine, 1.0) == 3);         // 0.416 px within 1 px
+    CHECK(chooseLevel(observer, large, mesh, fine, 1.0, 0.02) == 2);   // 0.0416 of the area > 2%; 0.0083 within
+    CHECK(chooseLevel(observer, large, mesh, fine, 1.0, 0.05) == 3);   // 0.0416 within 5%
+    CHECK(chooseLevel(observer, large, mesh, fine, 0.0, 0.05) == 0);   // no pixel bound: full detail
+}
+
 TEST_CASE("the pixels-per-metre bounds hold for short segments anywhere in the view, any direction") {
     Observer observer;
     observer.eye = {1, 2, 3};

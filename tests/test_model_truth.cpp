@@ -16,6 +16,7 @@
 #include "core/scene/image_io.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
+#include "examples/synvis/accuracy_suite.hpp"
 #include "tests/support/every_combination.hpp"
 #include "tests/support/observers.hpp"
 #include "tests/truth/embree_truth.hpp"
@@ -32,47 +33,8 @@ bool fileExists(const std::string& path) {
     return ::stat(path.c_str(), &info) == 0;
 }
 
-// Moves the mesh's bounding-box centre to `position`, its largest extent scaled to `size`, turned
-// about Y by `yaw_deg`.
-glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg) {
-    glm::vec3 low = mesh.positions.front(), high = low;
-    for (const glm::vec3& p : mesh.positions) {
-        low = glm::min(low, p);
-        high = glm::max(high, p);
-    }
-    const glm::vec3 extent = high - low;
-    const float scale = size / std::max(extent.x, std::max(extent.y, extent.z));
-    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
-    m = glm::rotate(m, glm::radians(yaw_deg), glm::vec3(0, 1, 0));
-    m = glm::scale(m, glm::vec3(scale));
-    return glm::translate(m, -0.5f * (low + high));
-}
-
-int addMaterial(Scene& scene, const char* name, glm::vec3 color, int texture = -1) {
-    Material m;
-    m.name = name;
-    m.color = color;
-    m.texture = texture;
-    scene.materials.push_back(m);
-    return int(scene.materials.size()) - 1;
-}
-
-void addObject(Scene& scene, const char* name, MeshData mesh, int material, bool target, const glm::mat4& model) {
-    scene.meshes.push_back(std::move(mesh));
-    Object o;
-    o.name = name;
-    o.mesh = int(scene.meshes.size()) - 1;
-    o.material = material;
-    o.target = target;
-    o.model = model;
-    scene.objects.push_back(o);
-}
-
 void addLightsAndObserver(Scene& scene) {
-    scene.background = {0.55f, 0.65f, 0.78f};
-    scene.lights.push_back({Light::Type::Ambient, glm::vec3(0.35f), glm::vec3(0, -1, 0), false});
-    scene.lights.push_back(
-        {Light::Type::Directional, glm::vec3(0.65f), glm::normalize(glm::vec3(-1.0f, -2.0f, 1.5f)), false});
+    cli::addLights(scene);
     scene.observers.push_back(
         synvis::testing::observerLookingAt({0.0f, 6.0f, -60.0f}, {0.0f, 0.0f, 0.0f}, 30.0f, 256, 256, 0.5f, 1000.0f));
 }
@@ -83,9 +45,9 @@ Result<Scene> bunnyScene() {
     if (!bunny) return bunny.error();
     Scene scene;
     scene.source = "<bunny behind a crate>";
-    const glm::mat4 place = placeMesh(*bunny, {0, 0, 0}, 20.0f, 200.0f);
-    addObject(scene, "bunny", std::move(*bunny), addMaterial(scene, "fur", {0.80f, 0.62f, 0.40f}), true, place);
-    addObject(scene, "crate", makeBox({10, 14, 4}), addMaterial(scene, "crate", {0.20f, 0.30f, 0.75f}), false,
+    const glm::mat4 place = cli::placeMesh(*bunny, {0, 0, 0}, 20.0f, 200.0f);
+    cli::addObject(scene, "bunny", std::move(*bunny), cli::addMaterial(scene, "fur", {0.80f, 0.62f, 0.40f}), true, place);
+    cli::addObject(scene, "crate", makeBox({10, 14, 4}), cli::addMaterial(scene, "crate", {0.20f, 0.30f, 0.75f}), false,
               glm::translate(glm::mat4(1.0f), glm::vec3(-7.0f, -4.0f, -18.0f)));
     addLightsAndObserver(scene);
     return scene;
@@ -100,10 +62,10 @@ Result<Scene> spotScene() {
     Scene scene;
     scene.source = "<textured spot behind a quad>";
     scene.images.push_back(std::move(*texture));
-    const glm::mat4 place = placeMesh(*spot, {0, 0, 0}, 20.0f, 100.0f);
-    addObject(scene, "spot", std::move(*spot), addMaterial(scene, "spot", glm::vec3(1.0f), 0), true, place);
+    const glm::mat4 place = cli::placeMesh(*spot, {0, 0, 0}, 20.0f, 100.0f);
+    cli::addObject(scene, "spot", std::move(*spot), cli::addMaterial(scene, "spot", glm::vec3(1.0f), 0), true, place);
     // Saturated magenta: no shade of the texture comes within 2/255 of it in every channel.
-    addObject(scene, "fence", makeQuad(9.0f, 30.0f), addMaterial(scene, "fence", {1.0f, 0.0f, 1.0f}), false,
+    cli::addObject(scene, "fence", makeQuad(9.0f, 30.0f), cli::addMaterial(scene, "fence", {1.0f, 0.0f, 1.0f}), false,
               glm::translate(glm::mat4(1.0f), glm::vec3(-6.0f, 0.0f, -15.0f)));
     addLightsAndObserver(scene);
     return scene;

@@ -148,36 +148,27 @@ TEST_SUITE("samples-gl") {
             REQUIRE(session->setScene(scene).ok());
             for (Algorithm algorithm : allAlgorithms()) {
                 const std::string what = setup.context + " " + setup.disable + "/" + algorithmName(algorithm);
-                FrameOptions batched;
-                batched.samples = 4;
-                batched.sample_pattern = SamplePattern::Multisample;
-                FrameOptions one_by_one = batched;
-                one_by_one.batch = false;
-                Result<FrameResult> a = session->evaluateFrame(scene.observers, algorithm, batched);
-                Result<FrameResult> b = session->evaluateFrame(scene.observers, algorithm, one_by_one);
-                REQUIRE_MESSAGE(a.ok(), what, ": ", (a.ok() ? "" : a.error().message));
-                REQUIRE_MESSAGE(b.ok(), what, ": ", (b.ok() ? "" : b.error().message));
-                CHECK(a->batched);
-                REQUIRE(a->observers.size() == b->observers.size());
+                const FrameResult a =
+                    checkBatchedAsOneByOne(*session, scene.observers, algorithm, SamplePattern::Multisample, what);
                 std::uint64_t total = 0, visible = 0, hazy = 0;
-                for (std::size_t o = 0; o < a->observers.size(); ++o) {
-                    checkSameTargets(a->observers[o], b->observers[o], what);
-                    CHECK(a->observers[o].sample_pattern == "multisample");
-                    for (const TargetResult& t : a->observers[o].targets) total += t.total, visible += t.visible, hazy += t.hazy;
+                for (const QueryResult& observer : a.observers) {
+                    CHECK(observer.sample_pattern == "multisample");
+                    for (const TargetResult& t : observer.targets) total += t.total, visible += t.visible, hazy += t.hazy;
                 }
                 CHECK(total > 1000);
                 CHECK(visible > 0);
                 CHECK(visible < total);
                 if (algorithm == Algorithm::Hazy) CHECK(hazy > 0);  // the glass walls and shadows
                 // Samples elsewhere than the grid's: some target's count differs from the grid's.
-                FrameOptions on_grid = batched;
+                FrameOptions on_grid;
+                on_grid.samples = 4;
                 on_grid.sample_pattern = SamplePattern::Grid;
                 Result<FrameResult> g = session->evaluateFrame(scene.observers, algorithm, on_grid);
                 REQUIRE(g.ok());
                 int differ = 0;
                 for (std::size_t o = 0; o < g->observers.size(); ++o)
                     for (std::size_t t = 0; t < g->observers[o].targets.size(); ++t)
-                        differ += g->observers[o].targets[t].total != a->observers[o].targets[t].total;
+                        differ += g->observers[o].targets[t].total != a.observers[o].targets[t].total;
                 CHECK(differ > 0);
             }
         }
@@ -232,12 +223,8 @@ TEST_SUITE("samples-gl") {
 
     TEST_CASE("synvis run --sampling: the JSON says sample_pattern, --explain the positions, a bad name is exit 2") {
         SKIP_WITHOUT_GL();
-        const testing::CliRun ms = testing::runCli("run --algorithm hazy --json --samples 4 --sampling multisample");
-        const testing::CliRun grid = testing::runCli("run --algorithm hazy --json --samples 4 --sampling grid");
-        INFO("stderr: ", ms.err, grid.err);
-        REQUIRE(ms.exit_code == 0);
-        REQUIRE(grid.exit_code == 0);
-        const nlohmann::json a = nlohmann::json::parse(ms.out), b = nlohmann::json::parse(grid.out);
+        const nlohmann::json a = testing::runCliJson("run --algorithm hazy --json --samples 4 --sampling multisample");
+        const nlohmann::json b = testing::runCliJson("run --algorithm hazy --json --samples 4 --sampling grid");
         CHECK(a[0]["sample_pattern"] == "multisample");
         CHECK(b[0]["sample_pattern"] == "grid");
         CHECK(a[0]["samples_per_pixel"] == 4);

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <string>
 #include <utility>
@@ -17,10 +18,7 @@
 
 namespace {
 
-using synvis::Context;
-using synvis::ContextOptions;
-using synvis::ErrorKind;
-using synvis::Status;
+using namespace synvis;
 using namespace synvis::testing;
 
 // Draws a background and a scissored rectangle into the drawable, copies all of it into a texture
@@ -78,14 +76,8 @@ void checkPbufferDrawable(const std::string& provider, bool core_profile = false
     checkClearAndReadBack(*context, 640, 480, red);
     checkCopyIntoTexture(*context, 640, 480);
 
-    // Resized while another provider is bound: the new pbuffer is used from the next bind.
-    {
-        auto other = createWorking("egl");
-        REQUIRE(context->resizeDefaultFramebuffer(120, 80).ok());
-    }
-    requireMakeCurrent(*context);
     const float green[4] = {0.0f, 1.0f, 0.0f, 1.0f};
-    checkClearAndReadBack(*context, 120, 80, green);
+    checkResizedWhileOtherBound(*context, green);
 
     const Status empty = context->resizeDefaultFramebuffer(0, 80);
     REQUIRE(!empty.ok());
@@ -101,38 +93,21 @@ void checkPbufferDrawable(const std::string& provider, bool core_profile = false
 
 TEST_SUITE("contexts") {
     TEST_CASE("egl-pbuffer and glx are listed after auto's providers, and only by name") {
-        const auto& providers = synvis::contextProviders();
-        std::vector<std::string> names;
-        for (const auto& provider : providers) names.emplace_back(provider.name);
-        REQUIRE(names.size() >= 6);
-        CHECK(names[0] == "egl-device");
-        CHECK(names[1] == "egl");
-        CHECK(names[2] == "osmesa");
-        CHECK(names[3] == "glfw");
-        CHECK(names[4] == "egl-pbuffer");
-        CHECK(names[5] == "glx");
+        checkProviderTable();
         auto unknown = synvis::createContext("pbuffer", {});
         REQUIRE(!unknown.ok());
         CHECK(contains(unknown.error().message, "auto, egl-device, egl, osmesa, glfw, egl-pbuffer, glx"));
     }
 
 #ifndef SYNVIS_WITH_GLX
-    TEST_CASE("glx: not built in, and says how to build it") {
-        auto created = synvis::createContext("glx", {});
-        REQUIRE(!created.ok());
-        CHECK(contains(created.error().message, "not built in (configure with -DSYNVIS_WITH_GLX=ON)"));
-    }
+    TEST_CASE("glx: not built in, and says how to build it") { checkNotBuiltIn("glx", "SYNVIS_WITH_GLX"); }
 #endif
 }
 
 TEST_SUITE("contexts-gl") {
     TEST_CASE("auto still picks egl here: the pbuffer providers are not in its order") {
         SKIP_WITHOUT_GL();
-        bool hardware_device = false;
-        {
-            auto device = synvis::createContext("egl-device", {});
-            hardware_device = device.ok() && !contains((*device)->description(), "software device");
-        }
+        const bool hardware_device = eglDeviceIsHardware();
         auto context = createWorking("auto");
         CHECK(std::string(context->provider()) == (hardware_device ? "egl-device" : "egl"));
         CHECK(!contains(context->description(), "egl-pbuffer"));
@@ -177,13 +152,8 @@ TEST_SUITE("contexts-gl") {
 
 #ifdef SYNVIS_WITH_GLX
     TEST_CASE("glx: draws into its pbuffer, resizes it, copies it into a texture") {
-        if (!haveXDisplay()) {
-            auto created = synvis::createContext("glx", {});
-            REQUIRE(!created.ok());
-            CHECK(created.error().kind == ErrorKind::Unavailable);
-            CHECK(created.error().message == "glx: no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
-            SYNVIS_SKIP("glx needs an X display: " + created.error().message);
-        }
+        if (const std::string refused = refusalWithoutXDisplay("glx"); !refused.empty())
+            SYNVIS_SKIP("glx needs an X display: " + refused);
         SKIP_WITHOUT_CONTEXT("glx");
         checkPbufferDrawable("glx");
         auto context = createWorking("glx");
@@ -199,30 +169,24 @@ TEST_SUITE("contexts-gl") {
 
     TEST_CASE("makeCurrent really switches between egl-pbuffer, osmesa, egl and glx") {
         SKIP_WITHOUT_GL();
-        std::vector<std::unique_ptr<Context>> contexts;
-        std::vector<SwitchProbe> probes;
-        auto add = [&](const std::string& provider, SwitchProbe probe) {
-            contexts.push_back(createWorking(provider));
-            probe.context = contexts.back().get();
-            probes.push_back(probe);
-        };
-        add("egl-pbuffer", {nullptr, {1.0f, 0.0f, 0.0f, 1.0f}});
+        std::vector<std::pair<std::string, std::array<float, 4>>> providers;
+        providers.push_back({"egl-pbuffer", {1.0f, 0.0f, 0.0f, 1.0f}});
 #ifdef SYNVIS_WITH_OSMESA
-        add("osmesa", {nullptr, {0.0f, 1.0f, 0.0f, 1.0f}});
+        providers.push_back({"osmesa", {0.0f, 1.0f, 0.0f, 1.0f}});
 #else
         MESSAGE("osmesa left out of the switching: not built in (configure with -DSYNVIS_WITH_OSMESA=ON)");
 #endif
-        add("egl", {nullptr, {0.0f, 0.0f, 1.0f, 1.0f}});
+        providers.push_back({"egl", {0.0f, 0.0f, 1.0f, 1.0f}});
 #ifdef SYNVIS_WITH_GLX
         if (synvis::testing::probeContext("glx").works)
-            add("glx", {nullptr, {1.0f, 1.0f, 0.0f, 1.0f}});
+            providers.push_back({"glx", {1.0f, 1.0f, 0.0f, 1.0f}});
         else
             MESSAGE("glx left out of the switching: ", synvis::testing::probeContext("glx").message);
 #else
         MESSAGE("glx left out of the switching: not built in (configure with -DSYNVIS_WITH_GLX=ON)");
 #endif
-        add("egl-pbuffer", {nullptr, {0.0f, 1.0f, 1.0f, 1.0f}});  // two of the same provider
-        checkSwitchingBetween(probes, 2);
+        providers.push_back({"egl-pbuffer", {0.0f, 1.0f, 1.0f, 1.0f}});  // two of the same provider
+        checkSwitchingBetweenProviders(providers, 2);
     }
 
 #ifdef SYNVIS_WITH_GLX

@@ -66,6 +66,18 @@ std::vector<std::pair<std::string, std::string>> contextsAndBackends() {
     return list;
 }
 
+// Runs `check(context, backend)` for each pair, both named in the messages of its assertions.
+template <class Check>
+void forEachContextAndBackend(const Check& check) {
+    for (const auto& pair : contextsAndBackends()) {
+        const std::string& context_name = pair.first;
+        const std::string& backend_name = pair.second;
+        CAPTURE(context_name);
+        CAPTURE(backend_name);
+        check(context_name, backend_name);
+    }
+}
+
 Algorithm algorithmForFrame(int frame) {
     const std::vector<Algorithm>& algorithms = allAlgorithms();
     return algorithms[std::size_t(frame) % algorithms.size()];
@@ -105,12 +117,7 @@ TEST_SUITE("growth") {
         SKIP_WITHOUT_GL();
         const Scene scene = defaultScene();
         const Observer& eye = scene.observers.front();
-        for (const auto& [context, backend] : contextsAndBackends()) {
-            // Named again: clang 14 cannot capture structured bindings (CAPTURE's lambda).
-            const auto& context_name = context;
-            const auto& backend_name = backend;
-            CAPTURE(context_name);
-            CAPTURE(backend_name);
+        forEachContextAndBackend([&](const std::string& context, const std::string& backend) {
             const std::unique_ptr<Session> session = testing::requireSession(context, backend, eye.width, eye.height);
             REQUIRE(session->setScene(scene));
             const rhi::Device& device = SessionAccess::device(*session);
@@ -128,25 +135,21 @@ TEST_SUITE("growth") {
             CHECK(after_warm_up.total() > 0);  // the ledger counts: a scene and its targets are held
             CHECK_MESSAGE(at_end == after_warm_up, "after frame ", kWarmUpFrames, ": ", describe(after_warm_up),
                           "; after frame ", kEvaluations, ": ", describe(at_end));
-            // llvmpipe and malloc settle within a few hundred kB after the first frames; 2 MB over
-            // 1,000 frames would still be a leak of under 2 kB a frame, which this bound lets pass,
-            // but a leaked target (512x512 RGBA8 = 1 MB) or read-back buffer per frame fails it.
+            // llvmpipe and malloc settle within a few hundred kB after the first frames (rtt-copy on
+            // OSMesa measured 1 to 2 MB, frames that read the contrast's pixels back included); 4 MB
+            // over 1,000 frames would still be a leak of under 4 kB a frame, which this bound lets
+            // pass, but a leaked target (512x512 RGBA8 = 1 MB) or read-back buffer per frame fails it.
             const long long growth_kb = residentKb() - rss_after_warm_up;
             MESSAGE(backend, ": RSS grew ", growth_kb, " kB over frames ", kWarmUpFrames, "-", kEvaluations);
-            if (rss_after_warm_up > 0) CHECK(growth_kb < 2048);
-        }
+            if (rss_after_warm_up > 0) CHECK(growth_kb < 4096);
+        });
     }
 
     TEST_CASE("devices made and destroyed again and again leave no GL objects and little memory") {
         SKIP_WITHOUT_GL();
         const Scene scene = defaultScene();
         const Observer& eye = scene.observers.front();
-        for (const auto& [context, backend] : contextsAndBackends()) {
-            // Named again: clang 14 cannot capture structured bindings (CAPTURE's lambda).
-            const auto& context_name = context;
-            const auto& backend_name = backend;
-            CAPTURE(context_name);
-            CAPTURE(backend_name);
+        forEachContextAndBackend([&](const std::string& context, const std::string& backend) {
             const gl::DestroyedDeviceTally before = gl::destroyedDeviceTally();
             long long rss_after_first = 0;
             int devices_holding_objects = 0;
@@ -178,6 +181,6 @@ TEST_SUITE("growth") {
             MESSAGE(backend, ": RSS grew ", growth_kb, " kB over ", (kCycles - 1), " cycles (", per_cycle_kb,
                     " kB a cycle)");
             if (rss_after_first > 0) CHECK(per_cycle_kb < 48.0);
-        }
+        });
     }
 }

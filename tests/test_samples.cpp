@@ -153,24 +153,12 @@ TEST_SUITE("samples-gl") {
               for (SamplePattern pattern : {SamplePattern::Grid, SamplePattern::Auto}) {
                 const std::string what = context + "/" + backend + "/" + algorithmName(algorithm) + "/" +
                                          samplePatternName(pattern);
-                FrameOptions batched;
-                batched.samples = 4;
-                batched.sample_pattern = pattern;
-                FrameOptions one_by_one = batched;
-                one_by_one.batch = false;
-                Result<FrameResult> a = session->evaluateFrame(scene.observers, algorithm, batched);
-                Result<FrameResult> b = session->evaluateFrame(scene.observers, algorithm, one_by_one);
-                REQUIRE_MESSAGE(a.ok(), what, ": ", (a.ok() ? "" : a.error().message));
-                REQUIRE_MESSAGE(b.ok(), what, ": ", (b.ok() ? "" : b.error().message));
-                CHECK(a->batched);
-                CHECK_FALSE(b->batched);
-                REQUIRE(a->observers.size() == b->observers.size());
+                const FrameResult a = checkBatchedAsOneByOne(*session, scene.observers, algorithm, pattern, what);
                 std::uint64_t total = 0, visible = 0;
-                for (std::size_t o = 0; o < a->observers.size(); ++o) {
-                    checkSameTargets(a->observers[o], b->observers[o], what);
-                    CHECK(a->observers[o].samples_per_pixel == 4);
-                    CHECK(a->observers[o].width == scene.observers[o].width);
-                    for (const TargetResult& t : a->observers[o].targets) {
+                for (std::size_t o = 0; o < a.observers.size(); ++o) {
+                    CHECK(a.observers[o].samples_per_pixel == 4);
+                    CHECK(a.observers[o].width == scene.observers[o].width);
+                    for (const TargetResult& t : a.observers[o].targets) {
                         CHECK(t.visible + t.hazy + t.hidden == t.total);
                         total += t.total, visible += t.visible;
                     }
@@ -203,12 +191,8 @@ TEST_SUITE("samples-gl") {
 
     TEST_CASE("the JSON says samples_per_pixel, and synvis run --samples 4 counts in samples") {
         SKIP_WITHOUT_GL();
-        const testing::CliRun one = testing::runCli("run --algorithm false-color --json --no-batch");
-        const testing::CliRun four = testing::runCli("run --algorithm false-color --json --samples 4");
-        INFO("stderr: ", one.err, four.err);
-        REQUIRE(one.exit_code == 0);
-        REQUIRE(four.exit_code == 0);
-        const nlohmann::json a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(four.out);
+        const nlohmann::json a = testing::runCliJson("run --algorithm false-color --json --no-batch");
+        const nlohmann::json b = testing::runCliJson("run --algorithm false-color --json --samples 4");
         REQUIRE(a.size() == 1);
         REQUIRE(b.size() == 1);
         CHECK(a[0]["samples_per_pixel"] == 1);

@@ -198,6 +198,26 @@ Result<EGLContext> createGlContext(const InitializedDisplay& display, EGLConfig 
                        "; unversioned: " + lastError() + ")");
 }
 
+ProcAddresses::~ProcAddresses() {
+    if (gl_library_ != nullptr) dlclose(gl_library_);
+}
+
+void* ProcAddresses::get(const char* name) const {
+    if (!all_proc_addresses_) {
+        if (gl_library_ == nullptr && !gl_library_tried_) {
+            gl_library_tried_ = true;
+            for (const char* library : {"libOpenGL.so.0", "libGL.so.1"}) {
+                gl_library_ = dlopen(library, RTLD_LAZY | RTLD_LOCAL);
+                if (gl_library_ != nullptr) break;
+            }
+        }
+        if (gl_library_ != nullptr) {
+            if (void* symbol = dlsym(gl_library_, name)) return symbol;
+        }
+    }
+    return reinterpret_cast<void*>(eglGetProcAddress(name));
+}
+
 namespace {
 
 class SurfacelessContext final : public Context {
@@ -208,7 +228,7 @@ public:
           display_(display),
           context_(context),
           description_(std::move(description)),
-          all_proc_addresses_(all_proc_addresses) {}
+          proc_addresses_(all_proc_addresses) {}
 
     ~SurfacelessContext() override {
         eglBindAPI(EGL_OPENGL_API);
@@ -217,7 +237,6 @@ public:
         }
         eglDestroyContext(display_, context_);
         releaseDisplay(display_);
-        if (gl_library_ != nullptr) dlclose(gl_library_);
     }
 
     SurfacelessContext(const SurfacelessContext&) = delete;
@@ -226,14 +245,7 @@ public:
     const char* provider() const override { return provider_; }
     std::string description() const override { return description_; }
 
-    void* getProcAddress(const char* name) const override {
-        if (!all_proc_addresses_) {
-            // Without EGL_KHR_get_all_proc_addresses, eglGetProcAddress may return null (or a
-            // useless stub) for core functions such as glClear: take those from libOpenGL/libGL.
-            if (void* symbol = coreLibrarySymbol(name)) return symbol;
-        }
-        return reinterpret_cast<void*>(eglGetProcAddress(name));
-    }
+    void* getProcAddress(const char* name) const override { return proc_addresses_.get(name); }
 
     Status makeCurrent() override {
         eglBindAPI(EGL_OPENGL_API);
@@ -259,24 +271,11 @@ public:
     }
 
 private:
-    void* coreLibrarySymbol(const char* name) const {
-        if (gl_library_ == nullptr && !gl_library_tried_) {
-            gl_library_tried_ = true;
-            for (const char* library : {"libOpenGL.so.0", "libGL.so.1"}) {
-                gl_library_ = dlopen(library, RTLD_LAZY | RTLD_LOCAL);
-                if (gl_library_ != nullptr) break;
-            }
-        }
-        return gl_library_ != nullptr ? dlsym(gl_library_, name) : nullptr;
-    }
-
     const char* provider_;
     EGLDisplay display_;
     EGLContext context_;
     std::string description_;
-    bool all_proc_addresses_;
-    mutable void* gl_library_ = nullptr;  // opened on first use, only without get_all_proc_addresses
-    mutable bool gl_library_tried_ = false;
+    ProcAddresses proc_addresses_;
 };
 
 }  // namespace

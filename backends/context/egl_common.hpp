@@ -60,6 +60,23 @@ Result<std::unique_ptr<Context>> createSurfacelessContext(const char* provider,
 Result<EGLContext> createGlContext(const InitializedDisplay& display, EGLConfig config, bool core_profile,
                                    const char* provider);
 
+// A context's getProcAddress. Without EGL_KHR_get_all_proc_addresses, eglGetProcAddress may return
+// null (or a useless stub) for core functions such as glClear: those come from libOpenGL/libGL.
+class ProcAddresses {
+public:
+    explicit ProcAddresses(bool all_proc_addresses) : all_proc_addresses_(all_proc_addresses) {}
+    ~ProcAddresses();
+    ProcAddresses(const ProcAddresses&) = delete;
+    ProcAddresses& operator=(const ProcAddresses&) = delete;
+
+    void* get(const char* name) const;
+
+private:
+    bool all_proc_addresses_;
+    mutable void* gl_library_ = nullptr;  // opened on first use, only without get_all_proc_addresses
+    mutable bool gl_library_tried_ = false;
+};
+
 // Releases whatever OpenGL context EGL has current on this thread (no-op when none).
 void releaseCurrentContext();
 

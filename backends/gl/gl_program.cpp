@@ -3,20 +3,32 @@
 namespace synvis::gl {
 namespace {
 
-std::string shaderLog(const Functions& gl, GLuint shader) {
+// A shader's or a program's info log, through the matching pair of entry points.
+template <class GetIv, class GetInfoLog>
+std::string infoLog(GetIv get_iv, GetInfoLog get_info_log, GLuint object) {
     GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    get_iv(object, GL_INFO_LOG_LENGTH, &length);
     std::string log(std::size_t(length > 1 ? length : 1), '\0');
-    gl.GetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+    get_info_log(object, GLsizei(log.size()), nullptr, log.data());
     return log.c_str();
 }
 
+std::string shaderLog(const Functions& gl, GLuint shader) {
+    return infoLog(gl.GetShaderiv, gl.GetShaderInfoLog, shader);
+}
+
 std::string programLog(const Functions& gl, GLuint program) {
-    GLint length = 0;
-    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(std::size_t(length > 1 ? length : 1), '\0');
-    gl.GetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
-    return log.c_str();
+    return infoLog(gl.GetProgramiv, gl.GetProgramInfoLog, program);
+}
+
+// `program` once glLinkProgram has run: deleted, with its log, where the link failed.
+Result<GLuint> checkLinked(const Functions& gl, GLuint program, const std::string& what) {
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok) return program;
+    const std::string log = programLog(gl, program);
+    gl.DeleteProgram(program);
+    return glFailure(what + " failed to link:\n" + log);
 }
 
 Result<GLuint> compile(const Functions& gl, GLenum stage, const ProgramSources& s, const std::string& preamble,
@@ -58,14 +70,7 @@ Result<GLuint> buildProgram(const Functions& gl, const ProgramSources& s) {
     gl.LinkProgram(program);
     gl.DeleteShader(*vs);  // flagged; freed with the program
     gl.DeleteShader(*fs);
-    GLint ok = GL_FALSE;
-    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        const std::string log = programLog(gl, program);
-        gl.DeleteProgram(program);
-        return glFailure("shader program '" + s.name + "' failed to link:\n" + log);
-    }
-    return program;
+    return checkLinked(gl, program, "shader program '" + s.name + "'");
 }
 
 Result<GLuint> buildComputeProgram(const Functions& gl, const std::string& name, const std::string& preamble,
@@ -78,14 +83,7 @@ Result<GLuint> buildComputeProgram(const Functions& gl, const std::string& name,
     gl.AttachShader(program, *cs);
     gl.LinkProgram(program);
     gl.DeleteShader(*cs);
-    GLint ok = GL_FALSE;
-    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        const std::string log = programLog(gl, program);
-        gl.DeleteProgram(program);
-        return glFailure("compute program '" + name + "' failed to link:\n" + log);
-    }
-    return program;
+    return checkLinked(gl, program, "compute program '" + name + "'");
 }
 
 void setUniform(const Functions& gl, GLuint program, const rhi::Uniform& u) {

@@ -4,6 +4,17 @@
 
 namespace synvis::gl {
 
+std::uint64_t samplesPassed(const Functions& gl, GLuint query, bool results_64bit) {
+    if (results_64bit && gl.GetQueryObjectui64v) {  // counts past 2^32 stay exact
+        GLuint64 samples = 0;
+        gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
+        return std::uint64_t(samples);
+    }
+    GLuint samples = 0;
+    gl.GetQueryObjectuiv(query, GL_QUERY_RESULT, &samples);
+    return std::uint64_t(samples);
+}
+
 Result<std::uint64_t> SampleCounter::count(const Functions& gl, bool available, bool results_64bit,
                                            const char* device, const std::function<Status()>& draw) {
     if (!available || !gl.BeginQuery)
@@ -13,14 +24,7 @@ Result<std::uint64_t> SampleCounter::count(const Functions& gl, bool available, 
     const Status drawn = draw();
     gl.EndQuery(GL_SAMPLES_PASSED);
     if (!drawn) return drawn.error();
-    if (results_64bit && gl.GetQueryObjectui64v) {  // counts past 2^32 stay exact
-        GLuint64 samples = 0;
-        gl.GetQueryObjectui64v(query_, GL_QUERY_RESULT, &samples);
-        return std::uint64_t(samples);
-    }
-    GLuint samples = 0;
-    gl.GetQueryObjectuiv(query_, GL_QUERY_RESULT, &samples);
-    return std::uint64_t(samples);
+    return samplesPassed(gl, query_, results_64bit);
 }
 
 void SampleCounter::release(const Functions& gl) {

@@ -9,6 +9,9 @@
 
 namespace synvis::gl {
 
+// Waits for `query`'s GL_SAMPLES_PASSED answer; 64 bits where asked for and glGetQueryObjectui64v is loaded.
+std::uint64_t samplesPassed(const Functions& gl, GLuint query, bool results_64bit);
+
 class SampleCounter {
 public:
     // Runs `draw` inside the query and waits for its answer; 64-bit results need

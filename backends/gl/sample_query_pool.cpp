@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "backends/gl/sample_counter.hpp"
+
 namespace synvis::gl {
 
 Result<std::uint32_t> SampleQueryPool::begin(const Functions& gl, bool available, const char* device,
@@ -29,15 +31,7 @@ Result<std::uint64_t> SampleQueryPool::answer(const Functions& gl, bool results_
     if (id == 0 || id > queries_.size() || !busy_[id - 1])
         return internalError(std::string(device) + ": answer asked of an occlusion query that is not in flight");
     busy_[id - 1] = false;
-    const GLuint query = queries_[id - 1];
-    if (results_64bit && gl.GetQueryObjectui64v) {  // counts past 2^32 stay exact
-        GLuint64 samples = 0;
-        gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &samples);
-        return std::uint64_t(samples);
-    }
-    GLuint samples = 0;
-    gl.GetQueryObjectuiv(query, GL_QUERY_RESULT, &samples);
-    return std::uint64_t(samples);
+    return samplesPassed(gl, queries_[id - 1], results_64bit);
 }
 
 void SampleQueryPool::release(const Functions& gl) {

@@ -64,15 +64,29 @@ double pixelsPerMetreOver(const Observer& observer, const MeshData& mesh, const 
     return std::min(by_depth, by_distance);
 }
 
+double silhouetteBandFraction(const Observer& observer, const Object& object, const MeshData& mesh, double error_px) {
+    const ScreenExtent extent =
+        screenExtent(meshBounds(mesh), modelViewProjection(observer, object.model), observer.width, observer.height);
+    if (extent.straddles_eye || !extent.inView()) return std::numeric_limits<double>::infinity();
+    const double w = extent.x1 - extent.x0, h = extent.y1 - extent.y0;
+    if (!(w > 0.0 && h > 0.0)) return std::numeric_limits<double>::infinity();
+    return error_px * 2.0 * (w + h) / (w * h);
+}
+
 int chooseLevel(const Observer& observer, const Object& object, const MeshData& mesh, const MeshLevels& levels,
-                double bound_px) {
+                double bound_px, double relative) {
     if (!(bound_px > 0.0) || levels.coarser.empty()) return 0;
     const double px_per_metre = pixelsPerMetreOver(observer, mesh, object.model);
     if (!std::isfinite(px_per_metre)) return 0;
     const double px_per_unit = px_per_metre * largestScale(object.model);
     int chosen = 0;
-    for (int level = 1; level < levels.count(); ++level)
-        if (levelError(levels, level) * px_per_unit <= bound_px) chosen = level;
+    for (int level = 1; level < levels.count(); ++level) {
+        const double error_px = levelError(levels, level) * px_per_unit;
+        if (error_px > bound_px) continue;
+        // Levels coarsen in order, so the band only grows: the first too wide ends the search.
+        if (relative > 0.0 && silhouetteBandFraction(observer, object, mesh, error_px) > relative) break;
+        chosen = level;
+    }
     return chosen;
 }
 

@@ -29,9 +29,21 @@ double nearestDistance(const Observer& observer, const MeshData& mesh, const glm
 // The largest factor by which the model matrix stretches a length.
 double largestScale(const glm::dmat4& model);
 
-// The level for the object; 0 (full detail) when bound_px <= 0, the mesh has no coarser levels, or
-// the eye is inside its bounds.
+// The default of QueryOptions::lod_relative: a level may move at most 2% of an object's projected
+// area. At 0.5 px of error that keeps full detail for an object whose bounding box projects
+// smaller than about 100 x 100 pixels, where a pixel is a lot of what there is to see.
+inline constexpr double kDefaultLodRelative = 0.02;
+
+// The silhouette band a level with `error_px` of projected error can move, over the object's
+// projected area, both taken from its bounding box's projected rectangle (perimeter and area):
+// error * 2 (w + h) / (w h). Infinity where the box straddles the eye plane or projects to nothing.
+double silhouetteBandFraction(const Observer& observer, const Object& object, const MeshData& mesh, double error_px);
+
+// The level for the object: the coarsest whose error projects to at most bound_px and, where
+// relative > 0, whose silhouette band (silhouetteBandFraction) is at most that fraction of the
+// object's projected area. 0 (full detail) when bound_px <= 0, the mesh has no coarser levels, or the
+// eye is inside its bounds.
 int chooseLevel(const Observer& observer, const Object& object, const MeshData& mesh, const MeshLevels& levels,
-                double bound_px);
+                double bound_px, double relative = 0.0);
 
 }  // namespace synvis

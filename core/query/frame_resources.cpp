@@ -6,6 +6,23 @@
 
 namespace synvis {
 
+namespace {
+
+// Appends the embedded shaders `files` to `source`, each ended by a newline, and their names,
+// joined by '+', to `name`.
+Status appendShaders(const std::vector<std::string>& files, std::string& name, std::string& source) {
+    for (const std::string& file : files) {
+        const char* text = shaderSource(file.c_str());
+        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
+        name += (name.empty() ? "" : "+") + file;
+        source += text;
+        source += "\n";
+    }
+    return {};
+}
+
+}  // namespace
+
 FrameResources::~FrameResources() {
     for (const auto& [key, id] : targets_) device_.destroyRenderTarget(id);
     for (const auto& [key, page] : pages_) device_.destroyRenderTarget(page.first);
@@ -71,13 +88,7 @@ Result<rhi::RenderTargetId> FrameResources::page(const rhi::RenderTargetDesc& de
 Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& files,
                                                const std::vector<rhi::ShaderOutput>& outputs) {
     std::string key, source;
-    for (const std::string& file : files) {
-        const char* text = shaderSource(file.c_str());
-        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
-        key += (key.empty() ? "" : "+") + file;
-        source += text;
-        source += "\n";
-    }
+    if (Status joined = appendShaders(files, key, source); !joined) return joined.error();
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
     auto id = device_.createProgram({key, source, outputs});
     if (!id) return id.error();
@@ -87,13 +98,7 @@ Result<rhi::ProgramId> FrameResources::program(const std::vector<std::string>& f
 
 Result<rhi::ProgramId> FrameResources::computeProgram(const std::vector<std::string>& files, const std::string& prefix) {
     std::string name, source = prefix;
-    for (const std::string& file : files) {
-        const char* text = shaderSource(file.c_str());
-        if (!text) return internalError("no shader named '" + file + "' was embedded at build time");
-        name += (name.empty() ? "" : "+") + file;
-        source += text;
-        source += "\n";
-    }
+    if (Status joined = appendShaders(files, name, source); !joined) return joined.error();
     const std::string key = "compute:" + prefix + ":" + name;
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
     auto id = device_.createComputeProgram({name, source});

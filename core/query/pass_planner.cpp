@@ -26,6 +26,13 @@ const char* skipReasonText(SkipReason reason) {
 
 namespace {
 
+// "2%", "0.5%": a fraction as --explain prints it.
+std::string percentText(double fraction) {
+    std::ostringstream text;
+    text << fraction * 100.0 << "%";
+    return text.str();
+}
+
 // Where one object lands in this view.
 struct Placement {
     ScreenExtent extent;
@@ -274,13 +281,19 @@ void planLevels(PassPlan& plan, const Scene& scene, const Observer& observer, co
     const bool usable = options.lod_error_px > 0.0 && options.levels && options.levels->size() == scene.meshes.size();
     if (!usable) return;
     plan.lod_error_px = options.lod_error_px;
+    plan.lod_relative = options.lod_relative;
     for (int i : plan.scene_draws) {
         const Object& object = scene.objects[std::size_t(i)];
         const MeshData& mesh = scene.meshes[std::size_t(object.mesh)];
         const MeshLevels& levels = (*options.levels)[std::size_t(object.mesh)];
-        const int level = chooseLevel(observer, object, mesh, levels, options.lod_error_px);
+        const int level = chooseLevel(observer, object, mesh, levels, options.lod_error_px, options.lod_relative);
+        const int by_pixels = options.lod_relative > 0.0 ? chooseLevel(observer, object, mesh, levels, options.lod_error_px) : level;
         plan.level_of[std::size_t(i)] = level;
-        plan.levels_chosen.push_back(object.name + ": " + describeLevel(mesh, levels, level));
+        std::string line = object.name + ": " + describeLevel(mesh, levels, level);
+        if (by_pixels > level)  // the relative bound held it finer than the pixel bound would
+            line += " (the pixel bound alone would take level " + std::to_string(by_pixels) +
+                    ", whose silhouette band is more than " + percentText(options.lod_relative) + " of its projected area)";
+        plan.levels_chosen.push_back(line);
     }
 }
 
@@ -428,7 +441,9 @@ std::string explainPlan(const PassPlan& plan, const Scene& scene, const Observer
     out << "depth: " << depthFormatText(plan.depth.format) << "\n";
     out << explainDepthTrust(plan, scene);
     if (plan.lod_error_px > 0.0) {
-        out << "levels of detail (error at most " << plan.lod_error_px << " px):\n";
+        out << "levels of detail (error at most " << plan.lod_error_px << " px"
+            << (plan.lod_relative > 0.0 ? ", silhouette band at most " + percentText(plan.lod_relative) + " of the area" : std::string())
+            << "):\n";
         for (const std::string& line : plan.levels_chosen) out << "  " << line << "\n";
     }
     if (!plan.kept.empty()) {

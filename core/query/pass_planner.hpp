@@ -55,6 +55,7 @@ struct PassPlan {
     // (0: full detail; core/lod/level_choice.hpp). Shadow maps draw full detail.
     std::vector<int> level_of;
     double lod_error_px = 0.0;  // the bound the levels were chosen by (0: full detail everywhere)
+    double lod_relative = 0.0;  // and the relative bound with it (PlanOptions::lod_relative)
     std::vector<std::string> levels_chosen;  // "tank: level 3 of 9 (4312 of 69451 triangles)", per drawn object
     // The near and far the passes draw with: the observer's, pulled in to the drawn objects
     // (core/query/depth_fit.hpp). Coverage is the observer's own either way.
@@ -80,6 +81,9 @@ struct PlanOptions {
     // Pass pictures asked for (QueryOptions::pass_images, dump_images_dir): the scene's depth is kept
     // in a texture for its picture, and a batched frame draws each view whole.
     bool pictures = false;
+    // With lod_error_px: the largest fraction of an object's projected area a level's silhouette band
+    // may be (QueryOptions::lod_relative; core/lod/level_choice.hpp); 0: the pixel bound alone.
+    double lod_relative = 0.0;
 };
 
 PassPlan planPasses(const Scene& scene, const Observer& observer, Algorithm algorithm, const PlanOptions& options);

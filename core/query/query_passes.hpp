@@ -26,7 +26,7 @@ int levelOf(const PassPlan& plan, int object);
 inline PlanOptions planOptions(const rhi::Device& device, const QueryOptions& options) {
     const bool pictures = !options.dump_images_dir.empty() || options.pass_images != nullptr;
     return {options.plan, options.lod_error_px, &device.meshLevels(), device.declaration().scene_depth,
-            multisampleGridOf(options.samples, options.sample_pattern), pictures};
+            multisampleGridOf(options.samples, options.sample_pattern), pictures, options.lod_relative};
 }
 
 // Bad input naming the observer when the plan's depth range (its near and far, pulled in to what is

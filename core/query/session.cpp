@@ -1,5 +1,7 @@
 #include <synvis/session.hpp>
 
+#include "backends/backend_registry.hpp"
+#include "backends/context/no_gl_context.hpp"
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
 #include "core/query/frame_resources.hpp"
@@ -26,6 +28,7 @@ namespace {
 
 // "fbo-mrt on egl \u2014 llvmpipe, GL 4.5": what was chosen, in one line (the why is logged at Debug).
 std::string selectionLine(const std::string& backend, const std::string& provider, const Caps& caps) {
+    if (caps.gl_major == 0) return backend + " on " + provider + " \u2014 " + caps.renderer;  // no GL
     std::string renderer = caps.renderer.substr(0, caps.renderer.find(" ("));
     if (renderer.empty()) renderer = "unknown renderer";
     return backend + " on " + provider + " \u2014 " + renderer + ", GL " + std::to_string(caps.gl_major) + "." +
@@ -152,19 +155,50 @@ struct Session::State {
 
 Session::~Session() = default;
 
-Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) {
+namespace {
+
+struct ContextAndDevice {
+    std::unique_ptr<Context> context;
+    CreatedDevice device;
+};
+
+// A back end that draws with no GL (raycast): no context is made, its caps are its own.
+Result<ContextAndDevice> withoutGl(const std::string& backend, const SessionOptions& options, std::string reason) {
+    if (options.context != "auto" && options.context != "none")
+        return badInput("back end " + backend + " draws with no GL context; context '" + options.context +
+                        "' does not apply to it (leave it auto, or say none)");
+    ContextAndDevice made;
+    made.context = createNoGlContext();
+    auto caps = capsWithoutContext(backend, options.disable);
+    if (!caps) return caps.error();
+    auto created = createDevice(backend, *made.context, *caps);
+    if (!created) return created.error();
+    made.device = std::move(*created);
+    if (!reason.empty()) made.device.reason = std::move(reason);
+    return made;
+}
+
+Result<ContextAndDevice> makeContextAndDevice(const SessionOptions& options) {
+    if (backendNeedsNoContext(options.backend)) return withoutGl(options.backend, options, {});
+    const std::string gpu_free = autoBackendWithoutGpu();
+    if (options.backend == "auto" && options.context == "none") {
+        if (gpu_free.empty()) return unavailable("context none: no back end that draws without GL is built here");
+        return withoutGl(gpu_free, options, "auto: " + gpu_free + ", context none asked for");
+    }
+    const bool prefer_gpu_free = options.backend == "auto" && autoPrefersBackendWithoutGpu();
     ContextOptions context_options;
     context_options.width = options.width;
     context_options.height = options.height;
     context_options.log = options.log;
     // auto walks the providers until one has a back end that can run (say, a drawable for
-    // rtt-copy once FBOs are masked away).
+    // rtt-copy once FBOs are masked away); a back end that needs no GL says nothing of a context.
     context_options.reject_for_auto = [&](Context& candidate) -> std::string {
         auto caps = queryCaps(candidate, options.disable);
         if (!caps) return caps.error().message;
         if (options.backend != "auto") return whyBackendCannotRun(options.backend, *caps);
         std::string why;
         for (const BackendInfo& b : backends()) {
+            if (backendNeedsNoContext(b.name)) continue;
             const std::string missing = whyBackendCannotRun(b.name, *caps);
             if (missing.empty()) return {};
             why += (why.empty() ? "" : "; ") + missing;
@@ -172,18 +206,41 @@ Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) 
         return "no back end can run: " + why;
     };
     auto context = createContext(options.context, context_options);
-    if (!context) return context.error();
+    if (!context) {
+        if (!prefer_gpu_free) return context.error();
+        return withoutGl(gpu_free, options, "auto: " + gpu_free + ", as no GL context could be made (" +
+                                                context.error().message + ")");
+    }
     auto caps = queryCaps(**context, options.disable);
     if (!caps) return caps.error();
+    if (prefer_gpu_free && isSoftwareRenderer(*caps)) {
+        const std::string renderer = caps->renderer;
+        (*context).reset();  // its GL is not needed: rays on the CPU beat a rasteriser on the CPU
+        return withoutGl(gpu_free, options, "auto: " + gpu_free + ", as the only GL here is a software rasteriser (" +
+                                                renderer + "); the GL back ends are auto's on a hardware GPU");
+    }
     auto created = createDevice(options.backend, **context, *caps);
     if (!created) return created.error();
+    ContextAndDevice made;
+    made.context = std::move(*context);
+    made.device = std::move(*created);
+    if (options.backend == "auto" && !gpu_free.empty() && !prefer_gpu_free && isSoftwareRenderer(*caps))
+        made.device.reason += "; " + gpu_free + " would be auto's on this software rasteriser with SYNVIS_AUTO_RAYCAST=1";
+    return made;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Session>> Session::create(const SessionOptions& options) {
+    Result<ContextAndDevice> made = makeContextAndDevice(options);
+    if (!made) return made.error();
 
     std::unique_ptr<Session> session(new Session());
     session->state_ = std::make_unique<State>();
     State& s = *session->state_;
-    s.context = std::move(*context);
-    s.device = std::move(created->device);
-    s.reason = std::move(created->reason);
+    s.context = std::move(made->context);
+    s.device = std::move(made->device.device);
+    s.reason = std::move(made->device.reason);
     s.resources = std::make_unique<FrameResources>(*s.device);
     s.log = options.log;
     s.say(LogLevel::Info, selectionLine(s.device->name(), s.context->provider(), s.device->caps()));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace synvis {
 
@@ -26,12 +25,28 @@ Status checkReadableFile(const std::string& path, const char* what, std::uint64_
 Result<std::string> readWholeFile(const std::string& path, const char* what, std::uint64_t max_bytes,
                                   const char* limit_name) {
     SYNVIS_TRY(checkReadableFile(path, what, max_bytes, limit_name));
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+    if (error) return badInput(path + ": cannot read the size of the " + what + ": " + error.message());
     std::ifstream file(path, std::ios::binary);
     if (!file) return badInput(path + ": cannot open the " + what);
-    std::ostringstream text;
-    text << file.rdbuf();
+    std::string text(std::size_t(bytes), '\0');
+    file.read(text.data(), std::streamsize(text.size()));
+    if (file.bad() || std::uintmax_t(file.gcount()) != bytes) return badInput(path + ": reading the " + what + " failed");
+    // A file that grew after its size was checked is read as far as that size, never further.
+    return text;
+}
+
+Result<std::string> readFileStart(const std::string& path, const char* what, std::uint64_t bytes) {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) return badInput(path + ": cannot open the " + what);
+    std::string data(std::size_t(bytes), '\0');
+    file.read(data.data(), std::streamsize(data.size()));
     if (file.bad()) return badInput(path + ": reading the " + what + " failed");
-    return text.str();
+    if (std::uint64_t(file.gcount()) != bytes)
+        return badInput(path + ": the " + what + " has " + std::to_string(file.gcount()) + " bytes, expected at least " +
+                        std::to_string(bytes));
+    return data;
 }
 
 int jsonNestingDepth(const std::string& text) {

@@ -2,12 +2,17 @@
 //   synvis_scene   required, 1
 //   meshes         {}      name -> exactly one of
 //                          {"obj": "path"} | {"box": [sx, sy, sz]} | {"quad": [w, h]} |
-//                          {"sphere": {"radius": 1, "segments": 32}}   (segments an integer in [4, 1024])
+//                          {"sphere": {"radius": 1, "segments": 32}}   (segments an integer in [4, 1024]) |
+//                          {"gltf": "path", "mesh": name or index (may be left out where the file has one mesh)} |
+//                          {"heightfield": {"png" required, "size" required [sx, sz], "height" required [lo, hi]}}
+//                          (core/scene/gltf_reader.hpp, core/scene/heightfield.hpp)
 //   materials      {}      name -> {"color": [0.8, 0.8, 0.8], "alpha": 1, "texture": "path",
 //                                   "alpha_cutoff": 0 (> 0: texels with alpha below it are cut away)}
 //                          (color defaults to [1, 1, 1] when a texture is given: it multiplies the texture)
 //   objects        []      [{"name" required, "mesh" required, "material" required, "target": false,
 //                            "transform": {"translate": [0, 0, 0], "rotate_deg": [0, 0, 0], "scale": 1}}]
+//   imports        []      [{"gltf" required, "transform": as an object's, "targets": [names, paths, globs]}]:
+//                          each mesh node of the glTF's scene an object (readImports says how)
 //   lights         ambient [0.3, 0.3, 0.3] + directional [-1, -2, -1] [0.7, 0.7, 0.7] without shadows
 //                          (docs/design.md's example); an explicit [] means no lights at all.
 //                          {"type": "ambient", "color": [1, 1, 1]}
@@ -32,9 +37,13 @@
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
+#include <tuple>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -48,6 +57,8 @@
 #include "core/scene/transform_json.hpp"
 #include "core/scene/mesh_primitives.hpp"
 #include "core/scene/obj_loader.hpp"
+#include "core/scene/gltf_reader.hpp"
+#include "core/scene/heightfield.hpp"
 #include "core/util/json_reader.hpp"
 
 namespace synvis {
@@ -96,11 +107,13 @@ public:
         SYNVIS_TRY(readVersion(root));
         SYNVIS_TRY(checkKeys(
             root, "",
-            {"synvis_scene", "meshes", "materials", "objects", "lights", "fog", "background", "observers", "detection"}));
+            {"synvis_scene", "meshes", "materials", "objects", "imports", "lights", "fog", "background", "observers",
+             "detection"}));
         noteWhatObjectsUse(root);
         SYNVIS_TRY(readMeshes(root, scene));
         SYNVIS_TRY(readMaterials(root, scene));
         SYNVIS_TRY(readObjects(root, scene));
+        SYNVIS_TRY(readImports(root, scene));
         SYNVIS_TRY(readLights(root, scene));
         SYNVIS_TRY(readFog(root, scene));
         if (const json* background = find(root, "background")) {
@@ -232,13 +245,19 @@ private:
 
     // `build` false: the form is checked, nothing is made or loaded (an empty mesh comes back).
     Result<MeshData> readMesh(const json& spec, const std::string& path, bool build) {
-        const char* kinds = "exactly one of \"obj\", \"box\", \"quad\", \"sphere\"";
+        const char* kinds =
+            "exactly one of \"obj\", \"box\", \"quad\", \"sphere\", \"gltf\" (with its \"mesh\"), \"heightfield\"";
         if (!spec.is_object()) return expected(path, std::string("an object with ") + kinds, &spec);
-        SYNVIS_TRY(checkKeys(spec, path, {"obj", "box", "quad", "sphere"}));
-        if (spec.size() != 1) return expected(path, std::string("an object with ") + kinds, &spec);
-        const std::string kind = spec.begin().key();
-        const json& value = spec.begin().value();
+        SYNVIS_TRY(checkKeys(spec, path, {"obj", "box", "quad", "sphere", "gltf", "mesh", "heightfield"}));
+        const json* gltf_mesh = find(spec, "mesh");
+        if (gltf_mesh && !find(spec, "gltf"))
+            return problem(jsonMember(path, "mesh"), "\"mesh\" goes with \"gltf\": it names the glTF file's mesh to take");
+        if (spec.size() != (gltf_mesh ? 2u : 1u)) return expected(path, std::string("an object with ") + kinds, &spec);
+        const std::string kind = gltf_mesh ? std::string("gltf") : spec.begin().key();
+        const json& value = spec.at(kind);
         const std::string value_path = jsonMember(path, kind);
+        if (kind == "gltf") return readGltfMesh(value, value_path, gltf_mesh, path, build);
+        if (kind == "heightfield") return readHeightfield(value, value_path, path, build);
         if (kind == "obj") {
             if (!value.is_string() || value.get<std::string>().empty())
                 return expected(value_path, "the path of an OBJ file", &value);
@@ -292,6 +311,397 @@ private:
         const std::uint64_t rings = std::uint64_t(segments) / 2;
         SYNVIS_TRY(spend(path, (std::uint64_t(segments) + 1) * (rings + 1), std::uint64_t(segments) * rings * 2));
         return makeSphere(float(radius), segments);
+    }
+
+    // --- glTF and heightfields ----------------------------------------------------------------
+
+    // The glTF file at `file`, read once however many meshes and imports name it.
+    Result<std::shared_ptr<GltfFile>> openGltf(const std::string& file, const std::string& value_path) {
+        if (const auto known = gltf_files_.find(file); known != gltf_files_.end()) return known->second;
+        auto opened = GltfFile::open(file, limits_);
+        if (!opened) return problem(value_path, "expected a loadable glTF file: " + opened.error().message);
+        gltf_files_.emplace(file, *opened);
+        return *opened;
+    }
+
+    // Where a glTF is not loaded (no object uses the mesh) its path must still name a readable file.
+    Status checkGltfReadable(const std::string& file, const std::string& value_path) const {
+        const std::string extension = std::filesystem::path(file).extension().string();
+        const bool binary = extension == ".glb" || extension == ".GLB";
+        Status readable = binary ? checkReadableFile(file, "glTF binary file", limits_.max_obj_file_bytes,
+                                                     "SceneLimits::max_obj_file_bytes")
+                                 : checkReadableFile(file, "glTF file", limits_.max_file_bytes,
+                                                     "SceneLimits::max_file_bytes");
+        if (!readable) return problem(value_path, "expected a loadable glTF file: " + readable.error().message);
+        return {};
+    }
+
+    // {"gltf": path, "mesh": name | index}: one glTF mesh, all its primitives merged, in its own
+    // coordinates (no node transform); uvs from TEXCOORD_0 where any primitive has them. The
+    // object's material applies: the file's materials are not read.
+    Result<MeshData> readGltfMesh(const json& value, const std::string& value_path, const json* selector,
+                                  const std::string& path, bool build) {
+        if (!value.is_string() || value.get<std::string>().empty())
+            return expected(value_path, "the path of a glTF file (.gltf or .glb)", &value);
+        const std::string selector_path = jsonMember(path, "mesh");
+        const char* selector_what = "a mesh's name (a non-empty string) or its index (an integer >= 0)";
+        if (selector && !(selector->is_string() && !selector->get<std::string>().empty())) {
+            auto index = readInt(*selector, selector_path, 0, std::numeric_limits<int>::max());
+            if (!index) return expected(selector_path, selector_what, selector);
+        }
+        const std::string file = resolve(value.get<std::string>());
+        if (!build) {
+            SYNVIS_TRY(checkGltfReadable(file, value_path));
+            return MeshData{};
+        }
+        auto gltf = openGltf(file, value_path);
+        SYNVIS_TRY(gltf);
+        const int count = int((*gltf)->meshCount());
+        std::string names;
+        for (int m = 0; m < count && m < 8; ++m)
+            names += std::string(m ? ", " : "") + "\"" + (*gltf)->meshName(m) + "\"";
+        if (count > 8) names += ", ...";
+        int mesh = -1;
+        if (!selector) {
+            if (count != 1)
+                return problem(path, "expected \"mesh\": " + file + " has " + std::to_string(count) +
+                                         " meshes (name the one to take, by name or index)");
+            mesh = 0;
+        } else if (selector->is_string()) {
+            int matches = 0;
+            for (int m = 0; m < count; ++m)
+                if ((*gltf)->meshName(m) == selector->get<std::string>()) {
+                    if (!matches++) mesh = m;
+                }
+            if (matches == 0)
+                return expected(selector_path, "the name of a mesh in " + file + " (its meshes: " + names + ")", selector);
+            if (matches > 1)
+                return problem(selector_path, std::to_string(matches) + " meshes in " + file +
+                                                  " have that name: name the one to take by its index");
+        } else {
+            mesh = selector->get<int>();
+            if (mesh >= count)
+                return expected(selector_path,
+                                "a mesh index of " + file + (count ? " (0 to " + std::to_string(count - 1) + ")" : " (it has no meshes)"),
+                                selector);
+        }
+        auto parts = (*gltf)->primitives(mesh);
+        if (!parts) return problem(value_path, "expected a loadable glTF file: " + parts.error().message);
+        std::uint64_t vertices = 0, triangles = 0;
+        bool any_uvs = false;
+        for (const GltfPrimitive& p : **parts) {
+            vertices += p.position.count;
+            triangles += p.triangles;
+            any_uvs = any_uvs || p.texcoords.count(0);
+        }
+        SYNVIS_TRY(spend(path, vertices, triangles));
+        auto built = (*gltf)->buildMesh(mesh, **parts, any_uvs ? 0 : -1, false);
+        if (!built) return problem(value_path, "expected a loadable glTF file: " + built.error().message);
+        return std::move(*built);
+    }
+
+    // {"png": path, "size": [sx, sz], "height": [lo, hi]} (core/scene/heightfield.hpp).
+    Result<MeshData> readHeightfield(const json& value, const std::string& value_path, const std::string& path,
+                                     bool build) {
+        const char* what = "{\"png\": path, \"size\": [sx, sz], \"height\": [lo, hi]}";
+        if (!value.is_object()) return expected(value_path, what, &value);
+        SYNVIS_TRY(checkKeys(value, value_path, {"png", "size", "height"}));
+        const std::string png_path = jsonMember(value_path, "png");
+        auto png = require(value, value_path, "png", "the path of a greyscale PNG");
+        SYNVIS_TRY(png);
+        if (!(*png)->is_string() || (*png)->get<std::string>().empty())
+            return expected(png_path, "the path of a greyscale PNG", *png);
+        const std::string size_path = jsonMember(value_path, "size");
+        const char* size_what = "[sx, sz] with each a positive finite number";
+        auto size_value = require(value, value_path, "size", size_what);
+        SYNVIS_TRY(size_value);
+        auto size = readNumbers(**size_value, size_path, 2, size_what, 0.0, HUGE_VAL, true);
+        SYNVIS_TRY(size);
+        const std::string height_path = jsonMember(value_path, "height");
+        const char* height_what = "[lo, hi] of finite numbers with lo <= hi";
+        auto height_value = require(value, value_path, "height", height_what);
+        SYNVIS_TRY(height_value);
+        auto height = readNumbers(**height_value, height_path, 2, height_what);
+        SYNVIS_TRY(height);
+        if (!((*height)[0] <= (*height)[1])) return expected(height_path, height_what, *height_value);
+        const std::string file = resolve((*png)->get<std::string>());
+        if (!build) {
+            Status readable = checkReadableFile(file, "heightfield image", limits_.max_texture_file_bytes,
+                                                "SceneLimits::max_texture_file_bytes");
+            if (!readable) return problem(png_path, "expected a loadable heightfield PNG: " + readable.error().message);
+            return MeshData{};
+        }
+        HeightfieldShape shape;
+        shape.size_x = (*size)[0];
+        shape.size_z = (*size)[1];
+        shape.low = (*height)[0];
+        shape.high = (*height)[1];
+        bool over_budget = false;
+        auto mesh = loadHeightfield(file, shape, limits_, [&](std::uint64_t vertices, std::uint64_t triangles) {
+            Status spent = spend(path, vertices, triangles);
+            over_budget = !spent.ok();
+            return spent;
+        });
+        if (!mesh) {
+            if (over_budget) return mesh.error();  // already says where and which limit
+            return problem(png_path, "expected a loadable heightfield PNG: " + mesh.error().message);
+        }
+        return std::move(*mesh);
+    }
+
+    // An object's model within float's range (each draw rounds it) and invertible (its normals).
+    Status checkModel(const glm::dmat4& model, const std::string& path, const std::string& what) const {
+        for (int column = 0; column < 4; ++column)
+            for (int row = 0; row < 4; ++row)
+                if (!(std::abs(model[column][row]) <= double(std::numeric_limits<float>::max())))
+                    return problem(path, what + ": the world transform leaves float's range");
+        const double det = glm::determinant(glm::dmat3(model));
+        if (!(std::abs(det) > 0.0) || !std::isfinite(det))
+            return problem(path, what + ": the world transform is singular (a scale of 0 somewhere on the node chain), "
+                                        "so its normals are undefined");
+        return {};
+    }
+
+    // "imports": [{"gltf": path, "transform": {...}, "targets": [...]}]. Every node with a mesh in
+    // the glTF's scene (its "scene", else scenes[0]) becomes an object:
+    // - its model is the import's transform * the node chain's (parent * child, each T * R * S or
+    //   its matrix), in double;
+    // - its name is the node's where no other mesh node of that scene has it, else the node's path:
+    //   the components from the root down joined with '/', each a node's name where no sibling has
+    //   it (the scene's roots are siblings), else "node<index>";
+    // - a mesh whose primitives use k > 1 materials gives k objects "<name>#0" ... "<name>#k-1", in
+    //   the order the materials first appear;
+    // - its material is the glTF material's (baseColorFactor, baseColorTexture, alphaMode; the
+    //   glTF default, white and opaque, for a primitive without one); a MASK surface wholly cut away
+    //   (its alpha below the cutoff without a texture, or the cutoff above alpha with one) is left out;
+    // - it is a target where a "targets" entry, an fnmatch-style pattern ('*' any run of characters
+    //   including '/', '?' any one), matches its name, its path, or its path with leading components
+    //   left out ("patrol/*" matches "street/patrol/post"), or those of its node for a part "#j";
+    //   an entry that matches nothing is an error, as is an object name the scene already has.
+    Status readImports(const json& root, Scene& scene) {
+        const json* imports = find(root, "imports");
+        if (!imports) return {};
+        if (!imports->is_array()) return expected("imports", "an array of glTF imports", imports);
+        std::map<std::string, std::string> taken;  // object name -> where it comes from
+        for (std::size_t i = 0; i < scene.objects.size(); ++i)
+            taken[scene.objects[i].name] = "objects[" + std::to_string(i) + "]";
+        // Per glTF file: its materials and images already in the scene, its meshes already built.
+        std::map<std::pair<std::string, int>, int> image_index, material_index;  // -2: cut away
+        std::map<std::tuple<std::string, int, int>, int> mesh_index;
+        // Per glTF file and mesh: its primitives grouped by material, in the order materials first appear.
+        using Groups = std::vector<std::pair<int, std::vector<GltfPrimitive>>>;
+        std::map<std::pair<std::string, int>, Groups> groups_of;
+        std::size_t imported = 0;
+        for (std::size_t i = 0; i < imports->size(); ++i) {
+            const std::string path = jsonElement("imports", i);
+            const json& spec = (*imports)[i];
+            if (!spec.is_object()) return expected(path, "an object with \"gltf\", \"transform\", \"targets\"", &spec);
+            SYNVIS_TRY(checkKeys(spec, path, {"gltf", "transform", "targets"}));
+            const std::string gltf_path = jsonMember(path, "gltf");
+            const json* gltf_value = find(spec, "gltf");
+            if (!gltf_value || !gltf_value->is_string() || gltf_value->get<std::string>().empty())
+                return expected(gltf_path, "the path of a glTF file (.gltf or .glb)", gltf_value);
+            glm::dmat4 import_model(1.0);
+            if (const json* transform = find(spec, "transform")) {
+                auto model = readTransform(*transform, jsonMember(path, "transform"));
+                SYNVIS_TRY(model);
+                import_model = *model;
+            }
+            const std::string targets_path = jsonMember(path, "targets");
+            std::vector<std::string> patterns;
+            if (const json* targets = find(spec, "targets")) {
+                if (!targets->is_array()) return expected(targets_path, "an array of names, paths or patterns", targets);
+                for (std::size_t t = 0; t < targets->size(); ++t) {
+                    auto pattern = readString((*targets)[t], jsonElement(targets_path, t), "a name, path or pattern");
+                    SYNVIS_TRY(pattern);
+                    patterns.push_back(*pattern);
+                }
+            }
+            const std::string file = resolve(gltf_value->get<std::string>());
+            const std::string file_name = std::filesystem::path(file).filename().string();
+            auto gltf = openGltf(file, gltf_path);
+            SYNVIS_TRY(gltf);
+            auto wrap = [&](const Error& error) {
+                return problem(gltf_path, "expected a loadable glTF file: " + error.message);
+            };
+            auto nodes = (*gltf)->meshNodes();
+            if (!nodes) return wrap(nodes.error());
+
+            struct Pending {
+                Object object;
+                std::string path, node_name, node_path, node;
+                bool part = false;
+            };
+            std::vector<Pending> pending;
+            for (const GltfMeshNode& node : *nodes) {
+                auto known_groups = groups_of.find({file, node.mesh});
+                if (known_groups == groups_of.end()) {
+                    auto parts = (*gltf)->primitives(node.mesh);
+                    if (!parts) return wrap(parts.error());
+                    Groups made;
+                    std::map<int, std::size_t> group_of_material;
+                    for (const GltfPrimitive& p : **parts) {
+                        const auto [at, fresh] = group_of_material.emplace(p.material, made.size());
+                        if (fresh) made.push_back({p.material, {}});
+                        made[at->second].second.push_back(p);
+                    }
+                    known_groups = groups_of.emplace(std::make_pair(file, node.mesh), std::move(made)).first;
+                }
+                const Groups& groups = known_groups->second;
+                const std::string node_at = "nodes[" + std::to_string(node.node) + "]";
+                const glm::dmat4 model = import_model * node.world;
+                SYNVIS_TRY(checkModel(model, gltf_path, file + ": " + node_at));
+                for (std::size_t g = 0; g < groups.size(); ++g) {
+                    const int gltf_material = groups[g].first;
+                    auto gm = (*gltf)->material(gltf_material);
+                    if (!gm) return wrap(gm.error());
+                    const bool textured = gm->image >= 0;
+                    auto material = importMaterial(**gltf, file, file_name, gltf_material, *gm, gltf_path, scene,
+                                                   image_index, material_index);
+                    SYNVIS_TRY(material);
+                    if (*material == -2) continue;  // wholly cut away
+                    const int uv_set = textured ? gm->tex_coord : -1;
+                    const auto key = std::make_tuple(file, node.mesh, gltf_material);
+                    auto built = mesh_index.find(key);
+                    if (built == mesh_index.end()) {
+                        std::uint64_t vertices = 0, triangles = 0;
+                        for (const GltfPrimitive& p : groups[g].second) {
+                            vertices += p.position.count;
+                            triangles += p.triangles;
+                        }
+                        SYNVIS_TRY(spend(path, vertices, triangles));
+                        auto mesh = (*gltf)->buildMesh(node.mesh, groups[g].second, uv_set, textured);
+                        if (!mesh) return wrap(mesh.error());
+                        mesh->name = file_name + ":" + mesh->name + (groups.size() > 1 ? "#" + std::to_string(g) : "");
+                        built = mesh_index.emplace(key, int(scene.meshes.size())).first;
+                        scene.meshes.push_back(std::move(*mesh));
+                    }
+                    if (++imported > kMaxImportedObjects)
+                        return problem(path, "the scene's imports make more than " + std::to_string(kMaxImportedObjects) +
+                                                 " objects (one per mesh node and material)");
+                    Pending entry;
+                    const std::string suffix = groups.size() > 1 ? "#" + std::to_string(g) : "";
+                    entry.object.name = node.name + suffix;
+                    entry.object.mesh = built->second;
+                    entry.object.material = *material;
+                    entry.object.model = model;
+                    entry.path = node.path + suffix;
+                    entry.node_name = node.name;
+                    entry.node_path = node.path;
+                    entry.node = node_at;
+                    entry.part = groups.size() > 1;
+                    pending.push_back(std::move(entry));
+                }
+            }
+            // What each object answers to: its name, its path and the path's tails (components left
+            // out in front), and for a part its node's. A pattern without '*' or '?' is looked up;
+            // one with them is tried on each distinct string, within a bound on the characters read.
+            std::unordered_map<std::string_view, std::vector<std::size_t>> answers_to;
+            auto answer = [&](const std::string& text, std::size_t k, bool tails) {
+                answers_to[std::string_view(text)].push_back(k);
+                if (!tails) return;
+                for (std::size_t slash = text.find('/'); slash != std::string::npos; slash = text.find('/', slash + 1))
+                    answers_to[std::string_view(text).substr(slash + 1)].push_back(k);
+            };
+            for (std::size_t k = 0; k < pending.size(); ++k) {
+                answer(pending[k].object.name, k, false);
+                answer(pending[k].path, k, true);
+                if (pending[k].part) {
+                    answer(pending[k].node_name, k, false);
+                    answer(pending[k].node_path, k, true);
+                }
+            }
+            for (std::size_t t = 0; t < patterns.size(); ++t) {
+                const std::string& pattern = patterns[t];
+                bool matched = false;
+                if (pattern.find_first_of("*?") == std::string::npos) {
+                    if (const auto found = answers_to.find(pattern); found != answers_to.end()) {
+                        for (std::size_t k : found->second) pending[k].object.target = true;
+                        matched = true;
+                    }
+                } else {
+                    for (const auto& [text, objects] : answers_to) {
+                        match_work_ += text.size() + 1;
+                        if (match_work_ > kMaxTargetMatchWork)
+                            return problem(jsonElement(targets_path, t),
+                                           "matching the imports' target patterns against their objects reads more than " +
+                                               std::to_string(kMaxTargetMatchWork) +
+                                               " characters: use fewer patterns with '*' or '?', or plain names");
+                        if (!globMatch(pattern, text)) continue;
+                        for (std::size_t k : objects) pending[k].object.target = true;
+                        matched = true;
+                    }
+                }
+                if (!matched) {
+                    std::string names;
+                    for (std::size_t k = 0; k < pending.size() && k < 8; ++k)
+                        names += std::string(k ? ", " : "") + "\"" + pending[k].path + "\"";
+                    if (pending.size() > 8) names += ", ...";
+                    return problem(jsonElement(targets_path, t),
+                                   "\"" + pattern + "\" matches no object of " + file +
+                                       (pending.empty() ? " (it has none)" : " (its objects' paths: " + names + ")"));
+                }
+            }
+            for (Pending& entry : pending) {
+                const auto [earlier, fresh] = taken.emplace(entry.object.name, path + " (" + file + ": " + entry.node + ")");
+                if (!fresh)
+                    return problem(gltf_path, "the object \"" + entry.object.name + "\" from " + file + ": " + entry.node +
+                                                  " has the name of " + earlier->second +
+                                                  ": expected object names no other object has");
+                scene.objects.push_back(std::move(entry.object));
+            }
+        }
+        return {};
+    }
+
+    // The scene material for one glTF material (made once per file), or -2 where MASK cuts the
+    // whole surface away. OPAQUE: the base colour, alpha 1; BLEND: translucent with the base
+    // colour's alpha; MASK: opaque, texels whose alpha (times the base colour's) is below the
+    // cutoff cut away, which synvis's alpha_cutoff says as cutoff / alpha of the texel alone.
+    Result<int> importMaterial(GltfFile& gltf, const std::string& file, const std::string& file_name, int index,
+                               const GltfMaterial& gm, const std::string& gltf_path, Scene& scene,
+                               std::map<std::pair<std::string, int>, int>& image_index,
+                               std::map<std::pair<std::string, int>, int>& material_index) {
+        if (const auto known = material_index.find({file, index}); known != material_index.end()) return known->second;
+        Material material;
+        material.name = file_name + ":" + gm.name;
+        material.color = glm::vec3(gm.base_color);
+        const float alpha = gm.base_color.a;
+        bool cut_away = false;
+        if (gm.alpha_mode == GltfMaterial::AlphaMode::Blend) {
+            material.alpha = alpha;
+        } else if (gm.alpha_mode == GltfMaterial::AlphaMode::Mask) {
+            if (gm.image < 0) cut_away = alpha < gm.alpha_cutoff;
+            else if (gm.alpha_cutoff > 0.0f) {
+                const float cutoff = alpha > 0.0f ? gm.alpha_cutoff / alpha : HUGE_VALF;
+                if (cutoff > 1.0f) cut_away = true;
+                else material.alpha_cutoff = cutoff;
+            }
+        }
+        if (cut_away) {
+            material_index[{file, index}] = -2;
+            return -2;
+        }
+        if (gm.image >= 0) {
+            auto known = image_index.find({file, gm.image});
+            if (known == image_index.end()) {
+                auto image = gltf.image(gm.image);
+                if (!image) return problem(gltf_path, "expected a loadable glTF file: " + image.error().message);
+                texture_bytes_ += image->rgba.size();
+                if (texture_bytes_ > limits_.max_texture_bytes)
+                    return problem(gltf_path, "the scene's textures reach " + std::to_string(texture_bytes_) +
+                                                  " bytes decoded, over the limit of " +
+                                                  std::to_string(limits_.max_texture_bytes) +
+                                                  " (SceneLimits::max_texture_bytes)");
+                known = image_index.emplace(std::make_pair(file, gm.image), int(scene.images.size())).first;
+                scene.images.push_back(std::move(*image));
+            }
+            material.texture = known->second;
+        }
+        const int made = int(scene.materials.size());
+        scene.materials.push_back(std::move(material));
+        material_index[{file, index}] = made;
+        return made;
     }
 
     Status readMaterials(const json& root, Scene& scene) {
@@ -651,6 +1061,8 @@ private:
     SceneLimits limits_;
     std::set<std::string> used_meshes_, used_materials_;
     std::uint64_t vertices_ = 0, triangles_ = 0, texture_bytes_ = 0;
+    std::map<std::string, std::shared_ptr<GltfFile>> gltf_files_;  // by resolved path: each read once
+    std::uint64_t match_work_ = 0;  // characters the imports' target patterns have read
 };
 
 const json SceneReader::kDefaultUp = json::array({0, 1, 0});

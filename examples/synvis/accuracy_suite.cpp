@@ -14,9 +14,7 @@
 
 namespace synvis::cli {
 
-namespace {
-
-int addMaterial(Scene& scene, const char* name, glm::vec3 color, int texture = -1) {
+int addMaterial(Scene& scene, const char* name, glm::vec3 color, int texture) {
     Material m;
     m.name = name;
     m.color = color;
@@ -43,7 +41,20 @@ void addLights(Scene& scene) {
         {Light::Type::Directional, glm::vec3(0.65f), glm::normalize(glm::vec3(-1.0f, -2.0f, 1.5f)), false});
 }
 
+namespace {
 glm::mat4 at(glm::vec3 position) { return glm::translate(glm::mat4(1.0f), position); }
+}  // namespace
+
+glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg) {
+    const Bounds b = meshBounds(mesh);
+    const glm::vec3 extent = b.hi - b.lo;
+    const float scale = size / std::max(extent.x, std::max(extent.y, extent.z));
+    glm::mat4 m = glm::rotate(at(position), glm::radians(yaw_deg), glm::vec3(0, 1, 0));
+    m = glm::scale(m, glm::vec3(scale));
+    return glm::translate(m, -b.centre());
+}
+
+namespace {
 
 // A 512 x 512 eye; the suite renders it at each size of the sweep.
 Observer eyeAt(glm::vec3 eye, glm::vec3 look_at, float fov_y_deg, float near_plane, float far_plane) {
@@ -89,16 +100,6 @@ Scene farScene() {
     addLights(scene);
     scene.observers.push_back(eyeAt({0, 2, -100}, {0, 0, 1000}, 30.0f, 1.0f, 5000.0f));
     return scene;
-}
-
-// Moves a mesh's bounding-box centre to `position`, its largest extent scaled to `size`, turned about Y.
-glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg) {
-    const Bounds b = meshBounds(mesh);
-    const glm::vec3 extent = b.hi - b.lo;
-    const float scale = size / std::max(extent.x, std::max(extent.y, extent.z));
-    glm::mat4 m = glm::rotate(at(position), glm::radians(yaw_deg), glm::vec3(0, 1, 0));
-    m = glm::scale(m, glm::vec3(scale));
-    return glm::translate(m, -b.centre());
 }
 
 // The Stanford bunny behind a crate and the textured Spot behind a fence, side by side.

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include <synvis/scene.hpp>
 #include <synvis/status.hpp>
 
@@ -20,6 +22,13 @@ struct SuiteOptions {
     std::string scenes_dir;   // holds effects.json; empty: none
     std::string models_dir;   // holds stanford-bunny.obj, spot.obj, spot_texture.png; empty: none
 };
+
+// The suite's building blocks, shared with the tests that check real meshes against ray-cast truth.
+int addMaterial(Scene& scene, const char* name, glm::vec3 color, int texture = -1);  // its index
+void addObject(Scene& scene, std::string name, MeshData mesh, int material, bool target, const glm::mat4& model);
+void addLights(Scene& scene);  // sky-blue background, an ambient light and a sun
+// Moves a mesh's bounding-box centre to `position`, its largest extent scaled to `size`, turned about Y.
+glm::mat4 placeMesh(const MeshData& mesh, glm::vec3 position, float size, float yaw_deg);
 
 // Scenes whose files are missing are left out, each with a line in `skipped`.
 std::vector<AccuracyScene> accuracySuite(const SuiteOptions& options, std::vector<std::string>& skipped);

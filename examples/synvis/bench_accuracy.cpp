@@ -26,6 +26,7 @@
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
 #include "examples/synvis/accuracy_report.hpp"
+#include "examples/synvis/command_storage.hpp"
 #include "examples/synvis/accuracy_suite.hpp"
 #include "examples/synvis/bench_commands.hpp"
 #include "examples/synvis/cli_options.hpp"
@@ -50,6 +51,7 @@ struct AccuracyOptions {
     int runs = 3;
     int truth_supersampling = 4;
     std::string lod_errors = "0,0.5,1,2";  // level-of-detail bounds in pixels; 0 is full detail
+    double lod_relative = 0.02;  // with them: a level's silhouette band at most this fraction of the area
     std::string samples = "1,4,16";        // samples per pixel; 1 is always measured
     std::string sampling = "auto";         // where they lie, each a configuration: auto, multisample, grid
     bool quick = false;
@@ -394,6 +396,7 @@ Status addSyntheticVisionRows(BackendRun& backend, const PreparedScene& scene, c
                 QueryOptions query;
                 query.reduction = *parseReduction(reduction_name);
                 query.lod_error_px = lod;
+                query.lod_relative = options.lod_relative;
                 query.samples = samples;
                 query.sample_pattern = pattern;
                 const std::string variant = (lod > 0.0 ? algorithm_name + " lod " + boundText(lod) + "px" : algorithm_name) +
@@ -515,27 +518,34 @@ void printBar(BackendRun* backend, const PreparedScene& scene, int runs) {
 
 #endif  // SYNVIS_WITH_EMBREE
 
+// A list whose default --quick changes: remembers whether it was given.
+void addListOption(CLI::App& app, const std::string& name, std::string& value, bool& given,
+                   const std::string& description) {
+    app.add_option_function<std::string>(
+           name,
+           [&value, &given](const std::string& text) {
+               value = text;
+               given = true;
+           },
+           description)
+        ->type_name("LIST");
+}
+
 }  // namespace
 
 CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
-    static AccuracyOptions storage;
-    options = &storage;
-    CLI::App* app = parent.add_subcommand(
-        "accuracy", "Visible-fraction error against run time: synthetic vision (every algorithm, back end, size) "
-                    "and the ray-casting peer (1, 5, 12 rays; a ray per pixel), against supersampled ray-cast truth");
+    CLI::App* app = addCommandWithStorage(
+        parent, options, "accuracy",
+        "Visible-fraction error against run time: synthetic vision (every algorithm, back end, size) "
+        "and the ray-casting peer (1, 5, 12 rays; a ray per pixel), against supersampled ray-cast truth");
+    AccuracyOptions& storage = *options;
     app->footer(kHelpFooter);
     app->add_option("--out", storage.out_dir, "Directory for the CSV files and the plot (created)")
         ->type_name("DIR")
         ->capture_default_str();
-    app->add_option_function<std::string>(
-           "--sizes",
-           [](const std::string& value) {
-               storage.sizes = value;
-               storage.sizes_given = true;
-           },
-           "Image widths, powers of two, comma-separated (heights keep each scene's aspect) [default: " +
-               storage.sizes + "; 64,256 with --quick]")
-        ->type_name("LIST");
+    addListOption(*app, "--sizes", storage.sizes, storage.sizes_given,
+                  "Image widths, powers of two, comma-separated (heights keep each scene's aspect) [default: " +
+                  storage.sizes + "; 64,256 with --quick]");
     app->add_option("--backends", storage.backends, "Back ends, comma-separated")->type_name("LIST")->capture_default_str();
     app->add_option("--algorithms", storage.algorithms, "Algorithms, comma-separated")
         ->type_name("LIST")
@@ -555,26 +565,20 @@ CLI::App* addAccuracyCommand(CLI::App& parent, AccuracyOptions*& options) {
     app->add_option("--models", storage.models_dir,
                     "Directory holding stanford-bunny.obj, spot.obj, spot_texture.png [default: data/models of the source tree]")
         ->type_name("DIR");
-    app->add_option_function<std::string>(
-           "--lod-errors",
-           [](const std::string& value) {
-               storage.lod_errors = value;
-               storage.lod_errors_given = true;
-           },
-           "Level-of-detail bounds in pixels, comma-separated (0: full detail, always measured; the others with "
-           "the first reduction of each back end, their error also against full detail's) [default: " +
-               storage.lod_errors + "; 0 with --quick]")
-        ->type_name("LIST");
-    app->add_option_function<std::string>(
-           "--samples",
-           [](const std::string& value) {
-               storage.samples = value;
-               storage.samples_given = true;
-           },
-           "Samples per pixel, comma-separated, each of 1, 2, 4, 8, 16 (1 always measured; the "
-           "others with the first reduction of each back end, at full detail) [default: " +
-               storage.samples + "; 1 with --quick]")
-        ->type_name("LIST");
+    addListOption(*app, "--lod-errors", storage.lod_errors, storage.lod_errors_given,
+                  "Level-of-detail bounds in pixels, comma-separated (0: full detail, always measured; the others with "
+                  "the first reduction of each back end, their error also against full detail's) [default: " +
+                  storage.lod_errors + "; 0 with --quick]");
+    app->add_option("--lod-relative", storage.lod_relative,
+                    "With the bounds: a level only where its silhouette band is at most this fraction of the "
+                    "object's projected area (0: the pixel bound alone; run both to see what it saves and costs)")
+        ->type_name("FRACTION")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    addListOption(*app, "--samples", storage.samples, storage.samples_given,
+                  "Samples per pixel, comma-separated, each of 1, 2, 4, 8, 16 (1 always measured; the "
+                  "others with the first reduction of each back end, at full detail) [default: " +
+                  storage.samples + "; 1 with --quick]");
     app->add_option("--sampling", storage.sampling,
                     "Where those samples lie, comma-separated, each pattern a configuration: auto (multisampled "
                     "where the back end has the count, else the grid), multisample, grid (supersampled)")

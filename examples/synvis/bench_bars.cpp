@@ -15,6 +15,7 @@
 #include "core/rhi/context.hpp"
 #include "core/rhi/rhi.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/command_storage.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
@@ -254,13 +255,12 @@ Result<Bar> againstPixelRays(const BarsOptions& o, int side) {
 }  // namespace
 
 CLI::App* addBarsCommand(CLI::App& parent, BarsOptions*& options) {
-    static BarsOptions storage;
-    options = &storage;
-    CLI::App* c = parent.add_subcommand(
-        "bars",
+    CLI::App* c = addCommandWithStorage(
+        parent, options, "bars",
         "The performance bars, each a ratio of medians from this one run: the false-colour query vs a bare render "
         "(512x512), the best reduction vs the thesis's copy-reduce:2 (512x512 and 2048x2048), 16 targets vs 1, and "
         "synthetic vision vs one Embree ray per pixel. Exit 0 whether bars pass or miss.");
+    BarsOptions& storage = *options;
     addContextOption(*c, storage.context, "Context provider");
     c->add_option("--runs", storage.runs, "Timed runs per measurement")
         ->type_name("N")

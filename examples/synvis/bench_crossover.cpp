@@ -16,6 +16,7 @@
 #include "core/rhi/backend.hpp"
 #include "core/rhi/context.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/command_storage.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
@@ -105,16 +106,15 @@ double expectedStrategies(const std::string& backend, const ViewSize& s, const C
 }  // namespace
 
 CLI::App* addCrossoverCommand(CLI::App& parent, CrossoverOptions*& options) {
-    static CrossoverOptions storage;
-    options = &storage;
-    CLI::App* c = parent.add_subcommand(
-        "crossover",
+    CLI::App* c = addCommandWithStorage(
+        parent, options, "crossover",
         "Measure every reduction strategy (pingpong:k / copy-reduce:k for k = 1, 2, 4, ..., cpu, occlusion, compute, "
         "mipmap) per back end, algorithm, scene and resolution; write a CSV, plots (gnuplot) and the crossover table. "
         "k stops below the largest target rectangle's side (a larger k does no GPU step: that is the cpu strategy). "
         "Strategies a back end refuses are skipped with a note. One session per back end and size (rtt-copy draws "
         "into a drawable of the session's size). The default grid takes about 15 minutes on llvmpipe (2 cores): "
         "sizes from 2048 on take k = 1, 4, 16, ... and sizes above 2048 2 timed runs (the CSV's note column says so).");
+    CrossoverOptions& storage = *options;
     c->add_option("--out", storage.out_dir, "Folder for crossover.csv, the plots and the table")
         ->type_name("DIR")
         ->capture_default_str();

@@ -11,7 +11,6 @@
 #include "examples/synvis/cli_options.hpp"
 
 namespace synvis::cli {
-namespace {
 
 std::vector<std::string> splitCommas(const std::string& text) {
     std::vector<std::string> parts;
@@ -21,6 +20,8 @@ std::vector<std::string> splitCommas(const std::string& text) {
     if (!text.empty() && text.back() == ',') parts.push_back("");
     return parts;
 }
+
+namespace {
 
 template <class Parse>
 CLI::Validator listValidator(Parse parse, const char* description) {

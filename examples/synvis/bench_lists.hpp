@@ -20,6 +20,9 @@ struct ViewSize {
     std::string text() const { return std::to_string(width) + "x" + std::to_string(height); }
 };
 
+// "a,,b," is {"a", "", "b", ""}: empty fields kept, a trailing comma included (also for CSV lines).
+std::vector<std::string> splitCommas(const std::string& text);
+
 // Each returns an empty string on success, else what is wrong (for an exit-2 message).
 std::string parseSizeList(const std::string& text, std::vector<ViewSize>& sizes);  // "64,100,640x480"
 std::string parseBackendList(const std::string& text, std::vector<std::string>& backends);

@@ -42,6 +42,7 @@ struct ScaleOptions {
     std::string models_dir = "data/models";  // relative to the working directory: run from the source tree, or give --models
     std::vector<std::string> only;  // "16x16x256": observers x targets x side, instead of the grid
     double lod_error_px = 0.5;  // the LOD columns' bound; 0: none measured
+    double lod_relative = 0.02;  // and the relative bound with it; 0: the pixel bound alone
 };
 
 namespace {
@@ -152,6 +153,12 @@ CLI::App* addScaleCommand(CLI::App& parent, ScaleOptions*& options) {
         ->type_name("PX")
         ->check(lodErrorValidator())
         ->capture_default_str();
+    c->add_option("--lod-relative", storage.lod_relative,
+                  "With --lod-error: a level only where its silhouette band is at most this fraction of the object's "
+                  "projected area (0: the pixel bound alone)")
+        ->type_name("FRACTION")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     c->add_option("--models", storage.models_dir,
                   "Where the figure meshes are (for --targets-mesh models), or one OBJ file that every figure is")
         ->type_name("DIR")
@@ -179,6 +186,7 @@ int scaleCommand(const ScaleOptions& given) {
     measure.walls = o.walls;
     measure.one_by_one_budget_ms = o.one_by_one_budget_s * 1000.0;
     measure.lod_error_px = o.lod_error_px;
+    measure.lod_relative = o.lod_relative;
     if (o.targets_mesh == "models") {
         o.models_dir = resolveModelsDir(o.models_dir);
         // One OBJ file: every figure is that mesh (the bunny for L1 and L2).

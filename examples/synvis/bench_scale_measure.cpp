@@ -130,6 +130,7 @@ Result<ScaleRow> measureScaleConfig(Session& session, const ScaleConfig& config,
     single_frame.batch = false;
     FrameOptions lod_batched = batched_frame, lod_single = single_frame;
     lod_batched.lod_error_px = lod_single.lod_error_px = o.lod_error_px;
+    lod_batched.lod_relative = lod_single.lod_relative = o.lod_relative;
     std::vector<double> lod_batched_ms, lod_single_ms;
     bool run_single = o.one_by_one_estimate_ms < 0 || o.one_by_one_estimate_ms <= o.one_by_one_budget_ms;
     if (!run_single)

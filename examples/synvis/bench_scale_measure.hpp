@@ -28,6 +28,7 @@ struct ScaleMeasureOptions {
     double one_by_one_estimate_ms = -1;
     // > 0: the batched frame (and one by one, where it runs) also with this level-of-detail bound.
     double lod_error_px = 0.0;
+    double lod_relative = 0.02;  // with it (QueryOptions::lod_relative); 0: the pixel bound alone
 };
 
 // Milliseconds are medians per frame (all observers); -1 where not measured.

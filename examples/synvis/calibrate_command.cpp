@@ -13,6 +13,7 @@
 #include "core/rhi/context.hpp"
 #include "core/counting/reduction_choice.hpp"
 #include "examples/synvis/bench_commands.hpp"
+#include "examples/synvis/command_storage.hpp"
 #include "examples/synvis/cli_options.hpp"
 #include "examples/synvis/bench_lists.hpp"
 #include "examples/synvis/bench_sweep.hpp"
@@ -95,13 +96,12 @@ Result<Calibration> calibrateBackend(const std::string& backend, const Calibrate
 }  // namespace
 
 CLI::App* addCalibrateCommand(CLI::App& parent, CalibrateOptions*& options) {
-    static CalibrateOptions storage;
-    options = &storage;
-    CLI::App* c = parent.add_subcommand(
-        "calibrate",
+    CLI::App* c = addCommandWithStorage(
+        parent, options, "calibrate",
         "Measure the reduction strategies briefly on this context (per back end, size and algorithm) and write "
         "the fastest into the calibration cache that `--reduction auto` reads: $SYNVIS_CALIBRATION, else "
         "$XDG_CACHE_HOME/synvis/calibration.json, else ~/.cache/synvis/calibration.json");
+    CalibrateOptions& storage = *options;
     std::vector<std::string> backend_names = {"all"};
     for (const BackendInfo& b : backends()) backend_names.push_back(b.name);
     c->add_option("--backend", storage.backend, "Back end to calibrate (all: every one that runs here)")

@@ -174,6 +174,13 @@ void addRunOptions(CLI::App& run, RunOptions& options) {
         ->type_name("PX")
         ->check(lodErrorValidator())
         ->capture_default_str();
+    run.add_option("--lod-relative", options.lod_relative,
+                   "With --lod-error: take a level only if the silhouette band it can move (its error times the "
+                   "object's projected perimeter) is at most this fraction of its projected area, so small "
+                   "targets keep full detail (0: the pixel bound alone)")
+        ->type_name("FRACTION")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
     run.add_option("--samples", options.samples,
                    "Count N samples per pixel (1, 2, 4, 8 or 16); counts are then in samples and the JSON says "
                    "samples_per_pixel and sample_pattern")

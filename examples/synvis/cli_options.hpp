@@ -32,6 +32,7 @@ struct RunOptions {
     bool no_batch = false;  // each observer and target its own passes (the reference path), not one batched frame
     int frames = 1;  // > 1: the first frame warms up, timings are medians of the rest
     double lod_error_px = 0.0;  // > 0: levels of detail within this many pixels of error (0: full detail)
+    double lod_relative = 0.02;  // with it: a level's silhouette band at most this fraction of the area
     int samples = 1;  // samples per pixel: 1, 2, 4, 8 or 16
     std::string sampling = "auto";  // where they lie: auto, multisample or grid (<synvis/sampling.hpp>)
     std::string disable;

@@ -12,6 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "backends/backend_registry.hpp"
+#if SYNVIS_WITH_EMBREE
+#include "backends/raycast/raycast_device.hpp"
+#endif
 #include "core/rhi/backend.hpp"
 #include "core/rhi/caps.hpp"
 #include "core/rhi/context.hpp"
@@ -76,8 +80,9 @@ ProviderReport probeProvider(const ContextProviderInfo& provider, const InfoOpti
     }
     report.works = true;
     for (const BackendInfo& backend : backends())
-        report.backends.push_back(
-            {backend.name, whyBackendCannotRun(backend.name, *caps), sceneDepthText(backend.name, *caps)});
+        if (!backendNeedsNoContext(backend.name))  // needs no context: listed on its own below
+            report.backends.push_back(
+                {backend.name, whyBackendCannotRun(backend.name, *caps), sceneDepthText(backend.name, *caps)});
     report.caps = std::move(*caps);
     return report;
 }
@@ -126,6 +131,34 @@ void printCaps(std::ostream& out, const Caps& caps) {
         out << "  disabled:     " << joinWith(caps.disabled, ", ") << " (capability mask)\n";
 }
 
+// The back end that draws with no GL context, as `info` lists it: what it casts with, and what
+// `auto` does with it on the GL found here.
+struct GpuFreeReport {
+    std::string name, description, auto_rule;
+};
+
+std::optional<GpuFreeReport> gpuFreeReport(const std::vector<ProviderReport>& reports) {
+    const std::string name = autoBackendWithoutGpu();
+    if (name.empty()) return std::nullopt;
+    GpuFreeReport r;
+    r.name = name;
+#if SYNVIS_WITH_EMBREE
+    r.description = raycastDescription();
+#endif
+    const ProviderReport* first = nullptr;
+    for (const ProviderReport& report : reports)
+        if (report.works && !first) first = &report;
+    const bool on = autoPrefersBackendWithoutGpu();
+    if (!first)
+        r.auto_rule = "no GL context works here: auto " + std::string(on ? "takes " : "would take ") + name;
+    else if (isSoftwareRenderer(*first->caps))
+        r.auto_rule = "the GL here is a software rasteriser (" + first->caps->renderer + "): auto " +
+                      (on ? "takes " + name : "would take " + name + " with SYNVIS_AUTO_RAYCAST=1");
+    else
+        r.auto_rule = "the GL here is a hardware GPU (" + first->caps->renderer + "): auto takes a GL back end";
+    return r;
+}
+
 void printReports(std::ostream& out, const std::vector<ProviderReport>& reports) {
     out << "synvis " << SYNVIS_VERSION_STRING << "\n";
     for (const ProviderReport& report : reports) {
@@ -141,6 +174,10 @@ void printReports(std::ostream& out, const std::vector<ProviderReport>& reports)
                 << (backend.why_not.empty() ? "can run (depth: " + backend.depth + ")"
                                             : "cannot run: " + backend.why_not)
                 << "\n";
+    }
+    if (const auto gpu_free = gpuFreeReport(reports)) {
+        out << "\nback end " << gpu_free->name << " (no GL context): " << gpu_free->description << "\n";
+        out << "  auto:         " << gpu_free->auto_rule << "\n";
     }
     out << "\nback ends:\n";
     for (const BackendInfo& backend : backends())
@@ -193,6 +230,9 @@ nlohmann::ordered_json reportsObject(const std::vector<ProviderReport>& reports)
         }
         j["contexts"].push_back(c);
     }
+    if (const auto gpu_free = gpuFreeReport(reports))
+        j["without_gl"] = {{"name", gpu_free->name}, {"description", gpu_free->description},
+                           {"auto", gpu_free->auto_rule}};
     j["backends"] = nlohmann::ordered_json::array();
     for (const BackendInfo& backend : backends())
         j["backends"].push_back(

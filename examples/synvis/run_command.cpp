@@ -188,6 +188,7 @@ FrameOptions frameOptionsFor(const RunOptions& options) {
     frame.plan = !options.no_plan;
     frame.dump_images_dir = options.dump_images_dir;
     frame.lod_error_px = options.lod_error_px;
+    frame.lod_relative = options.lod_relative;
     frame.samples = options.samples;
     frame.sample_pattern = *parseSamplePattern(options.sampling);  // validated by the option
     return frame;

@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -34,6 +35,41 @@ inline bool contains(const std::string& text, const std::string& part) {
 inline bool haveXDisplay() {
     const char* display = std::getenv("DISPLAY");
     return display != nullptr && *display != '\0';
+}
+
+// The provider table's order: auto's providers first, then the pbuffer ones (only ever named).
+inline void checkProviderTable() {
+    const char* const expected[] = {"egl-device", "egl", "osmesa", "glfw", "egl-pbuffer", "glx"};
+    const auto& providers = contextProviders();
+    REQUIRE(providers.size() == std::size(expected));
+    for (std::size_t i = 0; i < providers.size(); ++i) {
+        INFO("provider ", i);
+        CHECK(std::string(providers[i].name) == expected[i]);
+    }
+}
+
+// A provider left out of the build refuses and names the CMake option that builds it.
+inline void checkNotBuiltIn(const std::string& provider, const std::string& option) {
+    auto created = createContext(provider, {});
+    REQUIRE(!created.ok());
+    CHECK(contains(created.error().message, "not built in (configure with -D" + option + "=ON)"));
+}
+
+// Whether egl-device finds a device other than Mesa's software one (auto takes only such a device).
+inline bool eglDeviceIsHardware() {
+    auto device = createContext("egl-device", {});
+    return device.ok() && !contains((*device)->description(), "software device");
+}
+
+// Without DISPLAY an X provider refuses, Unavailable, saying how to get one: that refusal's message,
+// checked; empty where there is a display.
+inline std::string refusalWithoutXDisplay(const std::string& provider) {
+    if (haveXDisplay()) return {};
+    auto created = createContext(provider, {});
+    REQUIRE(!created.ok());
+    CHECK(created.error().kind == ErrorKind::Unavailable);
+    CHECK(created.error().message == provider + ": no X display (DISPLAY is unset); run under Xvfb or xvfb-run");
+    return created.error().message;
 }
 
 inline void requireMakeCurrent(Context& context) {
@@ -122,6 +158,15 @@ inline std::unique_ptr<Context> createWorking(const std::string& provider, Conte
     return context;
 }
 
+// A core profile context of `provider`, checked to be one.
+inline std::unique_ptr<Context> createWorkingCoreProfile(const std::string& provider) {
+    ContextOptions options;
+    options.core_profile = true;
+    auto context = createWorking(provider, options);
+    CHECK(DrawableGl(*context).integer(GL_CONTEXT_PROFILE_MASK) == GL_CONTEXT_CORE_PROFILE_BIT);
+    return context;
+}
+
 struct Rgba8 {
     unsigned char r, g, b, a;
 };
@@ -165,6 +210,17 @@ inline void checkClearAndReadBack(const Context& context, int width, int height,
     CHECK(gl.get_error() == GL_NO_ERROR);
     INFO(std::string(context.provider()), ": the whole ", width, "x", height, " default framebuffer read back");
     CHECK(wrongPixels(pixels, width, 0, 0, width, height, toBytes(colour)) == 0);
+}
+
+// Resized to 120x80 while another provider's context is bound: the new drawable is used from the
+// next bind, and all of it reads back as `colour`.
+inline void checkResizedWhileOtherBound(Context& context, const float colour[4]) {
+    {
+        auto other = createWorking("egl");
+        REQUIRE(context.resizeDefaultFramebuffer(120, 80).ok());
+    }
+    requireMakeCurrent(context);
+    checkClearAndReadBack(context, 120, 80, colour);
 }
 
 // One context of a switching test: its own clear colour, and its own drawable where it has one.
@@ -216,6 +272,18 @@ inline void checkSwitchingBetween(std::vector<SwitchProbe>& probes, int rounds =
             }
         }
     }
+}
+
+// A working context per (provider, clear colour), switched between in that order by checkSwitchingBetween.
+inline void checkSwitchingBetweenProviders(const std::vector<std::pair<std::string, std::array<float, 4>>>& providers,
+                                           int rounds) {
+    std::vector<std::unique_ptr<Context>> contexts;
+    std::vector<SwitchProbe> probes;
+    for (const auto& [provider, colour] : providers) {
+        contexts.push_back(createWorking(provider));
+        probes.push_back({contexts.back().get(), {colour[0], colour[1], colour[2], colour[3]}});
+    }
+    checkSwitchingBetween(probes, rounds);
 }
 
 }  // namespace synvis::testing

@@ -181,13 +181,13 @@ struct CliRun {
     std::string out, err;
 };
 
-// Runs the built CLI with `args` (already shell-quoted where needed), after `env_prefix` (e.g.
+// Runs `program` with `args` (already shell-quoted where needed), after `env_prefix` (e.g.
 // "env -u SYNVIS_DISABLE "), stdout and stderr kept apart.
-inline CliRun runCli(const std::string& args, const std::string& env_prefix = "") {
+inline CliRun runProgram(const std::string& program, const std::string& args, const std::string& env_prefix = "") {
     static int call = 0;
     const std::filesystem::path err_path = scratchDir() / ("stderr-" + std::to_string(++call) + ".txt");
     const std::string command =
-        env_prefix + shellQuoted(SYNVIS_CLI_PATH) + " " + args + " 2>" + shellQuoted(err_path.string());
+        env_prefix + shellQuoted(program) + " " + args + " 2>" + shellQuoted(err_path.string());
     CliRun run;
     FILE* pipe = ::popen(command.c_str(), "r");
     REQUIRE_MESSAGE(pipe != nullptr, "cannot run " << command);
@@ -199,6 +199,19 @@ inline CliRun runCli(const std::string& args, const std::string& env_prefix = ""
         WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     run.err = readFile(err_path);
     return run;
+}
+
+// The built CLI, as runProgram runs it.
+inline CliRun runCli(const std::string& args, const std::string& env_prefix = "") {
+    return runProgram(SYNVIS_CLI_PATH, args, env_prefix);
+}
+
+// The `--json` output of a CLI run that must succeed (exit 0, its stderr in the message where not).
+inline nlohmann::json runCliJson(const std::string& args) {
+    const CliRun run = runCli(args);
+    INFO("synvis ", args, ": stderr: ", run.err);
+    REQUIRE(run.exit_code == 0);
+    return nlohmann::json::parse(run.out);
 }
 
 // One entry of a `--json` result's "targets" (nlohmann::json or ordered_json).

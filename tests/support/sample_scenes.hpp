@@ -169,4 +169,24 @@ inline void checkSameTargets(const QueryResult& a, const QueryResult& b, const s
     }
 }
 
+// `observers` at 4 samples per pixel where `pattern` puts them, as one batched frame and as one query
+// at a time: every observer's targets the same both ways. The batched frame, for further checks.
+inline FrameResult checkBatchedAsOneByOne(Session& session, const std::vector<Observer>& observers, Algorithm algorithm,
+                                          SamplePattern pattern, const std::string& what) {
+    FrameOptions batched;
+    batched.samples = 4;
+    batched.sample_pattern = pattern;
+    FrameOptions one_by_one = batched;
+    one_by_one.batch = false;
+    Result<FrameResult> a = session.evaluateFrame(observers, algorithm, batched);
+    Result<FrameResult> b = session.evaluateFrame(observers, algorithm, one_by_one);
+    REQUIRE_MESSAGE(a.ok(), what, ": ", (a.ok() ? "" : a.error().message));
+    REQUIRE_MESSAGE(b.ok(), what, ": ", (b.ok() ? "" : b.error().message));
+    CHECK(a->batched);
+    CHECK_FALSE(b->batched);
+    REQUIRE(a->observers.size() == b->observers.size());
+    for (std::size_t o = 0; o < a->observers.size(); ++o) checkSameTargets(a->observers[o], b->observers[o], what);
+    return std::move(*a);
+}
+
 }  // namespace synvis::testing

@@ -32,6 +32,18 @@ PlanarShape box(std::string name, glm::dvec3 centre, glm::dvec3 half_extents, bo
     return s;
 }
 
+glm::dmat3 rotationXYZ(const glm::dvec3& degrees) {
+    const double to_radians = std::acos(-1.0) / 180.0;
+    const double cx = std::cos(degrees.x * to_radians), sx = std::sin(degrees.x * to_radians);
+    const double cy = std::cos(degrees.y * to_radians), sy = std::sin(degrees.y * to_radians);
+    const double cz = std::cos(degrees.z * to_radians), sz = std::sin(degrees.z * to_radians);
+    // glm matrices are column-major: each glm::dvec3 below is a column.
+    const glm::dmat3 rx(glm::dvec3(1, 0, 0), glm::dvec3(0, cx, sx), glm::dvec3(0, -sx, cx));
+    const glm::dmat3 ry(glm::dvec3(cy, 0, -sy), glm::dvec3(0, 1, 0), glm::dvec3(sy, 0, cy));
+    const glm::dmat3 rz(glm::dvec3(cz, sz, 0), glm::dvec3(-sz, cz, 0), glm::dvec3(0, 0, 1));
+    return rz * ry * rx;
+}
+
 namespace {
 
 constexpr int kObstacle = -1;
@@ -44,19 +56,6 @@ struct WorldRectangle {
     glm::dvec3 centre, u, v;
     int owner = kObstacle;
 };
-
-// Rotation about X, then Y, then Z, of column vectors: Rz * Ry * Rx.
-glm::dmat3 rotationXYZ(const glm::dvec3& degrees) {
-    const double to_radians = std::acos(-1.0) / 180.0;
-    const double cx = std::cos(degrees.x * to_radians), sx = std::sin(degrees.x * to_radians);
-    const double cy = std::cos(degrees.y * to_radians), sy = std::sin(degrees.y * to_radians);
-    const double cz = std::cos(degrees.z * to_radians), sz = std::sin(degrees.z * to_radians);
-    // glm matrices are column-major: each glm::dvec3 below is a column.
-    const glm::dmat3 rx(glm::dvec3(1, 0, 0), glm::dvec3(0, cx, sx), glm::dvec3(0, -sx, cx));
-    const glm::dmat3 ry(glm::dvec3(cy, 0, -sy), glm::dvec3(0, 1, 0), glm::dvec3(sy, 0, cy));
-    const glm::dmat3 rz(glm::dvec3(cz, sz, 0), glm::dvec3(-sz, cz, 0), glm::dvec3(0, 0, 1));
-    return rz * ry * rx;
-}
 
 std::vector<WorldRectangle> worldRectangles(const PlanarScene& scene) {
     std::vector<WorldRectangle> out;

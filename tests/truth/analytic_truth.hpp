@@ -37,6 +37,9 @@ PlanarShape rectangle(std::string name, glm::dvec3 centre, glm::dvec2 half_exten
 PlanarShape box(std::string name, glm::dvec3 centre, glm::dvec3 half_extents, bool target,
                 glm::dvec3 rotation_deg = glm::dvec3(0.0));
 
+// Rotation about X, then Y, then Z, of column vectors: Rz * Ry * Rx (the scene file's order).
+glm::dmat3 rotationXYZ(const glm::dvec3& degrees);
+
 struct AnalyticOptions {
     // A pixel centre this close to a projected edge (in pixels) is ambiguous. Rasterisers snap
     // vertices to a sub-pixel grid (llvmpipe and most GPUs: 1/256 px) and transform them in float,
@@ -54,5 +57,8 @@ TruthCounts analyticTruth(const PlanarScene& scene, const AnalyticOptions& optio
 // translate * rotateZ * rotateY * rotateX), colours that stay distinguishable under the lighting for targets and
 // obstacles, plain lighting without shadows or fog, and the one observer.
 Scene toSynvisScene(const PlanarScene& scene);
+
+// toSynvisScene's lights: ambient 0.35 and one sun of 0.65 from above, left and front.
+std::vector<Light> plainLights();
 
 }  // namespace synvis::truth

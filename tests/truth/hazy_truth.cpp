@@ -25,17 +25,6 @@ HazyShape hazyShape(PlanarShape geometry, glm::dvec3 color, Surface surface, dou
     return s;
 }
 
-std::vector<Light> plainLights() {
-    Light ambient;
-    ambient.type = Light::Type::Ambient;
-    ambient.color = glm::vec3(0.35f);
-    Light sun;
-    sun.type = Light::Type::Directional;
-    sun.direction = {-1.0f, -2.0f, -1.5f};
-    sun.color = glm::vec3(0.65f);
-    return {ambient, sun};
-}
-
 Image alphaTexture(int width, int height, const std::vector<std::uint8_t>& alpha) {
     if (width < 1 || height < 1 || alpha.size() != std::size_t(width) * std::size_t(height))
         throw std::invalid_argument("alphaTexture: alpha must hold width * height values");
@@ -103,18 +92,6 @@ constexpr unsigned kCovered = kVisibleClear | kVisibleThroughPane | kHazyClear |
 constexpr unsigned kVisible = kVisibleClear | kVisibleThroughPane;
 constexpr unsigned kHazy = kHazyClear | kHazyThroughPane;
 constexpr unsigned kUnobstructed = kVisibleClear | kHazyClear;
-
-// Rotation about X, then Y, then Z, of column vectors: Rz * Ry * Rx (the scene file's order).
-glm::dmat3 rotationXYZ(const glm::dvec3& degrees) {
-    const double to_radians = std::acos(-1.0) / 180.0;
-    const double cx = std::cos(degrees.x * to_radians), sx = std::sin(degrees.x * to_radians);
-    const double cy = std::cos(degrees.y * to_radians), sy = std::sin(degrees.y * to_radians);
-    const double cz = std::cos(degrees.z * to_radians), sz = std::sin(degrees.z * to_radians);
-    const glm::dmat3 rx(glm::dvec3(1, 0, 0), glm::dvec3(0, cx, sx), glm::dvec3(0, -sx, cx));
-    const glm::dmat3 ry(glm::dvec3(cy, 0, -sy), glm::dvec3(0, 1, 0), glm::dvec3(sy, 0, cy));
-    const glm::dmat3 rz(glm::dvec3(cz, sz, 0), glm::dvec3(-sz, cz, 0), glm::dvec3(0, 0, 1));
-    return rz * ry * rx;
-}
 
 // One planar face in world space, corners centre +- u +- v, with what it looks like from the eye.
 struct Face {

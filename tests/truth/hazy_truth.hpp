@@ -52,9 +52,6 @@ struct HazyScene {
     Observer observer;
 };
 
-// toSynvisScene's lights: ambient 0.35 and one sun of 0.65 from above, left and front.
-std::vector<Light> plainLights();
-
 // alpha[row * width + column], row 0 the top row of the image; RGB white.
 Image alphaTexture(int width, int height, const std::vector<std::uint8_t>& alpha);
 

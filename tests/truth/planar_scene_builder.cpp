@@ -25,6 +25,17 @@ glm::mat4 modelMatrix(const PlanarShape& shape) {
 
 }  // namespace
 
+std::vector<Light> plainLights() {
+    Light ambient;
+    ambient.type = Light::Type::Ambient;
+    ambient.color = glm::vec3(0.35f);
+    Light sun;
+    sun.type = Light::Type::Directional;
+    sun.direction = {-1.0f, -2.0f, -1.5f};
+    sun.color = glm::vec3(0.65f);
+    return {ambient, sun};
+}
+
 Scene toSynvisScene(const PlanarScene& planar) {
     Scene scene;
     scene.source = "<planar truth scene>";
@@ -59,14 +70,7 @@ Scene toSynvisScene(const PlanarScene& planar) {
         scene.objects.push_back(std::move(object));
     }
 
-    Light ambient;
-    ambient.type = Light::Type::Ambient;
-    ambient.color = glm::vec3(0.35f);
-    Light sun;
-    sun.type = Light::Type::Directional;
-    sun.direction = {-1.0f, -2.0f, -1.5f};
-    sun.color = glm::vec3(0.65f);
-    scene.lights = {ambient, sun};
+    scene.lights = plainLights();
     scene.observers = {planar.observer};
     return scene;
 }

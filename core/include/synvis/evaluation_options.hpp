@@ -23,6 +23,11 @@ struct QueryOptions {
     // same level in the scene pass and alone. Counts then differ from full detail's near
     // silhouettes (bench accuracy measures by how much). 0, the default: full detail, exact.
     double lod_error_px = 0.0;
+    // With lod_error_px > 0, a level is taken only if the silhouette band it can move (its projected
+    // error times the object's projected perimeter) stays within this fraction of the object's
+    // projected area, both from its bounding box's projected rectangle: a pixel bound alone lets a
+    // 31-pixel figure lose a fifth of itself. 0: the pixel bound alone.
+    double lod_relative = 0.02;
     // Samples per pixel (`--samples N`): 1, 2, 4, 8 or 16. Counts are then in samples and
     // QueryResult::samples_per_pixel says N; any other N is BadInput, and so is a view whose samples
     // are more than the context renders (they are held width*sx by height*sy, a 2x1, 2x2, 4x2 or 4x4
