@@ -11,6 +11,10 @@ set(SYNVIS_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=un
 
 add_library(synvis_fuzz_scene_loading STATIC
   ${PROJECT_SOURCE_DIR}/core/scene/scene_file.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/guarded_json.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/gltf_reader.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/gltf_uri.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/heightfield.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/obj_loader.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/obj_numbers.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/image_io.cpp

@@ -234,7 +234,8 @@ TEST_CASE("an imported node tree's world-space triangles are the node chains com
     CHECK(names == std::vector<std::string>{"runner", "street/patrol/post", "street/patrol/node4", "street/post", "lamp"});
     const glm::dmat4 placed = T(1, 2, 3) * R(90, {0, 1, 0});
     for (const auto& [name, world] : nestedWorlds()) {
-        INFO(name);
+        const auto& name_named = name;  // clang 14: INFO's lambda cannot capture a structured binding
+        INFO(name_named);
         const Object* object = findObject(*scene, name);
         REQUIRE(object != nullptr);
         CHECK_FALSE(object->target);
@@ -407,7 +408,8 @@ TEST_CASE("glTF URIs stay inside the glTF file's folder") {
              {"C:/x.bin", "scheme"},
              {"..\\nested.bin", "backslash"},
              {"x%zz.bin", "percent escape"}}) {
-        INFO(uri);
+        const auto& uri_named = uri;  // clang 14: INFO's lambda cannot capture a structured binding
+        INFO(uri_named);
         Tampered t;
         t.gltf["buffers"][0]["uri"] = uri;
         expectRefused(t.load(), {"imports[0].gltf", "t.gltf: buffers[0].uri", why});
@@ -574,13 +576,27 @@ TEST_CASE("malformed GLB headers and chunks are refused before their contents ar
         {put32(glb, 20 + json_length, 0x7FFFFF00), {"the GLB's BIN chunk claims", "past the end of the file"}},
     };
     for (const auto& [bytes, parts] : cases) {
-        INFO(parts.front());
+        const auto& parts_named = parts;  // clang 14: INFO's lambda cannot capture a structured binding
+        INFO(parts_named.front());
         TempDir dir;
         dir.write("bad.glb", bytes);
         std::vector<std::string> wanted = {"import.json: imports[0].gltf", "bad.glb"};
         wanted.insert(wanted.end(), parts.begin(), parts.end());
         expectRefused(importScene({{"gltf", "bad.glb"}}, dir.path.string()), wanted);
     }
+}
+
+TEST_CASE("a glTF that is not JSON, nests too deep or is no glTF 2.0 object is refused") {
+    TempDir dir;
+    dir.write("broken.gltf", R"({"asset": {"version": "2.0"}, "nodes": [)");
+    expectRefused(importScene({{"gltf", "broken.gltf"}}, dir.path.string()),
+                  {"import.json: imports[0].gltf", "broken.gltf: (document): expected valid JSON"});
+    dir.write("deep.gltf", std::string(100000, '[') + std::string(100000, ']'));
+    expectRefused(importScene({{"gltf", "deep.gltf"}}, dir.path.string()), {"deep.gltf: (document)", "100000 deep"});
+    dir.write("array.gltf", "[1, 2]");
+    expectRefused(importScene({{"gltf", "array.gltf"}}, dir.path.string()), {"array.gltf: (document): expected a glTF JSON object"});
+    dir.write("nodes.gltf", R"({"asset": {"version": "2.0"}, "nodes": {"a": 1}})");
+    expectRefused(importScene({{"gltf", "nodes.gltf"}}, dir.path.string()), {"nodes.gltf: nodes: expected an array"});
 }
 
 TEST_CASE("data: URIs: bounded before they are decoded, and their bytes checked") {
@@ -700,7 +716,9 @@ void checkSameCounts(const Scene& a, const Scene& b, std::uint64_t tolerance,
         for (Algorithm algorithm : allAlgorithms()) {
             const auto ca = countTargets(*session, a, algorithm), cb = countTargets(*session, b, algorithm);
             REQUIRE(ca.size() == cb.size());
-            for (const auto& [name, counts] : ca) {
+            for (const auto& entry : ca) {  // named: clang 14's INFO cannot capture a structured binding
+                const std::string& name = entry.first;
+                const auto& counts = entry.second;
                 INFO(backend, " / ", std::string(algorithmName(algorithm)), " / ", name, ": ", counts.total, " ", counts.visible, " ",
                      counts.hazy, " against ", cb.at(name).total, " ", cb.at(name).visible, " ", cb.at(name).hazy);
                 REQUIRE(cb.count(name));
