@@ -332,7 +332,7 @@ TEST_CASE("raycast: real meshes against one Embree ray per pixel, every algorith
     REQUIRE(t != nullptr);
     auto session = openSession(*scene);
     for (Algorithm algorithm : {Algorithm::FalseColor, Algorithm::Color}) {
-        const TargetResult& got = targetOf(evaluate(*session, observer, algorithm), "bunny");
+        const TargetResult got = targetOf(evaluate(*session, observer, algorithm), "bunny");
         INFO(std::string(algorithmName(algorithm)), ": truth ", t->total, " (+-", t->total_ambiguous, ") / ", t->visible, " (+-",
              t->visible_ambiguous, "); raycast ", got.total, " / ", got.visible);
         CHECK(withinAmbiguity(got.total, t->total, t->total_ambiguous));
@@ -340,7 +340,7 @@ TEST_CASE("raycast: real meshes against one Embree ray per pixel, every algorith
     }
     QueryOptions lod;
     lod.lod_error_px = 1.0;
-    const TargetResult& coarse = targetOf(evaluate(*session, observer, Algorithm::FalseColor, lod), "bunny");
+    const TargetResult coarse = targetOf(evaluate(*session, observer, Algorithm::FalseColor, lod), "bunny");
     MESSAGE("bunny at lod_error_px 1: total ", coarse.total, " of ", t->total, " at full detail");
     CHECK(std::abs(double(coarse.total) - double(t->total)) < 0.05 * double(t->total));
 }
