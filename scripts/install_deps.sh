@@ -11,7 +11,7 @@ run_packages=(g++ cmake make pkg-config libegl-dev libgl-dev libgl1-mesa-dri lib
 test_packages=(doctest-dev xvfb xauth gnuplot-nox
                python3 python3-jsonschema  # the schema tests (docs/schema)
                slurm-wlm munge             # the slurm test: a single-node Slurm on this machine
-               pybind11-dev python3-dev python3-numpy python3-setuptools python3-venv python3-pip
+               pybind11-dev python3-dev python3-numpy python3-setuptools python3-wheel python3-venv python3-pip
                python3-pytest python3-matplotlib python3-distributed  # the Python module, its tests and examples
                clang libclang-rt-14-dev ninja-build)  # scripts/sanitize.sh (ASan, UBSan, libFuzzer)
 case "$what" in
